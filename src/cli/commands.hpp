@@ -1,0 +1,29 @@
+#pragma once
+
+// The subcommands of `dartplan`. Each parses its own arguments (throwing UsageError or a
+// boost::program_options error on bad ones) and returns the exit code; main() catches.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dartplan/exit_code.hpp"
+
+namespace dartplan::cli {
+
+class UsageError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Command {
+  const char* name;
+  const char* summary;
+  ExitCode (*run)(const std::vector<std::string>& args);
+};
+
+ExitCode run_check(const std::vector<std::string>& args);
+
+// Every subcommand, in the order `dartplan --help` lists them.
+const std::vector<Command>& commands();
+
+}  // namespace dartplan::cli

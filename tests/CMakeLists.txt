@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Paths the tests read: the project's own files, and ../shared when it is there.
+add_library(dartplan_test_support INTERFACE)
+target_include_directories(dartplan_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dartplan_test_support INTERFACE
+  DARTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DARTPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_link_libraries(dartplan_test_support INTERFACE dartplan_io dartplan_pddl GTest::gtest GTest::gtest_main)
+
+add_executable(pddl_tests
+  pddl/benchmark_files_test.cpp
+  pddl/domain_parser_test.cpp
+  pddl/lexer_test.cpp
+  pddl/malformed_input_test.cpp
+  pddl/problem_parser_test.cpp
+  pddl/sexpr_test.cpp
+)
+target_link_libraries(pddl_tests PRIVATE dartplan_test_support dartplan_options)
+gtest_discover_tests(pddl_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(cli_tests cli/cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE dartplan_test_support dartplan_options)
+target_compile_definitions(cli_tests PRIVATE DARTPLAN_BINARY="$<TARGET_FILE:dartplan>")
+add_dependencies(cli_tests dartplan)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,114 @@
+// End-to-end: run the dartplan executable and check its exit code and output.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "dartplan/version.hpp"
+#include "support/pddl_fixtures.hpp"
+
+namespace dartplan {
+namespace {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+CommandResult run(const std::string& arguments) {
+  // One file per test: CTest runs tests in parallel processes.
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string err_file = ::testing::TempDir() + "dartplan_cli_" + test->name() + ".stderr";
+  const std::string command = std::string(DARTPLAN_BINARY) + " " + arguments + " 2>" + err_file;
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  result.err.assign(std::istreambuf_iterator<char>(err), {});
+  return result;
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const std::string kDomain = testing::source_dir() + "/domains/railway/domain.pddl";
+const std::string kExample = testing::source_dir() + "/problems/railway/example.pddl";
+
+TEST(Cli, HelpListsCommandsAndExitCodes) {
+  const CommandResult r = run("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("check"), std::string::npos);
+  EXPECT_NE(r.out.find("Exit codes"), std::string::npos);
+}
+
+TEST(Cli, Version) {
+  const CommandResult r = run("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, std::string("dartplan ") + kVersion + "\n");
+}
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(run("").exit_code, 2);
+  const CommandResult unknown = run("fly");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("unknown command 'fly'"), std::string::npos);
+  EXPECT_EQ(run("check " + kDomain).exit_code, 2);
+  EXPECT_EQ(run("check --bogus " + kDomain + " " + kExample).exit_code, 2);
+  EXPECT_EQ(run("check a b c").exit_code, 2);
+}
+
+TEST(Cli, CheckHelp) {
+  const CommandResult r = run("check --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("dartplan check DOMAIN PROBLEM"), std::string::npos);
+}
+
+TEST(Cli, CheckPrintsTheSummaryOfTheSixPointExample) {
+  const CommandResult r = run("check " + kDomain + " " + kExample);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("problem       example"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("actions       10 durative, 0 instantaneous, 0 derived rules"), std::string::npos);
+  EXPECT_NE(r.out.find("objects       11 (0 domain constants)"), std::string::npos);
+  EXPECT_NE(r.out.find("goal          4 conditions"), std::string::npos);
+  EXPECT_NE(r.out.find("metric        minimize (total-time)"), std::string::npos);
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+TEST(Cli, MalformedInputGivesFileLineColumnAndCaret) {
+  const std::string bad = write_temp("bad_domain.pddl", "(define (domain d)\n  (:predicates (p ?x))\n  (:action a :precondition (q ?x) :effect ()))\n");
+  const CommandResult r = run("check " + bad + " " + kExample);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(bad + ":3:29: error: undefined predicate 'q'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("  (:action a :precondition (q ?x) :effect ()))\n"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("\n" + std::string(30, ' ') + "^\n"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(Cli, UnreadableFileIsAnInputError) {
+  const CommandResult r = run("check /nonexistent/domain.pddl " + kExample);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("/nonexistent/domain.pddl: error: cannot open file"), std::string::npos) << r.err;
+}
+
+TEST(Cli, BinaryGarbageIsRejectedNotCrashedOn) {
+  const std::string garbage = write_temp("garbage.pddl", std::string("(define \0\xff\x01 (domain", 22));
+  const CommandResult r = run("check " + garbage + " " + kExample);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(garbage + ":1:9: error: unexpected character byte 0x00"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace dartplan
