@@ -25,6 +25,11 @@ configure_file(include/dartplan/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/dartplan/version.hpp @ONLY)
 
 add_subdirectory(src)
+add_subdirectory(tools/bench)
+
+if(DARTPLAN_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(DARTPLAN_BUILD_TESTS)
   enable_testing()

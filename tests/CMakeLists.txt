@@ -25,3 +25,7 @@ target_link_libraries(cli_tests PRIVATE dartplan_test_support dartplan_options)
 target_compile_definitions(cli_tests PRIVATE DARTPLAN_BINARY="$<TARGET_FILE:dartplan>")
 add_dependencies(cli_tests dartplan)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+# Benchmarks: only with `ctest -L bench`, never in the default run (tools/test.sh excludes them).
+add_test(NAME bench.parse COMMAND ${PROJECT_SOURCE_DIR}/tools/bench-parse.sh ${PROJECT_BINARY_DIR}/bench-results/parse.csv)
+set_tests_properties(bench.parse PROPERTIES LABELS bench)
