@@ -16,7 +16,7 @@ option(DARTPLAN_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # System packages only; nothing is downloaded at configure time.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(Z3 REQUIRED IMPORTED_TARGET z3)
-find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)  # and the header-only libraries
 find_package(fmt REQUIRED)
 
 include(cmake/Options.cmake)

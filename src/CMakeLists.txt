@@ -1,5 +1,11 @@
 # One library per pipeline stage, linked in the direction data flows.
 
+add_library(dartplan_core
+  core/rational.cpp
+)
+target_link_libraries(dartplan_core PUBLIC dartplan_options Boost::headers)
+add_library(dartplan::core ALIAS dartplan_core)
+
 add_library(dartplan_pddl
   pddl/definition.cpp
   pddl/domain.cpp
@@ -13,7 +19,7 @@ add_library(dartplan_pddl
   pddl/sexpr.cpp
   pddl/source.cpp
 )
-target_link_libraries(dartplan_pddl PUBLIC dartplan_options)
+target_link_libraries(dartplan_pddl PUBLIC dartplan_core dartplan_options)
 add_library(dartplan::pddl ALIAS dartplan_pddl)
 
 add_library(dartplan_io
@@ -24,10 +30,20 @@ add_library(dartplan_io
 target_link_libraries(dartplan_io PUBLIC dartplan_pddl PRIVATE fmt::fmt)
 add_library(dartplan::io ALIAS dartplan_io)
 
+# The validator shares only the parser with the rest of the pipeline, so it can judge any encoding.
+add_library(dartplan_validate
+  validate/evaluator.cpp
+  validate/plan_parser.cpp
+  validate/validator.cpp
+)
+target_link_libraries(dartplan_validate PUBLIC dartplan_pddl)
+add_library(dartplan::validate ALIAS dartplan_validate)
+
 add_executable(dartplan
   cli/main.cpp
   cli/check_command.cpp
+  cli/validate_command.cpp
 )
-target_link_libraries(dartplan PRIVATE dartplan_io dartplan_pddl Boost::program_options)
+target_link_libraries(dartplan PRIVATE dartplan_io dartplan_validate dartplan_pddl Boost::program_options)
 # The executable sits at build/dartplan, where the README and scripts expect it.
 set_target_properties(dartplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

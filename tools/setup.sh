@@ -4,7 +4,7 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-packages=(g++ cmake make pkg-config libz3-dev libboost-program-options-dev libfmt-dev
+packages=(g++ cmake make pkg-config libz3-dev libboost-dev libboost-program-options-dev libfmt-dev
           libgtest-dev nlohmann-json3-dev)
 
 missing=()

@@ -42,6 +42,7 @@ class UndefinedPredicate : public InputError { using InputError::InputError; };
 class UndefinedFunction : public InputError { using InputError::InputError; };
 class UndefinedObject : public InputError { using InputError::InputError; };
 class UndefinedVariable : public InputError { using InputError::InputError; };
+class UndefinedAction : public InputError { using InputError::InputError; };
 class ArityMismatch : public InputError { using InputError::InputError; };
 class TypeMismatch : public InputError { using InputError::InputError; };
 class DuplicateDeclaration : public InputError { using InputError::InputError; };

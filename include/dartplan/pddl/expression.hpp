@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "dartplan/pddl/source.hpp"
+#include "dartplan/rational.hpp"
 #include "dartplan/pddl/term.hpp"
 
 namespace dartplan::pddl {
@@ -12,6 +13,9 @@ namespace dartplan::pddl {
 struct Number {
   std::string text;
   double value = 0.0;
+
+  // The exact value of the decimal text (the parser only accepts decimals).
+  Rational exact() const { return *Rational::parse_decimal(text); }
 };
 
 // A numeric expression of PDDL 2.1: numbers, fluents, ?duration, #t, total-time, arithmetic.
