@@ -20,6 +20,14 @@ add_executable(pddl_tests
 target_link_libraries(pddl_tests PRIVATE dartplan_test_support dartplan_options)
 gtest_discover_tests(pddl_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(validate_tests
+  validate/invalid_plans_test.cpp
+  validate/mutation_test.cpp
+  validate/published_plans_test.cpp
+)
+target_link_libraries(validate_tests PRIVATE dartplan_test_support dartplan_validate dartplan_options)
+gtest_discover_tests(validate_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(cli_tests cli/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE dartplan_test_support dartplan_options)
 target_compile_definitions(cli_tests PRIVATE DARTPLAN_BINARY="$<TARGET_FILE:dartplan>")

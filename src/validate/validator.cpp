@@ -216,7 +216,7 @@ class PlanChecker {
     const TouchMap::const_iterator& last = holds ? added : deleted;
     const TouchMap& map = holds ? last_add_ : last_delete_;
     if (last == map.end()) {
-      return why.text + (holds ? " (true from the initial state)" : " (never made true)");
+      return why.text + (holds ? " (true from the initial state)" : " (not true initially, and no earlier happening adds it)");
     }
     return why.text + " (" + (holds ? "added" : "deleted") + " at " + format_time(last->second.time) + " by " +
            describe(last->second.event) + ")";
