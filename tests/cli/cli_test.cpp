@@ -110,5 +110,50 @@ TEST(Cli, BinaryGarbageIsRejectedNotCrashedOn) {
   EXPECT_NE(r.err.find(garbage + ":1:9: error: unexpected character byte 0x00"), std::string::npos) << r.err;
 }
 
+TEST(Cli, ValidateAcceptsAValidPlanAndRejectsAnInvalidOne) {
+  // The paper's example: t1 alone cannot reach F without both trains' plan, but its first
+  // segment is a valid start; the goal is then unmet.
+  const std::string partial = write_temp("partial.plan", "0.000: (drive-train t1 a b broad) [60.000]\n");
+  const CommandResult invalid = run("validate " + kDomain + " " + kExample + " " + partial);
+  EXPECT_EQ(invalid.exit_code, 6) << invalid.err;
+  EXPECT_NE(invalid.out.find("INVALID (goal)\nthe goal does not hold at the end of the plan: (train-at t1 f) is false"),
+            std::string::npos) << invalid.out;
+
+  const std::string wrong = write_temp("wrong.plan", "0.000: (drive-train t1 a b broad) [59.000]\n");
+  const CommandResult duration = run("validate " + kDomain + " " + kExample + " " + wrong);
+  EXPECT_EQ(duration.exit_code, 6);
+  EXPECT_NE(duration.out.find("has duration 59.000, but its duration must be = 60.000"), std::string::npos) << duration.out;
+}
+
+TEST(Cli, ValidateThePapersPlanForTheSixPointExample) {
+  // Table 1 of the paper with exact times: epsilon after each event it depends on.
+  const std::string plan = write_temp("table1.plan",
+      "0.000: (drive-train t1 a b broad) [60.000]\n"
+      "0.000: (turnout e d c) [1.000]\n"
+      "1.001: (drive-train t2 f e meter) [36.364]\n"
+      "37.366: (drive-train t2 e c meter) [13.636]\n"
+      "51.003: (turnout e c d) [1.000]\n"
+      "51.003: (board-passengers t2 s1 c) [3.000]\n"
+      "60.001: (drive-train t1 b d broad) [10.000]\n"
+      "70.002: (turnout b d c) [1.000]\n"
+      "70.002: (board-passengers t1 s1 d) [2.000]\n"
+      "71.003: (drive-train t2 c b meter) [9.091]\n"
+      "72.003: (drive-train t1 d e broad) [15.000]\n"
+      "80.095: (drive-train t2 b a meter) [54.545]\n"
+      "87.004: (drive-train t1 e f broad) [40.000]\n");
+  const CommandResult r = run("validate " + kDomain + " " + kExample + " " + plan);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out, "VALID (makespan 134.640, 13 actions, metric 134.640)\n");
+}
+
+TEST(Cli, ValidateReportsPlanFileErrorsWithTheirPosition) {
+  const std::string plan = write_temp("typo.plan", "0.000: (drive-trian t1 a b broad) [60.000]\n");
+  const CommandResult r = run("validate " + kDomain + " " + kExample + " " + plan);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(plan + ":1:9: error: unknown action 'drive-trian'"), std::string::npos) << r.err;
+  EXPECT_EQ(run("validate " + kDomain + " " + kExample).exit_code, 2);
+  EXPECT_EQ(run("validate --epsilon zero " + kDomain + " " + kExample + " " + plan).exit_code, 2);
+}
+
 }  // namespace
 }  // namespace dartplan
