@@ -197,13 +197,18 @@ Condition FormulaParser::quantified_condition(const SExpr& form, Condition::Kind
   return result;
 }
 
-Condition FormulaParser::timed_condition(const SExpr& form, TimeSpec time) {
+void FormulaParser::enter_timed(const SExpr& form, TimeSpec time) {
   if (site_ != FormulaSite::kDurativeAction) {
     throw MisplacedConstruct(form.loc, std::string("'") + to_string(time) +
                                            "' is only allowed in a durative action");
   }
   if (in_timed_) throw MisplacedConstruct(form.loc, std::string("'") + to_string(time) + "' inside another time specifier");
   in_timed_ = true;
+  current_time_ = time;
+}
+
+Condition FormulaParser::timed_condition(const SExpr& form, TimeSpec time) {
+  enter_timed(form, time);
   Condition result;
   result.kind = Condition::Kind::kTimed;
   result.loc = form.loc;
@@ -302,14 +307,10 @@ Effect FormulaParser::effect(const SExpr& form) {
 }
 
 Effect FormulaParser::timed_effect(const SExpr& form, TimeSpec time) {
-  if (site_ != FormulaSite::kDurativeAction) {
-    throw MisplacedConstruct(form.loc, std::string("'") + to_string(time) +
-                                           "' is only allowed in a durative action");
+  if (time == TimeSpec::kOverAll && site_ == FormulaSite::kDurativeAction) {
+    throw MisplacedConstruct(form.loc, "'over all' is not allowed in an effect");
   }
-  if (time == TimeSpec::kOverAll) throw MisplacedConstruct(form.loc, "'over all' is not allowed in an effect");
-  if (in_timed_) throw MisplacedConstruct(form.loc, std::string("'") + to_string(time) + "' inside another time specifier");
-  in_timed_ = true;
-  current_time_ = time;
+  enter_timed(form, time);
   Effect result;
   result.kind = Effect::Kind::kTimed;
   result.loc = form.loc;

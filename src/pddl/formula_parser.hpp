@@ -54,6 +54,8 @@ class FormulaParser {
   FunctionTerm function_term(const SExpr& form);
 
  private:
+  // Checks that a time specifier may stand here and enters it.
+  void enter_timed(const SExpr& form, TimeSpec time);
   Condition timed_condition(const SExpr& form, TimeSpec time);
   Condition quantified_condition(const SExpr& form, Condition::Kind kind);
   Condition comparison(const SExpr& form, Comparison comparison);

@@ -59,20 +59,20 @@ bool Evaluator::for_each_binding(const std::vector<pddl::VariableId>& variables,
   return true;
 }
 
-GroundKey Evaluator::ground(const pddl::Atom& atom, const Binding& binding) const {
+GroundKey Evaluator::ground(std::uint32_t head, const std::vector<pddl::Term>& args, const Binding& binding) {
   GroundKey key;
-  key.ids.reserve(atom.args.size() + 1);
-  key.ids.push_back(atom.predicate.value);
-  for (const pddl::Term& t : atom.args) key.ids.push_back(t.is_variable() ? binding[t.id] : t.id);
+  key.ids.reserve(args.size() + 1);
+  key.ids.push_back(head);
+  for (const pddl::Term& t : args) key.ids.push_back(t.is_variable() ? binding[t.id] : t.id);
   return key;
 }
 
+GroundKey Evaluator::ground(const pddl::Atom& atom, const Binding& binding) const {
+  return ground(atom.predicate.value, atom.args, binding);
+}
+
 GroundKey Evaluator::ground(const pddl::FunctionTerm& fluent, const Binding& binding) const {
-  GroundKey key;
-  key.ids.reserve(fluent.args.size() + 1);
-  key.ids.push_back(fluent.function.value);
-  for (const pddl::Term& t : fluent.args) key.ids.push_back(t.is_variable() ? binding[t.id] : t.id);
-  return key;
+  return ground(fluent.function.value, fluent.args, binding);
 }
 
 namespace {
@@ -325,16 +325,14 @@ Evaluator::Explanation Evaluator::explain(const Condition& c, Binding& binding, 
   return {std::string(c.kind == Condition::Kind::kOr ? "a disjunction" : "a condition") + " is false", std::nullopt};
 }
 
-std::string Evaluator::atom_text(const GroundKey& key) const {
-  std::string text = "(" + domain_.predicates[key.ids[0]].name;
+std::string Evaluator::key_text(const std::string& head, const GroundKey& key) const {
+  std::string text = "(" + head;
   for (std::size_t i = 1; i < key.ids.size(); ++i) text += " " + problem_.objects[key.ids[i]].name;
   return text + ")";
 }
 
-std::string Evaluator::fluent_text(const GroundKey& key) const {
-  std::string text = "(" + domain_.functions[key.ids[0]].name;
-  for (std::size_t i = 1; i < key.ids.size(); ++i) text += " " + problem_.objects[key.ids[i]].name;
-  return text + ")";
-}
+std::string Evaluator::atom_text(const GroundKey& key) const { return key_text(domain_.predicates[key.ids[0]].name, key); }
+
+std::string Evaluator::fluent_text(const GroundKey& key) const { return key_text(domain_.functions[key.ids[0]].name, key); }
 
 }  // namespace dartplan::validate

@@ -102,6 +102,8 @@ class Evaluator {
   std::string fluent_text(const GroundKey& key) const;
 
  private:
+  static GroundKey ground(std::uint32_t head, const std::vector<pddl::Term>& args, const Binding& binding);
+  std::string key_text(const std::string& head, const GroundKey& key) const;
   template <class Num>
   Num evaluate(const pddl::NumericExpr& expr, const Binding& binding, const WorldState& state,
                const Num* duration, const Num* total_time) const;

@@ -43,14 +43,12 @@ inline const char* kLogisticsDomain = R"(
     :effect (and (not (at ?p ?l)) (in ?p ?v) (increase (total-cost) 1))))
 )";
 
-// Parses `text` as a domain expecting an error of type E at line:col whose message contains
-// `gist`.
-template <class E>
-void expect_domain_error(const std::string& text, std::uint32_t line, std::uint32_t col,
-                         const std::string& gist) {
+// Runs `parse`, expecting an error of type E at line:col whose message contains `gist`.
+template <class E, class Parse>
+void expect_error(Parse parse, std::uint32_t line, std::uint32_t col, const std::string& gist) {
   try {
-    (void)pddl::parse_domain_text(text);
-    ADD_FAILURE() << "expected an error containing '" << gist << "', but the domain parsed";
+    parse();
+    ADD_FAILURE() << "expected an error containing '" << gist << "', but the input parsed";
   } catch (const E& error) {
     EXPECT_EQ(error.line(), line) << error.what();
     EXPECT_EQ(error.col(), col) << error.what();
@@ -61,18 +59,15 @@ void expect_domain_error(const std::string& text, std::uint32_t line, std::uint3
 }
 
 template <class E>
+void expect_domain_error(const std::string& text, std::uint32_t line, std::uint32_t col,
+                         const std::string& gist) {
+  expect_error<E>([&] { (void)pddl::parse_domain_text(text); }, line, col, gist);
+}
+
+template <class E>
 void expect_problem_error(const pddl::Domain& domain, const std::string& text, std::uint32_t line,
                           std::uint32_t col, const std::string& gist) {
-  try {
-    (void)pddl::parse_problem_text(domain, text);
-    ADD_FAILURE() << "expected an error containing '" << gist << "', but the problem parsed";
-  } catch (const E& error) {
-    EXPECT_EQ(error.line(), line) << error.what();
-    EXPECT_EQ(error.col(), col) << error.what();
-    EXPECT_NE(error.message().find(gist), std::string::npos) << error.what();
-  } catch (const pddl::InputError& error) {
-    ADD_FAILURE() << "wrong error type: " << error.what();
-  }
+  expect_error<E>([&] { (void)pddl::parse_problem_text(domain, text); }, line, col, gist);
 }
 
 // The canonical text of an action's condition and effect.
