@@ -26,7 +26,6 @@ class Rational {
   // Throws std::domain_error on division by zero.
   Rational operator/(const Rational& o) const;
   Rational operator-() const { return Rational(-value_); }
-  Rational& operator+=(const Rational& o) { value_ += o.value_; return *this; }
 
   bool operator==(const Rational& o) const { return value_ == o.value_; }
   std::strong_ordering operator<=>(const Rational& o) const;

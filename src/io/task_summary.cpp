@@ -15,22 +15,17 @@ std::size_t count_conjuncts(const pddl::Condition& condition) {
   return count;
 }
 
-void add_flags(const pddl::Requirements& requirements, std::string& text) {
-  for (const pddl::Requirement r : requirements.declared) {
-    const std::string flag(pddl::to_string(r));
-    if (text.find(flag + " ") != std::string::npos || text.ends_with(flag)) continue;
-    text += (text.empty() ? "" : " ") + flag;
-  }
-}
-
 }  // namespace
 
 TaskSummary summarize(const pddl::Domain& domain, const pddl::Problem& problem) {
   TaskSummary s;
   s.domain_name = domain.name;
   s.problem_name = problem.name;
-  add_flags(domain.requirements, s.requirements);
-  add_flags(problem.requirements, s.requirements);
+  pddl::Requirements all = domain.requirements;
+  for (const pddl::Requirement r : problem.requirements.declared) {
+    if (!all.has(r)) all.declared.push_back(r);
+  }
+  for (const pddl::Requirement r : all.declared) s.requirements += (s.requirements.empty() ? "" : " ") + std::string(pddl::to_string(r));
   s.types = domain.types.size() - 1;
   s.constants = domain.constants.size();
   s.objects = problem.objects.size() - problem.num_constants;

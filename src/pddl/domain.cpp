@@ -24,12 +24,6 @@ bool Domain::is_subtype(TypeId sub, TypeId super) const {
   return false;
 }
 
-bool Domain::is_subtype(const std::vector<TypeId>& sub, const std::vector<TypeId>& super) const {
-  return std::all_of(sub.begin(), sub.end(), [&](TypeId s) {
-    return std::any_of(super.begin(), super.end(), [&](TypeId p) { return is_subtype(s, p); });
-  });
-}
-
 bool Domain::has_subtype(const std::vector<TypeId>& some, const std::vector<TypeId>& super) const {
   return std::any_of(some.begin(), some.end(), [&](TypeId s) {
     return std::any_of(super.begin(), super.end(), [&](TypeId p) { return is_subtype(s, p); });

@@ -1,6 +1,7 @@
 #include "dartplan/validate/validator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <set>
 #include <unordered_map>
@@ -210,11 +211,9 @@ class PlanChecker {
   // "(free p6) is false: deleted at 15.094 by the end of (drive-train ...)".
   std::string with_history(const Evaluator::Explanation& why) const {
     if (!why.atom) return why.text;
-    const auto added = last_add_.find(*why.atom);
-    const auto deleted = last_delete_.find(*why.atom);
     const bool holds = state_.atoms.count(*why.atom) != 0;
-    const TouchMap::const_iterator& last = holds ? added : deleted;
-    const TouchMap& map = holds ? last_add_ : last_delete_;
+    const TouchMap& map = last_atom_[holds ? kAdds : kDeletes];
+    const auto last = map.find(*why.atom);
     if (last == map.end()) {
       return why.text + (holds ? " (true from the initial state)" : " (not true initially, and no earlier happening adds it)");
     }
@@ -309,20 +308,23 @@ class PlanChecker {
     return duration_fits(constraint.comparison, d, required, options_.tolerance.to_double());
   }
 
+  // What an event does to an atom. Two different roles on one atom interfere; equal ones do not.
+  enum Role { kReads, kAdds, kDeletes };
+  static constexpr std::array<Role, 3> kRoles{kReads, kAdds, kDeletes};
+  static const char* verb(Role role) { return role == kReads ? "reads" : role == kAdds ? "adds" : "deletes"; }
+
+  template <class Visit>
+  static void for_each_role(const Footprint& footprint, Visit visit) {
+    for (const GroundKey& k : footprint.reads) visit(k, kReads);
+    for (const GroundKey& k : footprint.adds) visit(k, kAdds);
+    for (const GroundKey& k : footprint.deletes) visit(k, kDeletes);
+  }
+
   // Two events of one happening must not interfere: neither may change what the other reads,
   // nor add what the other deletes; two writes to a fluent must both be increase/decrease.
+  // Messages are only built for the clash found.
   bool check_simultaneous(const std::vector<Pending>& pending) {
-    struct Roles {
-      std::vector<std::size_t> readers, adders, deleters;
-    };
-    std::unordered_map<GroundKey, Roles, GroundKeyHash> atoms;
-    struct FluentRoles {
-      std::vector<std::size_t> readers;
-      std::vector<std::pair<std::size_t, bool>> writers;
-    };
-    std::unordered_map<GroundKey, FluentRoles, GroundKeyHash> fluents;
     std::set<std::pair<std::size_t, std::vector<pddl::ObjectId>>> begun;
-
     for (const Pending& p : pending) {
       const Event& event = events_[p.event];
       if (event.kind == EventKind::kStart || event.kind == EventKind::kInstant) {
@@ -333,50 +335,49 @@ class PlanChecker {
         }
       }
     }
-    auto clash = [&](std::size_t a, const std::vector<std::size_t>& others, const std::string& what) {
-      for (const std::size_t b : others) {
-        if (b != a) {
-          return !fail(Failure::kInterference, events_[a].time,
-                       describe(b) + " and " + describe(a) + " happen at the same time " +
-                           format_time(events_[a].time) + " but interfere: " + what);
-        }
-      }
-      return false;
+    auto clash = [&](std::size_t earlier, std::size_t later, const std::string& what) {
+      return !fail(Failure::kInterference, events_[later].time,
+                   describe(earlier) + " and " + describe(later) + " happen at the same time " +
+                       format_time(events_[later].time) + " but interfere: " + what);
     };
+    std::unordered_map<GroundKey, std::array<std::vector<std::size_t>, 3>, GroundKeyHash> atoms;
+    struct FluentRoles {
+      std::vector<std::size_t> readers;
+      std::vector<std::pair<std::size_t, bool>> writers;
+    };
+    std::unordered_map<GroundKey, FluentRoles, GroundKeyHash> fluents;
+    bool ok = true;
     for (const Pending& p : pending) {
       const std::size_t e = p.event;
-      for (const GroundKey& k : p.footprint.reads) {
-        Roles& r = atoms[k];
-        if (clash(e, r.adders, "one adds " + eval_.atom_text(k) + ", which the other reads") ||
-            clash(e, r.deleters, "one deletes " + eval_.atom_text(k) + ", which the other reads")) return false;
-        r.readers.push_back(e);
-      }
-      for (const GroundKey& k : p.footprint.adds) {
-        Roles& r = atoms[k];
-        if (clash(e, r.readers, "one adds " + eval_.atom_text(k) + ", which the other reads") ||
-            clash(e, r.deleters, "one adds " + eval_.atom_text(k) + ", which the other deletes")) return false;
-        r.adders.push_back(e);
-      }
-      for (const GroundKey& k : p.footprint.deletes) {
-        Roles& r = atoms[k];
-        if (clash(e, r.readers, "one deletes " + eval_.atom_text(k) + ", which the other reads") ||
-            clash(e, r.adders, "one deletes " + eval_.atom_text(k) + ", which the other adds")) return false;
-        r.deleters.push_back(e);
-      }
+      for_each_role(p.footprint, [&](const GroundKey& k, Role mine) {
+        if (!ok) return;
+        auto& roles = atoms[k];
+        for (const Role other : kRoles) {
+          if (other == mine) continue;
+          for (const std::size_t b : roles[other]) {
+            if (b == e) continue;
+            ok = !clash(b, e, std::string("one ") + verb(other) + " " + eval_.atom_text(k) + ", which the other " + verb(mine));
+            return;
+          }
+        }
+        roles[mine].push_back(e);
+      });
+      if (!ok) return false;
       for (const GroundKey& k : p.footprint.fluent_reads) {
         FluentRoles& r = fluents[k];
         for (const auto& [writer, additive] : r.writers) {
-          if (clash(e, {writer}, "one changes " + eval_.fluent_text(k) + ", which the other reads")) return false;
+          if (writer != e) return !clash(writer, e, "one changes " + eval_.fluent_text(k) + ", which the other reads");
         }
         r.readers.push_back(e);
       }
       for (const Footprint::Write& w : p.footprint.fluent_writes) {
         FluentRoles& r = fluents[w.fluent];
-        if (clash(e, r.readers, "one changes " + eval_.fluent_text(w.fluent) + ", which the other reads")) return false;
+        for (const std::size_t reader : r.readers) {
+          if (reader != e) return !clash(reader, e, "one reads " + eval_.fluent_text(w.fluent) + ", which the other changes");
+        }
         for (const auto& [writer, additive] : r.writers) {
-          if (!(additive && w.additive) &&
-              clash(e, {writer}, "both change " + eval_.fluent_text(w.fluent) + " and not both additively")) {
-            return false;
+          if (writer != e && !(additive && w.additive)) {
+            return !clash(writer, e, "both change " + eval_.fluent_text(w.fluent) + " and not both additively");
           }
         }
         r.writers.emplace_back(e, w.additive);
@@ -388,41 +389,42 @@ class PlanChecker {
   // Interfering events of different happenings must be at least epsilon apart. The last touch
   // of each atom and fluent is the closest one, so it is enough to look at it.
   bool check_separation(const std::vector<Pending>& pending, const Rational& now) {
-    auto too_close = [&](const TouchMap& map, const GroundKey& key, std::size_t e, const std::string& what) {
+    auto too_close = [&](const TouchMap& map, const GroundKey& key, std::size_t e, auto what) {
       const auto it = map.find(key);
       if (it == map.end() || now - it->second.time >= options_.epsilon) return false;
       return !fail(Failure::kInterference, now,
                    describe(it->second.event) + " at " + format_time(it->second.time) + " and " + describe(e) +
-                       " at " + format_time(now) + " interfere (" + what + ") but are only " +
+                       " at " + format_time(now) + " interfere (" + what() + ") but are only " +
                        format_time(now - it->second.time) + " apart; they must be at least epsilon = " +
                        format_time(options_.epsilon) + " apart");
     };
     for (const Pending& p : pending) {
       const std::size_t e = p.event;
-      for (const GroundKey& k : p.footprint.reads) {
-        const std::string atom = eval_.atom_text(k);
-        if (too_close(last_add_, k, e, "the first adds " + atom + ", which the second reads") ||
-            too_close(last_delete_, k, e, "the first deletes " + atom + ", which the second reads")) return false;
-      }
-      for (const GroundKey& k : p.footprint.adds) {
-        const std::string atom = eval_.atom_text(k);
-        if (too_close(last_read_, k, e, "the first reads " + atom + ", which the second adds") ||
-            too_close(last_delete_, k, e, "the first deletes " + atom + ", which the second adds")) return false;
-      }
-      for (const GroundKey& k : p.footprint.deletes) {
-        const std::string atom = eval_.atom_text(k);
-        if (too_close(last_read_, k, e, "the first reads " + atom + ", which the second deletes") ||
-            too_close(last_add_, k, e, "the first adds " + atom + ", which the second deletes")) return false;
-      }
+      bool close = false;
+      for_each_role(p.footprint, [&](const GroundKey& k, Role mine) {
+        for (const Role other : kRoles) {
+          if (close || other == mine) continue;
+          close = too_close(last_atom_[other], k, e, [&] {
+            return std::string("the first ") + verb(other) + " " + eval_.atom_text(k) + ", which the second " + verb(mine);
+          });
+        }
+      });
+      if (close) return false;
       for (const GroundKey& k : p.footprint.fluent_reads) {
-        if (too_close(last_write_, k, e, "the first changes " + eval_.fluent_text(k) + ", which the second reads")) return false;
+        if (too_close(last_write_, k, e, [&] { return "the first changes " + eval_.fluent_text(k) + ", which the second reads"; })) {
+          return false;
+        }
       }
       for (const Footprint::Write& w : p.footprint.fluent_writes) {
-        const std::string fluent = eval_.fluent_text(w.fluent);
-        if (too_close(last_fluent_read_, w.fluent, e, "the first reads " + fluent + ", which the second changes")) return false;
-        const bool both_additive = w.additive && last_write_additive_.count(w.fluent) != 0 &&
-                                   last_write_additive_.at(w.fluent);
-        if (!both_additive && too_close(last_write_, w.fluent, e, "both change " + fluent)) return false;
+        if (too_close(last_fluent_read_, w.fluent, e,
+                      [&] { return "the first reads " + eval_.fluent_text(w.fluent) + ", which the second changes"; })) {
+          return false;
+        }
+        const auto additive = last_write_additive_.find(w.fluent);
+        const bool both_additive = w.additive && additive != last_write_additive_.end() && additive->second;
+        if (!both_additive && too_close(last_write_, w.fluent, e, [&] { return "both change " + eval_.fluent_text(w.fluent); })) {
+          return false;
+        }
       }
     }
     return true;
@@ -455,9 +457,7 @@ class PlanChecker {
     }
     for (const Pending& p : pending) {
       const Touch touch{now, p.event};
-      for (const GroundKey& k : p.footprint.reads) last_read_[k] = touch;
-      for (const GroundKey& k : p.footprint.adds) last_add_[k] = touch;
-      for (const GroundKey& k : p.footprint.deletes) last_delete_[k] = touch;
+      for_each_role(p.footprint, [&](const GroundKey& k, Role role) { last_atom_[role][k] = touch; });
       for (const GroundKey& k : p.footprint.fluent_reads) last_fluent_read_[k] = touch;
       for (const Footprint::Write& w : p.footprint.fluent_writes) {
         last_write_[w.fluent] = touch;
@@ -533,7 +533,8 @@ class PlanChecker {
   std::vector<Instance> instances_;
   std::vector<Event> events_;
   std::vector<std::size_t> active_;  // durative instances between their start and end
-  TouchMap last_read_, last_add_, last_delete_, last_fluent_read_, last_write_;
+  std::array<TouchMap, 3> last_atom_;  // by Role: the last read, add and delete of each atom
+  TouchMap last_fluent_read_, last_write_;
   std::unordered_map<GroundKey, bool, GroundKeyHash> last_write_additive_;
   ValidationReport report_;
 };

@@ -111,14 +111,16 @@ TEST_F(InvalidPlans, InterferingHappeningsHalfAnEpsilonApart) {
 
 TEST_F(InvalidPlans, InterferingHappeningsAtTheSameTime) {
   expect_rejected("0.000: (move c1 p q) [5.000]\n0.000: (close q) [1.000]\n", Failure::kInterference,
-                  "happen at the same time 0.000 but interfere: one deletes (open q), which the other reads");
+                  "the start of (move c1 p q) (plan line 1) and the start of (close q) (plan line 2) happen at the same time "
+                  "0.000 but interfere: one reads (open q), which the other deletes");
 }
 
 TEST_F(InvalidPlans, InvariantEndsAtTheEndOfTheInterval) {
   // Closing q exactly epsilon after the move ends is fine; at the end itself it interferes.
   EXPECT_EQ(check("0.000: (move c1 p q) [5.000]\n5.001: (close q) [1.000]\n").failure, Failure::kGoal);
   expect_rejected("0.000: (move c1 p q) [5.000]\n5.000: (close q) [1.000]\n", Failure::kInterference,
-                  "one deletes (open q), which the other reads");
+                  "the end of (move c1 p q) (plan line 1) and the start of (close q) (plan line 2) happen at the same "
+                  "time 5.000 but interfere: one reads (open q), which the other deletes");
 }
 
 TEST_F(InvalidPlans, WrongDuration) {

@@ -101,8 +101,6 @@ struct Domain {
 
   // True if `sub` is `super` or descends from it.
   bool is_subtype(TypeId sub, TypeId super) const;
-  // True if every object of one of the types `sub` is of one of the types `super`.
-  bool is_subtype(const std::vector<TypeId>& sub, const std::vector<TypeId>& super) const;
   // True if one of the types in `some` is a subtype of one in `super`.
   bool has_subtype(const std::vector<TypeId>& some, const std::vector<TypeId>& super) const;
   // True if some object could be of one of `a` and of one of `b` (one is a subtype of the other).
