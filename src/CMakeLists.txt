@@ -2,6 +2,7 @@
 
 add_library(dartplan_core
   core/rational.cpp
+  core/resource_usage.cpp
 )
 target_link_libraries(dartplan_core PUBLIC dartplan_options Boost::headers)
 add_library(dartplan::core ALIAS dartplan_core)
@@ -22,12 +23,27 @@ add_library(dartplan_pddl
 target_link_libraries(dartplan_pddl PUBLIC dartplan_core dartplan_options)
 add_library(dartplan::pddl ALIAS dartplan_pddl)
 
+add_library(dartplan_ground
+  ground/expression_grounder.cpp
+  ground/ground_task.cpp
+  ground/grounder.cpp
+  ground/normalizer.cpp
+  ground/reachability.cpp
+  ground/relation_index.cpp
+  ground/static_info.cpp
+  ground/task_builder.cpp
+  ground/tuple_table.cpp
+)
+target_link_libraries(dartplan_ground PUBLIC dartplan_pddl dartplan_core dartplan_options)
+add_library(dartplan::ground ALIAS dartplan_ground)
+
 add_library(dartplan_io
   io/diagnostics.cpp
+  io/ground_printer.cpp
   io/pddl_printer.cpp
   io/task_summary.cpp
 )
-target_link_libraries(dartplan_io PUBLIC dartplan_pddl PRIVATE fmt::fmt)
+target_link_libraries(dartplan_io PUBLIC dartplan_pddl dartplan_ground PRIVATE fmt::fmt)
 add_library(dartplan::io ALIAS dartplan_io)
 
 # The validator shares only the parser with the rest of the pipeline, so it can judge any encoding.
@@ -42,8 +58,9 @@ add_library(dartplan::validate ALIAS dartplan_validate)
 add_executable(dartplan
   cli/main.cpp
   cli/check_command.cpp
+  cli/ground_command.cpp
   cli/validate_command.cpp
 )
-target_link_libraries(dartplan PRIVATE dartplan_io dartplan_validate dartplan_pddl Boost::program_options)
+target_link_libraries(dartplan PRIVATE dartplan_io dartplan_ground dartplan_validate dartplan_pddl Boost::program_options fmt::fmt)
 # The executable sits at build/dartplan, where the README and scripts expect it.
 set_target_properties(dartplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

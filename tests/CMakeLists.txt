@@ -28,6 +28,14 @@ add_executable(validate_tests
 target_link_libraries(validate_tests PRIVATE dartplan_test_support dartplan_validate dartplan_options)
 gtest_discover_tests(validate_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(ground_tests
+  ground/grounder_test.cpp
+  ground/reference_comparison_test.cpp
+  ground/reference_grounder.cpp
+)
+target_link_libraries(ground_tests PRIVATE dartplan_test_support dartplan_ground dartplan_options)
+gtest_discover_tests(ground_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(cli_tests cli/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE dartplan_test_support dartplan_options)
 target_compile_definitions(cli_tests PRIVATE DARTPLAN_BINARY="$<TARGET_FILE:dartplan>")

@@ -16,6 +16,7 @@ namespace dartplan::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> kCommands{
       {"check", "parse and check a domain and problem, print a summary", run_check},
+      {"ground", "ground a task into happenings by relaxed reachability", run_ground},
       {"validate", "check a temporal plan against a domain and problem", run_validate},
   };
   return kCommands;

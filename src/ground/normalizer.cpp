@@ -1,0 +1,307 @@
+#include "dartplan/ground/normalizer.hpp"
+
+#include <string>
+
+#include "dartplan/pddl/errors.hpp"
+
+namespace dartplan::ground {
+
+using pddl::Condition;
+using pddl::Effect;
+using pddl::TimeSpec;
+
+// What a formula's variables refer to, and where it stands.
+struct Normalizer::Scope {
+  const std::vector<pddl::TypedName>& variables;
+  bool durative;
+};
+
+Normalizer::Normalizer(const pddl::Domain& domain, const pddl::Problem& problem)
+    : domain_(domain), problem_(problem) {
+  if (!domain.derived.empty()) {
+    throw pddl::UnsupportedFeature(domain.derived.front().loc,
+                                   "derived predicates (:derived) are not supported by the grounder");
+  }
+}
+
+const std::vector<pddl::ObjectId>& Normalizer::objects_of(const std::vector<pddl::TypeId>& types) const {
+  const auto [it, inserted] = objects_by_type_.try_emplace(types);
+  if (inserted) {
+    for (std::size_t o = 0; o < problem_.objects.size(); ++o) {
+      if (domain_.has_subtype(problem_.objects[o].types, types)) it->second.emplace_back(o);
+    }
+  }
+  return it->second;
+}
+
+std::vector<NormalAction> Normalizer::normalize_action(std::uint32_t schema) const {
+  const pddl::Action& action = domain_.actions[schema];
+  const Scope scope{action.variables, action.durative};
+  Substitution subst(action.variables.size(), kUnbound);
+  const Dnf dnf = condition(action.condition, false, TimeSpec::kAtStart, scope, subst);
+  std::vector<EffectGroup> groups(1);
+  effect(action.effect, TimeSpec::kAtStart, false, 0, scope, subst, groups);
+
+  std::vector<NormalAction> variants;
+  variants.reserve(dnf.size());
+  for (std::size_t i = 0; i < dnf.size(); ++i) {
+    variants.push_back({schema, static_cast<std::uint32_t>(i), dnf[i], groups});
+  }
+  return variants;
+}
+
+std::vector<NormalConjunction> Normalizer::normalize_goal() const {
+  const Scope scope{problem_.goal_variables, false};
+  Substitution subst(problem_.goal_variables.size(), kUnbound);
+  return condition(problem_.goal, false, TimeSpec::kAtStart, scope, subst);
+}
+
+Normalizer::Dnf Normalizer::conjoin(const Dnf& a, const Dnf& b, const pddl::SourceLoc& loc) const {
+  if (a.size() * b.size() > kMaxDisjuncts) {
+    throw pddl::UnsupportedFeature(
+        loc, "this condition splits into more than " + std::to_string(kMaxDisjuncts) +
+                 " alternatives when its disjunctions and quantifiers are expanded");
+  }
+  Dnf result;
+  result.reserve(a.size() * b.size());
+  for (const NormalConjunction& x : a) {
+    for (const NormalConjunction& y : b) {
+      NormalConjunction& both = result.emplace_back(x);
+      both.insert(both.end(), y.begin(), y.end());
+    }
+  }
+  return result;
+}
+
+namespace {
+
+void append(std::vector<NormalConjunction>& to, std::vector<NormalConjunction> from, const pddl::SourceLoc& loc) {
+  if (to.size() + from.size() > Normalizer::kMaxDisjuncts) {
+    throw pddl::UnsupportedFeature(
+        loc, "this condition splits into more than " + std::to_string(Normalizer::kMaxDisjuncts) +
+                 " alternatives when its disjunctions and quantifiers are expanded");
+  }
+  for (NormalConjunction& c : from) to.push_back(std::move(c));
+}
+
+pddl::Comparison negation(pddl::Comparison c) {
+  switch (c) {
+    case pddl::Comparison::kLess: return pddl::Comparison::kGreaterEqual;
+    case pddl::Comparison::kLessEqual: return pddl::Comparison::kGreater;
+    case pddl::Comparison::kGreaterEqual: return pddl::Comparison::kLess;
+    case pddl::Comparison::kGreater: return pddl::Comparison::kLessEqual;
+    case pddl::Comparison::kEqual: break;
+  }
+  return c;  // (not (= a b)) is handled by the caller: a < b or a > b
+}
+
+const std::vector<NormalConjunction> kTrue{NormalConjunction{}};
+const std::vector<NormalConjunction> kFalse{};
+
+}  // namespace
+
+Normalizer::Dnf Normalizer::condition(const Condition& c, bool negated, TimeSpec time, const Scope& scope,
+                                      Substitution& subst) const {
+  switch (c.kind) {
+    case Condition::Kind::kAnd:
+    case Condition::Kind::kOr: {
+      // A conjunction unless it is an `or`, or a negated `and` (De Morgan).
+      const bool conjunctive = (c.kind == Condition::Kind::kAnd) != negated;
+      Dnf result = conjunctive ? kTrue : kFalse;
+      for (const Condition& child : c.children) {
+        Dnf part = condition(child, negated, time, scope, subst);
+        if (conjunctive) {
+          result = conjoin(result, part, c.loc);
+        } else {
+          append(result, std::move(part), c.loc);
+        }
+      }
+      return result;
+    }
+    case Condition::Kind::kNot:
+      return condition(c.children.front(), !negated, time, scope, subst);
+    case Condition::Kind::kImply: {
+      // a -> b is (or (not a) b); its negation is (and a (not b)).
+      Dnf antecedent = condition(c.children[0], !negated, time, scope, subst);
+      Dnf consequent = condition(c.children[1], negated, time, scope, subst);
+      if (negated) return conjoin(antecedent, consequent, c.loc);
+      append(antecedent, std::move(consequent), c.loc);
+      return antecedent;
+    }
+    case Condition::Kind::kExists:
+      return quantified(c, negated, negated, time, scope, subst);
+    case Condition::Kind::kForall:
+      return quantified(c, !negated, negated, time, scope, subst);
+    case Condition::Kind::kAtom: {
+      NormalLiteral literal;
+      literal.kind = NormalLiteral::Kind::kAtom;
+      literal.positive = !negated;
+      literal.time = time;
+      literal.atom = substitute(c.atom, subst);
+      literal.loc = c.loc;
+      return {{std::move(literal)}};
+    }
+    case Condition::Kind::kEquals: {
+      NormalLiteral literal;
+      literal.kind = NormalLiteral::Kind::kEquals;
+      literal.positive = !negated;
+      literal.time = time;
+      literal.lhs = substitute(c.terms[0], subst);
+      literal.rhs = substitute(c.terms[1], subst);
+      literal.loc = c.loc;
+      if (!literal.lhs.is_variable() && !literal.rhs.is_variable()) {
+        return (literal.lhs.id == literal.rhs.id) == literal.positive ? kTrue : kFalse;
+      }
+      return {{std::move(literal)}};
+    }
+    case Condition::Kind::kCompare: {
+      NormalLiteral literal;
+      literal.kind = NormalLiteral::Kind::kCompare;
+      literal.time = time;
+      literal.left = substitute(c.operands[0], subst);
+      literal.right = substitute(c.operands[1], subst);
+      literal.loc = c.loc;
+      if (negated && c.comparison == pddl::Comparison::kEqual) {
+        NormalLiteral greater = literal;
+        literal.comparison = pddl::Comparison::kLess;
+        greater.comparison = pddl::Comparison::kGreater;
+        return {{std::move(literal)}, {std::move(greater)}};
+      }
+      literal.comparison = negated ? negation(c.comparison) : c.comparison;
+      return {{std::move(literal)}};
+    }
+    case Condition::Kind::kTimed:
+      return condition(c.children.front(), negated, c.time, scope, subst);
+  }
+  return kFalse;
+}
+
+// forall (conjunctive) or exists over every tuple of objects of the quantified variables.
+Normalizer::Dnf Normalizer::quantified(const Condition& c, bool conjunctive, bool negated, TimeSpec time,
+                                       const Scope& scope, Substitution& subst) const {
+  Dnf result = conjunctive ? kTrue : kFalse;
+  auto expand = [&](auto& self, std::size_t i) -> void {
+    if (i == c.variables.size()) {
+      Dnf part = condition(c.children.front(), negated, time, scope, subst);
+      if (conjunctive) {
+        result = conjoin(result, part, c.loc);
+      } else {
+        append(result, std::move(part), c.loc);
+      }
+      return;
+    }
+    const pddl::VariableId v = c.variables[i];
+    for (const pddl::ObjectId o : objects_of(scope.variables[v.index()].types)) {
+      subst[v.index()] = o.value;
+      self(self, i + 1);
+      if (conjunctive && result.empty()) break;  // already false
+    }
+    subst[v.index()] = kUnbound;
+  };
+  expand(expand, 0);
+  return result;
+}
+
+void Normalizer::effect(const Effect& e, TimeSpec time, bool timed, std::size_t group, const Scope& scope,
+                        Substitution& subst, std::vector<EffectGroup>& groups) const {
+  auto leaf = [&](NormalEffect::Kind kind) {
+    NormalEffect out;
+    out.kind = kind;
+    out.time = time;
+    out.loc = e.loc;
+    if (kind == NormalEffect::Kind::kNumeric) {
+      out.op = e.op;
+      out.fluent = substitute(e.fluent, subst);
+      out.value = substitute(e.value, subst);
+    } else {
+      out.atom = substitute(e.atom, subst);
+    }
+    groups[group].effects.push_back(std::move(out));
+  };
+  switch (e.kind) {
+    case Effect::Kind::kAnd:
+      for (const Effect& child : e.children) effect(child, time, timed, group, scope, subst, groups);
+      return;
+    case Effect::Kind::kAdd: leaf(NormalEffect::Kind::kAdd); return;
+    case Effect::Kind::kDelete: leaf(NormalEffect::Kind::kDelete); return;
+    case Effect::Kind::kNumeric:
+      if (scope.durative && !timed) {
+        throw pddl::UnsupportedFeature(e.loc, "continuous effects (using #t) are not supported by the grounder");
+      }
+      leaf(NormalEffect::Kind::kNumeric);
+      return;
+    case Effect::Kind::kTimed:
+      for (const Effect& child : e.children) effect(child, e.time, true, group, scope, subst, groups);
+      return;
+    case Effect::Kind::kForall: {
+      const Effect& body = e.children.front();
+      auto expand = [&](auto& self, std::size_t i) -> void {
+        if (i == e.variables.size()) {
+          effect(body, time, timed, group, scope, subst, groups);
+          return;
+        }
+        const pddl::VariableId v = e.variables[i];
+        for (const pddl::ObjectId o : objects_of(scope.variables[v.index()].types)) {
+          subst[v.index()] = o.value;
+          self(self, i + 1);
+        }
+        subst[v.index()] = kUnbound;
+      };
+      expand(expand, 0);
+      return;
+    }
+    case Effect::Kind::kWhen: {
+      const Dnf guard = condition(e.condition, false, time, scope, subst);
+      for (const NormalConjunction& disjunct : guard) {
+        NormalConjunction combined = groups[group].condition;
+        combined.insert(combined.end(), disjunct.begin(), disjunct.end());
+        groups.push_back({std::move(combined), {}});
+        const std::size_t inner = groups.size() - 1;
+        effect(e.children.front(), time, timed, inner, scope, subst, groups);
+        if (guard.size() > 1) {
+          for (const NormalEffect& made : groups[inner].effects) {
+            if (made.kind == NormalEffect::Kind::kNumeric) {
+              // Two disjuncts holding at once would apply the update twice.
+              throw pddl::UnsupportedFeature(
+                  e.loc, "a numeric effect under a disjunctive 'when' condition is not supported");
+            }
+          }
+        }
+      }
+      return;
+    }
+  }
+}
+
+pddl::Term Normalizer::substitute(const pddl::Term& t, const Substitution& subst) const {
+  if (t.is_variable() && subst[t.id] != kUnbound) return pddl::Term::object(pddl::ObjectId{subst[t.id]}, t.loc);
+  return t;
+}
+
+pddl::Atom Normalizer::substitute(const pddl::Atom& a, const Substitution& subst) const {
+  pddl::Atom out = a;
+  for (pddl::Term& t : out.args) t = substitute(t, subst);
+  return out;
+}
+
+pddl::FunctionTerm Normalizer::substitute(const pddl::FunctionTerm& f, const Substitution& subst) const {
+  pddl::FunctionTerm out = f;
+  for (pddl::Term& t : out.args) t = substitute(t, subst);
+  return out;
+}
+
+pddl::NumericExpr Normalizer::substitute(const pddl::NumericExpr& e, const Substitution& subst) const {
+  if (e.kind == pddl::NumericExpr::Kind::kContinuousTime) {
+    throw pddl::UnsupportedFeature(e.loc, "continuous effects (using #t) are not supported by the grounder");
+  }
+  pddl::NumericExpr out;
+  out.kind = e.kind;
+  out.number = e.number;
+  out.loc = e.loc;
+  if (e.kind == pddl::NumericExpr::Kind::kFluent) out.fluent = substitute(e.fluent, subst);
+  out.args.reserve(e.args.size());
+  for (const pddl::NumericExpr& arg : e.args) out.args.push_back(substitute(arg, subst));
+  return out;
+}
+
+}  // namespace dartplan::ground
