@@ -29,7 +29,9 @@ target_link_libraries(validate_tests PRIVATE dartplan_test_support dartplan_vali
 gtest_discover_tests(validate_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(ground_tests
+  ground/benchmark_grounding_test.cpp
   ground/grounder_test.cpp
+  ground/normalizer_test.cpp
   ground/reference_comparison_test.cpp
   ground/reference_grounder.cpp
 )
@@ -45,3 +47,5 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 # Benchmarks: only with `ctest -L bench`, never in the default run (tools/test.sh excludes them).
 add_test(NAME bench.parse COMMAND ${PROJECT_SOURCE_DIR}/tools/bench-parse.sh ${PROJECT_BINARY_DIR}/bench-results/parse.csv)
 set_tests_properties(bench.parse PROPERTIES LABELS bench)
+add_test(NAME bench.ground COMMAND ${PROJECT_SOURCE_DIR}/tools/bench-ground.sh ${PROJECT_BINARY_DIR}/bench-results/ground.csv)
+set_tests_properties(bench.ground PROPERTIES LABELS bench)

@@ -125,6 +125,46 @@ TEST(Cli, ValidateAcceptsAValidPlanAndRejectsAnInvalidOne) {
   EXPECT_NE(duration.out.find("has duration 59.000, but its duration must be = 60.000"), std::string::npos) << duration.out;
 }
 
+TEST(Cli, GroundSummarisesTheSixPointExample) {
+  const CommandResult r = run("ground " + kDomain + " " + kExample);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "74 atoms, 0 fluents, 22 ground actions, 44 happenings\n");
+}
+
+TEST(Cli, GroundStatsListActionsPerSchemaAndPhases) {
+  const CommandResult r = run("ground " + kDomain + " " + kExample + " --stats");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* part : {"drive-train", "16", "turnout", "happenings", "44", "reachability", "peak memory",
+                           "goal                                reachable in the relaxation"}) {
+    EXPECT_NE(r.out.find(part), std::string::npos) << part << " in\n" << r.out;
+  }
+}
+
+TEST(Cli, GroundDumpPrintsActionsWithExactDurations) {
+  const CommandResult r = run("ground " + kDomain + " " + kExample + " --dump");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(drive-train t2 f e meter)  duration 36.364 (400/11)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("over all  (connected a b) (free b)"), std::string::npos) << r.out;
+}
+
+TEST(Cli, GroundExitsThreeWhenTheGoalIsUnreachable) {
+  const CommandResult r =
+      run("ground " + kDomain + " " + testing::source_dir() + "/tests/fixtures/grounding/unreachable-problem.pddl");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("unreachable goal atoms: (train-at t1 c)"), std::string::npos) << r.err;
+}
+
+TEST(Cli, GroundNamesAnUnsupportedConstructWithItsPosition) {
+  const std::string domain = write_temp("domain.pddl", R"((define (domain d) (:requirements :durative-actions :numeric-fluents)
+  (:predicates (q)) (:functions (fuel))
+  (:durative-action burn :parameters () :duration (= ?duration (fuel)) :condition (at start (q))
+    :effect (at end (decrease (fuel) 1)))))");
+  const std::string problem = write_temp("problem.pddl", "(define (problem p) (:domain d) (:init (q) (= (fuel) 3)) (:goal (q)))");
+  const CommandResult r = run("ground " + domain + " " + problem);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("domain.pddl:3:51: error: the duration of (burn) depends on (fuel)"), std::string::npos) << r.err;
+}
+
 TEST(Cli, ValidateThePapersPlanForTheSixPointExample) {
   // Table 1 of the paper with exact times: epsilon after each event it depends on.
   const std::string plan = write_temp("table1.plan",
