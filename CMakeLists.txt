@@ -18,6 +18,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(Z3 REQUIRED IMPORTED_TARGET z3)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)  # and the header-only libraries
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 include(cmake/Options.cmake)
 

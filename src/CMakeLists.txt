@@ -31,15 +31,28 @@ add_library(dartplan_ground
   ground/reachability.cpp
   ground/relation_index.cpp
   ground/static_info.cpp
+  ground/simplifier.cpp
   ground/task_builder.cpp
+  ground/task_index.cpp
   ground/tuple_table.cpp
 )
 target_link_libraries(dartplan_ground PUBLIC dartplan_pddl dartplan_core dartplan_options)
 add_library(dartplan::ground ALIAS dartplan_ground)
 
+# The SMT encodings, one folder each under encodings/, behind include/dartplan/encodings/encoding.hpp.
+add_library(dartplan_encodings
+  ${PROJECT_SOURCE_DIR}/encodings/common/encoding_factory.cpp
+  ${PROJECT_SOURCE_DIR}/encodings/common/step_encoding.cpp
+  ${PROJECT_SOURCE_DIR}/encodings/parallel/parallel_encoding.cpp
+  ${PROJECT_SOURCE_DIR}/encodings/sequential/sequential_encoding.cpp
+)
+target_link_libraries(dartplan_encodings PUBLIC dartplan_ground PkgConfig::Z3 dartplan_options)
+add_library(dartplan::encodings ALIAS dartplan_encodings)
+
 add_library(dartplan_io
   io/diagnostics.cpp
   io/ground_printer.cpp
+  io/logger.cpp
   io/pddl_printer.cpp
   io/task_summary.cpp
 )
@@ -55,12 +68,24 @@ add_library(dartplan_validate
 target_link_libraries(dartplan_validate PUBLIC dartplan_pddl)
 add_library(dartplan::validate ALIAS dartplan_validate)
 
+# The solve loop; it validates every plan it finds, so it links the validator.
+add_library(dartplan_solve
+  solve/lower_bound.cpp
+  solve/plan_validation.cpp
+  solve/planner.cpp
+  solve/timed_plan.cpp
+)
+target_link_libraries(dartplan_solve PUBLIC dartplan_encodings dartplan_validate dartplan_ground)
+add_library(dartplan::solve ALIAS dartplan_solve)
+
 add_executable(dartplan
   cli/main.cpp
   cli/check_command.cpp
   cli/ground_command.cpp
+  cli/solve_command.cpp
   cli/validate_command.cpp
 )
-target_link_libraries(dartplan PRIVATE dartplan_io dartplan_ground dartplan_validate dartplan_pddl Boost::program_options fmt::fmt)
+target_link_libraries(dartplan PRIVATE dartplan_solve dartplan_io dartplan_ground dartplan_validate dartplan_pddl
+  Boost::program_options fmt::fmt nlohmann_json::nlohmann_json)
 # The executable sits at build/dartplan, where the README and scripts expect it.
 set_target_properties(dartplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs, builds and runs dartplan on the paper's six-point example.
+# Installs, builds and solves the paper's six-point example: the plan on stdout, progress on stderr.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tools/setup.sh"
-"$root/build/dartplan" check "$root/domains/railway/domain.pddl" "$root/problems/railway/example.pddl"
+"$root/build/dartplan" solve "$root/domains/railway/domain.pddl" "$root/problems/railway/example.pddl"

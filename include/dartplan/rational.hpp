@@ -35,6 +35,10 @@ class Rational {
   double to_double() const;
   // Decimal with `places` digits after the point, rounded half away from zero.
   std::string to_decimal(int places) const;
+  // The nearest integers below and above, and the nearest (halves away from zero), if they fit.
+  std::optional<long long> floor_int() const;
+  std::optional<long long> ceil_int() const;
+  std::optional<long long> round_int() const;
   std::string numerator() const;
   std::string denominator() const;
 

@@ -4,6 +4,8 @@
 
 namespace dartplan {
 
+// Resident memory of this process now, in bytes (0 where the system does not say).
+std::size_t current_memory_bytes();
 // Peak resident memory of this process in bytes (VmHWM), 0 where the system does not say.
 std::size_t peak_memory_bytes();
 // Starts a new peak measurement (Linux: writes 5 to /proc/self/clear_refs); false if it cannot,

@@ -23,6 +23,7 @@ struct Command {
 
 ExitCode run_check(const std::vector<std::string>& args);
 ExitCode run_ground(const std::vector<std::string>& args);
+ExitCode run_solve(const std::vector<std::string>& args);
 ExitCode run_validate(const std::vector<std::string>& args);
 
 // Every subcommand, in the order `dartplan --help` lists them.

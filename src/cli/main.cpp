@@ -16,6 +16,7 @@ namespace dartplan::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> kCommands{
       {"check", "parse and check a domain and problem, print a summary", run_check},
+      {"solve", "find a validated temporal plan with the shortest makespan it can prove", run_solve},
       {"ground", "ground a task into happenings by relaxed reachability", run_ground},
       {"validate", "check a temporal plan against a domain and problem", run_validate},
   };
@@ -71,6 +72,9 @@ int main(int argc, char** argv) {
   } catch (const boost::program_options::error& error) {
     std::cerr << "dartplan: " << error.what() << "\nTry 'dartplan --help'.\n";
     return to_int(ExitCode::kUsageError);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "dartplan: out of memory\n";
+    return to_int(ExitCode::kNoPlanInLimits);
   } catch (const std::exception& error) {
     std::cerr << "dartplan: internal error: " << error.what() << "\n";
     return to_int(ExitCode::kInternalError);

@@ -1,5 +1,6 @@
 #include "dartplan/rational.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 namespace dartplan {
@@ -66,6 +67,40 @@ std::string Rational::to_decimal(int places) const {
     digits.insert(digits.size() - static_cast<std::size_t>(places), ".");
   }
   return (negative && scaled != 0 ? "-" : "") + digits;
+}
+
+namespace {
+
+std::optional<long long> fits(const cpp_int& value) {
+  if (value > cpp_int(std::numeric_limits<long long>::max()) || value < cpp_int(std::numeric_limits<long long>::min())) {
+    return std::nullopt;
+  }
+  return value.convert_to<long long>();
+}
+
+// Floor division for a positive denominator.
+cpp_int floor_div(const cpp_int& num, const cpp_int& den) {
+  cpp_int q = num / den;  // truncates toward zero
+  if (num % den != 0 && num < 0) q -= 1;
+  return q;
+}
+
+}  // namespace
+
+std::optional<long long> Rational::floor_int() const {
+  return fits(floor_div(boost::multiprecision::numerator(value_), boost::multiprecision::denominator(value_)));
+}
+
+std::optional<long long> Rational::ceil_int() const {
+  return fits(-floor_div(-boost::multiprecision::numerator(value_), boost::multiprecision::denominator(value_)));
+}
+
+std::optional<long long> Rational::round_int() const {
+  const cpp_int num = boost::multiprecision::numerator(value_);
+  const cpp_int den = boost::multiprecision::denominator(value_);
+  const cpp_int magnitude = num < 0 ? cpp_int(-num) : num;
+  const cpp_int rounded = (magnitude * 2 + den) / (den * 2);
+  return fits(num < 0 ? cpp_int(-rounded) : rounded);
 }
 
 std::string Rational::numerator() const { return boost::multiprecision::numerator(value_).str(); }

@@ -1,59 +1,14 @@
 #include "task_builder.hpp"
 
+#include "id_visitor.hpp"
+#include "task_index.hpp"
+
 #include <algorithm>
 #include <tuple>
 
 namespace dartplan::ground {
 
 namespace {
-
-// Calls `atom_fn(AtomId&)` and `fluent_fn(FluentId&)` on every id a part of the task holds, so
-// one walk serves both collecting the ids in use and renumbering them.
-template <class AtomFn, class FluentFn>
-struct IdVisitor {
-  AtomFn atom_fn;
-  FluentFn fluent_fn;
-
-  void operator()(GroundExpr& e) {
-    if (e.kind == GroundExpr::Kind::kFluent) fluent_fn(e.fluent);
-    for (GroundExpr& arg : e.args) (*this)(arg);
-  }
-  void operator()(Conjunction& c) {
-    for (Literal& l : c.literals) atom_fn(l.atom);
-    for (NumericCondition& n : c.numeric) {
-      (*this)(n.lhs);
-      (*this)(n.rhs);
-    }
-  }
-  void operator()(EffectList& e) {
-    for (AtomId& a : e.adds) atom_fn(a);
-    for (AtomId& a : e.deletes) atom_fn(a);
-    for (NumericEffect& n : e.numeric) {
-      fluent_fn(n.fluent);
-      (*this)(n.value);
-    }
-  }
-  void operator()(Happening& h) {
-    (*this)(h.condition);
-    (*this)(h.effects);
-    for (ConditionalEffect& c : h.conditional) {
-      (*this)(c.at_start);
-      (*this)(c.over_all);
-      (*this)(c.at_end);
-      (*this)(c.effects);
-    }
-  }
-  void operator()(GroundTask& task) {
-    for (GroundAction& a : task.actions) (*this)(a.invariant);
-    for (Happening& h : task.happenings) (*this)(h);
-    for (AtomId& a : task.initial_atoms) atom_fn(a);
-    for (TimedInitialLiteral& til : task.timed_literals) atom_fn(til.literal.atom);
-    for (Conjunction& c : task.goal) (*this)(c);
-    if (task.metric) (*this)(task.metric->expression);
-  }
-};
-template <class A, class F>
-IdVisitor(A, F) -> IdVisitor<A, F>;
 
 template <class T>
 void keep_reached(std::vector<T>& items, const std::vector<bool>& reached) {
@@ -170,7 +125,7 @@ GroundTask TaskBuilder::build(const std::vector<NormalConjunction>& goal, Ground
     if (value.expr) task.metric = GroundMetric{problem_.metric->minimize, std::move(*value.expr)};
   }
   renumber(task);
-  index(task);
+  index_task(task);
   return task;
 }
 
@@ -225,56 +180,6 @@ void TaskBuilder::renumber(GroundTask& task) {
   IdVisitor rename{[&](AtomId& a) { a = AtomId{atom_map[a.index()]}; },
                    [&](FluentId& f) { f = FluentId{fluent_map[f.index()]}; }};
   rename(task);
-}
-
-void TaskBuilder::index(GroundTask& task) const {
-  using Entries = std::vector<std::pair<std::uint32_t, HappeningId>>;
-  Entries readers, adders, deleters, fluent_readers, fluent_writers;
-  auto read_expr = [&](auto& self, const GroundExpr& e, HappeningId h) -> void {
-    if (e.kind == GroundExpr::Kind::kFluent) fluent_readers.emplace_back(e.fluent.value, h);
-    for (const GroundExpr& arg : e.args) self(self, arg, h);
-  };
-  auto read = [&](const Conjunction& c, HappeningId h) {
-    for (const Literal& l : c.literals) readers.emplace_back(l.atom.value, h);
-    for (const NumericCondition& n : c.numeric) {
-      read_expr(read_expr, n.lhs, h);
-      read_expr(read_expr, n.rhs, h);
-    }
-  };
-  auto change = [&](const EffectList& e, HappeningId h) {
-    for (const AtomId a : e.adds) adders.emplace_back(a.value, h);
-    for (const AtomId a : e.deletes) deleters.emplace_back(a.value, h);
-    for (const NumericEffect& n : e.numeric) {
-      fluent_writers.emplace_back(n.fluent.value, h);
-      read_expr(read_expr, n.value, h);
-    }
-  };
-  for (const GroundAction& action : task.actions) {
-    // The invariant is read at both ends, as the validator counts it.
-    read(action.invariant, action.start);
-    if (action.durative) read(action.invariant, action.end);
-    for (const HappeningId h : {action.start, action.end}) {
-      const Happening& happening = task.happening(h);
-      read(happening.condition, h);
-      change(happening.effects, h);
-      for (const ConditionalEffect& c : happening.conditional) {
-        read(c.at_start, h);
-        read(c.over_all, h);
-        read(c.at_end, h);
-        if (happening.kind == Happening::Kind::kEnd) {
-          read(c.at_start, action.start);
-          read(c.over_all, action.start);
-        }
-        change(c.effects, h);
-      }
-      if (!action.durative) break;
-    }
-  }
-  task.atom_readers = UsageIndex<HappeningId>::build(task.atoms.size(), std::move(readers));
-  task.atom_adders = UsageIndex<HappeningId>::build(task.atoms.size(), std::move(adders));
-  task.atom_deleters = UsageIndex<HappeningId>::build(task.atoms.size(), std::move(deleters));
-  task.fluent_readers = UsageIndex<HappeningId>::build(task.fluents.size(), std::move(fluent_readers));
-  task.fluent_writers = UsageIndex<HappeningId>::build(task.fluents.size(), std::move(fluent_writers));
 }
 
 }  // namespace dartplan::ground

@@ -22,7 +22,6 @@ class TaskBuilder {
  private:
   void ground_goal(const std::vector<NormalConjunction>& goal, GroundTask& task);
   void renumber(GroundTask& task);
-  void index(GroundTask& task) const;
 
   const pddl::Domain& domain_;
   const pddl::Problem& problem_;

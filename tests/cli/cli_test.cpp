@@ -165,6 +165,62 @@ TEST(Cli, GroundNamesAnUnsupportedConstructWithItsPosition) {
   EXPECT_NE(r.err.find("domain.pddl:3:51: error: the duration of (burn) depends on (fuel)"), std::string::npos) << r.err;
 }
 
+TEST(Cli, SolvePrintsAValidatedPlanForTheSixPointExample) {
+  const CommandResult r = run("solve " + kDomain + " " + kExample + " -q");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("0.000: (drive-train t1 a b broad) [60.000]\n"), std::string::npos) << r.out;
+  // What it prints, the validator accepts.
+  const std::string plan = write_temp("solved.plan", r.out);
+  const CommandResult v = run("validate " + kDomain + " " + kExample + " " + plan);
+  EXPECT_EQ(v.out, "VALID (makespan 134.640, 13 actions, metric 134.640)\n") << v.out << v.err;
+}
+
+TEST(Cli, SolveJsonCarriesMakespanStatusAndStatistics) {
+  const std::string out = write_temp("plan.json", "");
+  const CommandResult r = run("solve " + kDomain + " " + kExample + " --json --encoding parallel --out " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  std::ifstream in(out);
+  const std::string json((std::istreambuf_iterator<char>(in)), {});
+  for (const char* part : {"\"makespan\": \"134.640\"", "\"status\": \"optimal for horizon\"", "\"lower_bound\"",
+                           "\"assertions\"", "\"action\": \"(turnout e d c)\""}) {
+    EXPECT_NE(json.find(part), std::string::npos) << part << " in " << json;
+  }
+  EXPECT_NE(r.err.find("horizon 10: sat"), std::string::npos) << r.err;
+}
+
+TEST(Cli, SolveExitsThreeWhenTheRelaxationProvesNoPlan) {
+  const CommandResult r =
+      run("solve " + kDomain + " " + testing::source_dir() + "/tests/fixtures/grounding/unreachable-problem.pddl -q");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("unsolvable: the goal is unreachable"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(train-at t1 c)"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(Cli, SolveExitsFourWithoutAPlanWithinTheHorizon) {
+  const CommandResult r = run("solve " + kDomain + " " + kExample + " --horizon 8 -q");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find("no plan with 8 steps"), std::string::npos) << r.err;
+}
+
+TEST(Cli, SolveRejectsBadOptions) {
+  EXPECT_EQ(run("solve " + kDomain + " " + kExample + " --encoding magic").exit_code, 2);
+  EXPECT_EQ(run("solve " + kDomain + " " + kExample + " --epsilon -1").exit_code, 2);
+  EXPECT_EQ(run("solve " + kDomain + " " + kExample + " --time-limit 0").exit_code, 2);
+  EXPECT_EQ(run("solve " + kDomain).exit_code, 2);
+}
+
+TEST(Cli, SolveDumpsTheLastFormulaAsSmtLib) {
+  const std::string dump = write_temp("last.smt2", "");
+  const CommandResult r = run("solve " + kDomain + " " + kExample + " -q --dump-smt2 " + dump);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dump);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("(declare-fun makespan () Int)"), std::string::npos);
+  EXPECT_NE(text.find("(check-sat)"), std::string::npos);
+}
+
 TEST(Cli, ValidateThePapersPlanForTheSixPointExample) {
   // Table 1 of the paper with exact times: epsilon after each event it depends on.
   const std::string plan = write_temp("table1.plan",

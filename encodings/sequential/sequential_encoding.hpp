@@ -1,0 +1,25 @@
+#pragma once
+
+#include <vector>
+
+#include "../common/step_encoding.hpp"
+
+namespace dartplan::encodings {
+
+// One happening per step, one time per step, times non-decreasing: the simple baseline.
+class SequentialEncoding : public StepEncoding {
+ public:
+  using StepEncoding::StepEncoding;
+  std::string name() const override { return "sequential"; }
+
+ protected:
+  z3::expr occurrence_time(std::size_t k, ground::HappeningId h) override;
+  void exclude_within_step(std::size_t k, const std::vector<Occurrence>& occurrences,
+                           const std::vector<std::uint32_t>& touched,
+                           const std::vector<std::vector<Touch>>& touches) override;
+
+ private:
+  std::vector<z3::expr> step_times_;  // by step - 1
+};
+
+}  // namespace dartplan::encodings

@@ -1,0 +1,79 @@
+#pragma once
+
+// The interface every SMT encoding of a ground task implements. An encoding adds one step at a
+// time to a Z3 solver it is given, so the solve loop lengthens the horizon incrementally; the
+// goal of the current horizon is behind an assumption literal, so lengthening it keeps what the
+// solver learned. Times are integers in units of the printing resolution (0.001): the plan the
+// solver finds is exactly the plan that is printed, and every ε-separation survives printing.
+
+#include <z3++.h>
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dartplan/ground/ground_task.hpp"
+
+namespace dartplan::encodings {
+
+// A ground task with something the encodings cannot express yet (changing numeric fluents,
+// timed initial literals, `over all` conditions of conditional effects); the message names it.
+class UnsupportedTask : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct EncodingOptions {
+  std::int64_t epsilon_units = 1;  // ε in units of the resolution (at least 1)
+};
+
+// One happening of the plan the model describes: which, when (in units), at which step.
+struct ScheduledHappening {
+  ground::HappeningId happening;
+  std::int64_t time = 0;
+  std::size_t step = 0;
+};
+
+struct EncodingSize {
+  std::size_t bool_vars = 0;
+  std::size_t int_vars = 0;
+  std::size_t assertions = 0;
+  std::size_t occurrences = 0;  // (happening, step) pairs encoded
+};
+
+class Encoding {
+ public:
+  virtual ~Encoding() = default;
+  Encoding() = default;
+  Encoding(const Encoding&) = delete;
+  Encoding& operator=(const Encoding&) = delete;
+
+  virtual std::string name() const = 0;
+  // Adds the next step (the first call adds step 1).
+  virtual void add_step() = 0;
+  virtual std::size_t steps() const = 0;
+  // Assumed, this literal requires the goal to hold after the last step and every started
+  // action to have ended by then.
+  virtual z3::expr horizon_literal() = 0;
+  // The makespan (in units): the time of the last happening.
+  virtual const z3::expr& makespan() const = 0;
+  virtual std::vector<ScheduledHappening> schedule(const z3::model& model) const = 0;
+  virtual EncodingSize size() const = 0;
+};
+
+// The duration of each ground action in units: fixed ones rounded to the nearest unit, bounds
+// rounded inwards. Empty bounds (nothing printable fits) make the action unusable.
+struct UnitDuration {
+  std::int64_t lower = 1;
+  std::int64_t upper = 1;
+  bool usable = true;
+};
+std::vector<UnitDuration> unit_durations(const ground::GroundTask& task);
+
+// "parallel" (the default) or "sequential"; throws std::invalid_argument for another name.
+std::unique_ptr<Encoding> make_encoding(const std::string& name, const ground::GroundTask& task, z3::context& context,
+                                        z3::solver& solver, const EncodingOptions& options);
+std::vector<std::string> encoding_names();
+
+}  // namespace dartplan::encodings

@@ -1,0 +1,240 @@
+#include "dartplan/solve/planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+
+#include "dartplan/solve/lower_bound.hpp"
+
+namespace dartplan::solve {
+
+const char* to_string(MakespanStatus status) {
+  switch (status) {
+    case MakespanStatus::kOptimal: return "optimal";
+    case MakespanStatus::kOptimalForHorizon: return "optimal for horizon";
+    case MakespanStatus::kBestFound: return "best found";
+  }
+  return "?";
+}
+
+namespace {
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::unique_ptr<z3::context> configured_context(const SolveOptions& options) {
+  if (options.memory_limit_mb) z3::set_param("memory_max_size", static_cast<int>(*options.memory_limit_mb));
+  // Z3's older simplex solver is about twice as fast as the default on these difference
+  // constraints (measured on p100); the dedicated difference-logic solver is faster still but
+  // answers `incomplete` once Booleans guard the constraints, so it is not used.
+  z3::set_param("smt.arith.solver", 2);
+  if (const char* extra = std::getenv("DARTPLAN_Z3_PARAM")) {  // "name=value", for experiments
+    const std::string param(extra);
+    const auto eq = param.find('=');
+    if (eq != std::string::npos) z3::set_param(param.substr(0, eq).c_str(), param.substr(eq + 1).c_str());
+  }
+  return std::make_unique<z3::context>();
+}
+
+bool holds_initially(const ground::GroundTask& task, const ground::Conjunction& c) {
+  std::vector<bool> initial(task.atoms.size(), false);
+  for (const ground::AtomId a : task.initial_atoms) initial[a.index()] = true;
+  return std::all_of(c.literals.begin(), c.literals.end(),
+                     [&](const ground::Literal& l) { return initial[l.atom.index()] == l.positive; });
+}
+
+std::string check_text(z3::check_result r) {
+  switch (r) {
+    case z3::sat: return "sat";
+    case z3::unsat: return "unsat";
+    case z3::unknown: break;
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+Planner::Planner(const ground::GroundTask& task, SolveOptions options, SolveObserver& observer, PlanChecker checker)
+    : task_(task), options_(std::move(options)), observer_(observer), checker_(std::move(checker)),
+      context_(configured_context(options_)) {}
+
+void Planner::interrupt() {
+  interrupted_ = true;
+  context_->interrupt();
+}
+
+double Planner::elapsed() const { return now_seconds() - started_; }
+
+bool Planner::out_of_time() const { return interrupted_ || elapsed() >= options_.time_limit_seconds; }
+
+z3::check_result Planner::check(z3::solver& solver, const z3::expr_vector& assumptions) {
+  const double remaining = options_.time_limit_seconds - elapsed();
+  z3::params params(*context_);
+  params.set("timeout", static_cast<unsigned>(std::clamp(remaining * 1000.0, 1.0, 4.0e9)));
+  solver.set(params);
+  ++result_.stats.checks;
+  const z3::check_result r = solver.check(assumptions);
+  if (!options_.dump_smt2.empty()) dump(solver, assumptions);
+  last_unknown_ = r == z3::unknown ? solver.reason_unknown() : std::string();
+  return r;
+}
+
+void Planner::dump(z3::solver& solver, const z3::expr_vector& assumptions) const {
+  z3::solver copy(*context_);
+  for (const z3::expr& e : solver.assertions()) copy.add(e);
+  for (const z3::expr& e : assumptions) copy.add(e);
+  std::ofstream(options_.dump_smt2) << copy.to_smt2();
+}
+
+TimedPlan Planner::extract(const z3::model& model, const encodings::Encoding& encoding) const {
+  std::vector<encodings::ScheduledHappening> schedule = encoding.schedule(model);
+  std::stable_sort(schedule.begin(), schedule.end(), [](const auto& a, const auto& b) { return a.step < b.step; });
+  TimedPlan plan;
+  std::map<std::uint32_t, std::int64_t> open;  // durative action -> start time of its open execution
+  for (const encodings::ScheduledHappening& s : schedule) {
+    const ground::Happening& h = task_.happening(s.happening);
+    plan.makespan = std::max(plan.makespan, s.time);
+    switch (h.kind) {
+      case ground::Happening::Kind::kInstant: plan.steps.push_back({h.action, s.time, 0}); break;
+      case ground::Happening::Kind::kStart: open[h.action.value] = s.time; break;
+      case ground::Happening::Kind::kEnd: {
+        const std::int64_t start = open.at(h.action.value);
+        open.erase(h.action.value);
+        plan.steps.push_back({h.action, start, s.time - start});
+        break;
+      }
+    }
+  }
+  std::sort(plan.steps.begin(), plan.steps.end(), [&](const TimedStep& a, const TimedStep& b) {
+    if (a.start != b.start) return a.start < b.start;
+    return ground::action_name(task_, task_.action(a.action)) < ground::action_name(task_, task_.action(b.action));
+  });
+  return plan;
+}
+
+SolveResult Planner::solve() {
+  started_ = now_seconds();
+  result_ = {};
+  auto finish = [&](Outcome outcome, std::string reason) {
+    result_.outcome = outcome;
+    result_.reason = std::move(reason);
+    result_.stats.seconds = elapsed();
+    return result_;
+  };
+  if (!task_.solvable_in_relaxation()) {
+    std::string atoms;
+    for (const ground::GroundAtom& atom : task_.unreachable_goal_atoms) atoms += " " + ground::atom_name(task_, atom);
+    return finish(Outcome::kUnsolvable, "the goal is unreachable even ignoring delete effects; unreachable goal atoms:" + atoms);
+  }
+  const std::int64_t epsilon_units =
+      std::max<std::int64_t>(1, (options_.epsilon * Rational(kUnitsPerSecond)).ceil_int().value_or(1));
+  result_.lower_bound = makespan_lower_bound(task_, epsilon_units);
+  if (!result_.lower_bound) {
+    return finish(Outcome::kUnsolvable, "the goal is unreachable once durations are taken into account");
+  }
+  for (const ground::Conjunction& disjunct : task_.goal) {
+    if (holds_initially(task_, disjunct)) {
+      result_.status = MakespanStatus::kOptimal;
+      return finish(Outcome::kPlan, "the goal holds initially");
+    }
+  }
+
+  // At least as many steps as the relaxed layer of the goal's atoms.
+  std::size_t first = SIZE_MAX;
+  for (const ground::Conjunction& disjunct : task_.goal) {
+    std::size_t layers = 1;
+    for (const ground::Literal& l : disjunct.literals) {
+      if (l.positive) layers = std::max<std::size_t>(layers, task_.atom(l.atom).layer);
+    }
+    first = std::min(first, layers);
+  }
+  if (options_.horizon) first = *options_.horizon;
+  observer_.on_start(result_.lower_bound, first);
+
+  z3::solver solver(*context_);
+  const std::unique_ptr<encodings::Encoding> encoding =
+      encodings::make_encoding(options_.encoding, task_, *context_, solver, {epsilon_units});
+  while (encoding->steps() < first) encoding->add_step();
+
+  bool have_plan = false;
+  std::size_t bounds = 0;
+  // A found plan: validate it as printed, keep it, and say whether it meets the lower bound.
+  auto accept = [&](const z3::model& model) {
+    TimedPlan plan = extract(model, *encoding);
+    const std::string problem = checker_(plan);
+    if (!problem.empty()) return std::optional<std::string>(problem);
+    result_.plan = std::move(plan);
+    result_.outcome = Outcome::kPlan;
+    result_.stats.horizon = encoding->steps();
+    result_.stats.size = encoding->size();
+    have_plan = true;
+    observer_.on_plan(result_.plan, encoding->steps());
+    return std::optional<std::string>();
+  };
+  auto bound_literal = [&](std::int64_t at_most) {
+    const z3::expr literal = context_->bool_const(("bound_" + std::to_string(++bounds)).c_str());
+    solver.add(z3::implies(literal, encoding->makespan() <= context_->int_val(at_most)));
+    return literal;
+  };
+
+  for (;;) {
+    if (out_of_time()) break;
+    const z3::expr horizon = encoding->horizon_literal();
+    observer_.on_encoded(encoding->steps(), encoding->size(), elapsed());
+    z3::expr_vector assumptions(*context_);
+    assumptions.push_back(horizon);
+    if (have_plan) assumptions.push_back(bound_literal(result_.plan.makespan - 1));
+    const z3::check_result r = check(solver, assumptions);
+    observer_.on_check(encoding->steps(), have_plan ? std::optional<std::int64_t>(result_.plan.makespan - 1) : std::nullopt,
+                       check_text(r) + (last_unknown_.empty() ? "" : " (" + last_unknown_ + ")"), encoding->size(), elapsed());
+    if (r == z3::unknown) break;
+    if (r == z3::sat) {
+      if (auto problem = accept(solver.get_model())) return finish(Outcome::kRejectedPlan, *problem);
+      // Tighten at this horizon by bisection between what is proven impossible and the best
+      // plan: each check asks for a makespan at most `mid`.
+      std::int64_t proven_below = *result_.lower_bound;  // no plan has a smaller makespan
+      for (;;) {
+        if (result_.plan.makespan <= proven_below) {
+          if (result_.plan.makespan == *result_.lower_bound) {
+            result_.status = MakespanStatus::kOptimal;
+            return finish(Outcome::kPlan, "the makespan equals the lower bound");
+          }
+          result_.stats.proven_horizon = encoding->steps();
+          break;
+        }
+        if (out_of_time()) return finish(Outcome::kPlan, interrupted_ ? "interrupted" : "time limit");
+        const std::int64_t mid = proven_below + (result_.plan.makespan - 1 - proven_below) / 2;
+        assumptions.resize(1);
+        assumptions.push_back(bound_literal(mid));
+        const z3::check_result t = check(solver, assumptions);
+        observer_.on_check(encoding->steps(), mid, check_text(t) + (last_unknown_.empty() ? "" : " (" + last_unknown_ + ")"),
+                           encoding->size(), elapsed());
+        if (t == z3::unknown) return finish(Outcome::kPlan, interrupted_ ? "interrupted" : "stopped: " + last_unknown_);
+        if (t == z3::unsat) {
+          proven_below = mid + 1;
+          continue;
+        }
+        if (auto problem = accept(solver.get_model())) return finish(Outcome::kRejectedPlan, *problem);
+      }
+      result_.status = MakespanStatus::kOptimalForHorizon;
+      if (!options_.anytime || options_.horizon) {
+        return finish(Outcome::kPlan, "no shorter plan with " + std::to_string(encoding->steps()) + " steps");
+      }
+    } else if (have_plan) {
+      result_.stats.proven_horizon = encoding->steps();  // anytime: no shorter plan here either
+      if (options_.horizon) return finish(Outcome::kPlan, "no shorter plan with " + std::to_string(encoding->steps()) + " steps");
+    } else if (options_.horizon) {
+      return finish(Outcome::kNoPlan, "no plan with " + std::to_string(encoding->steps()) + " steps");
+    }
+    if (encoding->steps() >= options_.max_horizon) break;
+    encoding->add_step();
+  }
+  const std::string why = interrupted_ ? "interrupted" : last_unknown_.empty() ? "time limit" : last_unknown_;
+  if (have_plan) return finish(Outcome::kPlan, "stopped: " + why);
+  return finish(Outcome::kNoPlan, "no plan found (" + std::to_string(encoding->steps()) + " steps tried; " + why + ")");
+}
+
+}  // namespace dartplan::solve
