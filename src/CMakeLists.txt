@@ -24,6 +24,7 @@ target_link_libraries(dartplan_pddl PUBLIC dartplan_core dartplan_options)
 add_library(dartplan::pddl ALIAS dartplan_pddl)
 
 add_library(dartplan_ground
+  ground/decomposition.cpp
   ground/expression_grounder.cpp
   ground/ground_task.cpp
   ground/grounder.cpp
@@ -70,6 +71,7 @@ add_library(dartplan::validate ALIAS dartplan_validate)
 
 # The solve loop; it validates every plan it finds, so it links the validator.
 add_library(dartplan_solve
+  solve/decomposed_planner.cpp
   solve/lower_bound.cpp
   solve/plan_validation.cpp
   solve/planner.cpp

@@ -14,6 +14,7 @@
 #include "dartplan/io/logger.hpp"
 #include "dartplan/pddl/errors.hpp"
 #include "dartplan/pddl/parser.hpp"
+#include "dartplan/solve/decomposed_planner.hpp"
 #include "dartplan/solve/plan_validation.hpp"
 #include "dartplan/solve/planner.hpp"
 
@@ -24,10 +25,10 @@ namespace dartplan::cli {
 namespace {
 
 // The planner a SIGINT interrupts. A signal handler can reach nothing else.
-std::atomic<solve::Planner*> interrupt_target{nullptr};
+std::atomic<solve::DecomposedPlanner*> interrupt_target{nullptr};
 
 void on_interrupt(int /*signal*/) {
-  if (solve::Planner* planner = interrupt_target.load()) planner->interrupt();
+  if (solve::DecomposedPlanner* planner = interrupt_target.load()) planner->interrupt();
 }
 
 class ProgressLog : public solve::SolveObserver {
@@ -44,6 +45,12 @@ class ProgressLog : public solve::SolveObserver {
   void on_check(std::size_t horizon, std::optional<std::int64_t> bound, const std::string& result,
                 const encodings::EncodingSize& /*size*/, double /*seconds*/) override {
     log_.info(fmt::format("horizon {}{}: {}", horizon, bound ? ", makespan <= " + solve::units_text(*bound) : "", result));
+  }
+  void on_parts(std::size_t parts) override { log_.info(fmt::format("the task splits into {} independent parts", parts)); }
+  void on_part(std::size_t index, std::size_t parts, const solve::SolveResult& result) override {
+    log_.info(fmt::format("part {}/{}: makespan {} ({}), {} actions, {} steps, {} checks", index + 1, parts,
+                          solve::units_text(result.plan.makespan), solve::to_string(result.status),
+                          result.plan.steps.size(), result.stats.horizon, result.stats.checks));
   }
   void on_plan(const solve::TimedPlan& plan, std::size_t horizon) override {
     log_.info(fmt::format("plan with makespan {} ({} actions, {} steps), validated", solve::units_text(plan.makespan),
@@ -155,7 +162,7 @@ ExitCode run_solve(const std::vector<std::string>& args) {
   solve::PlanChecker checker = vm.count("no-validate") != 0U
                                    ? solve::PlanChecker([](const solve::TimedPlan&) { return std::string(); })
                                    : solve::validating_checker(domain, problem, task, solve_options.epsilon);
-  solve::Planner planner(task, solve_options, progress, checker);
+  solve::DecomposedPlanner planner(task, solve_options, progress, checker);
   interrupt_target = &planner;
   const auto previous = std::signal(SIGINT, on_interrupt);
   solve::SolveResult result;

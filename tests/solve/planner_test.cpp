@@ -7,8 +7,10 @@
 #include <set>
 #include <string>
 
+#include "dartplan/ground/decomposition.hpp"
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/simplifier.hpp"
+#include "dartplan/solve/decomposed_planner.hpp"
 #include "dartplan/solve/plan_validation.hpp"
 #include "dartplan/solve/planner.hpp"
 #include "support/pddl_fixtures.hpp"
@@ -208,6 +210,50 @@ TEST(Planner, RandomSchedulingInstancesAgreeAcrossEncodings) {
     ASSERT_EQ(sequential->result.outcome, solve::Outcome::kPlan) << problem << "\n" << sequential->result.reason;
     EXPECT_EQ(parallel->result.plan.makespan, sequential->result.plan.makespan)
         << problem << "\nparallel:\n" << parallel->text << "sequential:\n" << sequential->text;
+  }
+}
+
+TEST(Decomposition, SplitsActionsThatShareNoAtomIntoParts) {
+  const pddl::Domain domain = pddl::parse_domain_text(kAgentsDomain);
+  const pddl::Problem problem = pddl::parse_problem_text(
+      domain, "(define (problem p) (:domain agents) (:objects r1 r2 r3 - robot) (:init (idle r1) (idle r2) (idle r3))"
+              " (:goal (and (done r1) (done r2) (done r3))))");
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  const std::vector<ground::TaskPart> parts = ground::split_independent(task);
+  ASSERT_EQ(parts.size(), 3U);
+  std::set<std::string> names;
+  for (const ground::TaskPart& part : parts) {
+    ASSERT_EQ(part.task.actions.size(), 1U);
+    ASSERT_EQ(part.task.goal.size(), 1U);
+    ASSERT_EQ(part.task.goal[0].literals.size(), 1U);
+    // The part's action is the whole task's action it maps to, and its goal is that robot's.
+    const std::string name = ground::action_name(part.task, part.task.actions[0]);
+    EXPECT_EQ(name, ground::action_name(task, task.action(part.actions[0])));
+    EXPECT_EQ(ground::atom_name(part.task, part.task.atom(part.task.goal[0].literals[0].atom)),
+              "(done " + name.substr(6, 2) + ")");
+    names.insert(name);
+  }
+  EXPECT_EQ(names.size(), 3U);
+}
+
+TEST(Decomposition, ThePlannerOverPartsFindsWhatTheWholePlannerFinds) {
+  const std::string shared = shared_dir();
+  if (shared.empty()) GTEST_SKIP() << "../shared is absent";
+  for (const char* instance : {"nominal/p3.pddl", "disrupted/p104.pddl"}) {
+    const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+    const pddl::Problem problem = pddl::parse_problem_file(domain, shared + "/benchmarks/railway/" + instance);
+    const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+    ASSERT_GT(ground::split_independent(task).size(), 1U) << instance;
+    solve::SolveObserver quiet;
+    solve::SolveOptions options;
+    solve::Planner whole(task, options, quiet, solve::validating_checker(domain, problem, task, options.epsilon));
+    solve::DecomposedPlanner parts(task, options, quiet, solve::validating_checker(domain, problem, task, options.epsilon));
+    const solve::SolveResult a = whole.solve();
+    const solve::SolveResult b = parts.solve();
+    ASSERT_EQ(a.outcome, solve::Outcome::kPlan) << a.reason;
+    ASSERT_EQ(b.outcome, solve::Outcome::kPlan) << b.reason;
+    EXPECT_EQ(a.plan.makespan, b.plan.makespan) << instance;
+    EXPECT_EQ(a.status, b.status) << instance;
   }
 }
 

@@ -72,6 +72,8 @@ class SolveObserver {
   virtual void on_check(std::size_t /*horizon*/, std::optional<std::int64_t> /*bound*/, const std::string& /*result*/,
                         const encodings::EncodingSize& /*size*/, double /*seconds*/) {}
   virtual void on_plan(const TimedPlan& /*plan*/, std::size_t /*horizon*/) {}
+  virtual void on_parts(std::size_t /*parts*/) {}
+  virtual void on_part(std::size_t /*index*/, std::size_t /*parts*/, const struct SolveResult& /*result*/) {}
 };
 
 // Checks a plan as printed; returns an empty string if valid, else what is wrong.

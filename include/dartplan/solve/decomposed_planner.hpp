@@ -1,0 +1,30 @@
+#pragma once
+
+#include <atomic>
+
+#include "dartplan/ground/ground_task.hpp"
+#include "dartplan/solve/planner.hpp"
+
+namespace dartplan::solve {
+
+// Solves a task part by part when it splits into independent parts (ground::split_independent):
+// each part with its own Planner, the plans put together and validated as a whole. The
+// makespan's status is that of the part(s) that set it. A task that does not split is solved
+// by one Planner as it is.
+class DecomposedPlanner {
+ public:
+  DecomposedPlanner(const ground::GroundTask& task, SolveOptions options, SolveObserver& observer, PlanChecker checker);
+  SolveResult solve();
+  // Stops the search at the next opportunity; safe to call from a signal handler.
+  void interrupt();
+
+ private:
+  const ground::GroundTask& task_;
+  SolveOptions options_;
+  SolveObserver& observer_;
+  PlanChecker checker_;
+  std::atomic<bool> interrupted_{false};
+  std::atomic<Planner*> current_{nullptr};
+};
+
+}  // namespace dartplan::solve

@@ -1,0 +1,96 @@
+#include "dartplan/solve/decomposed_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "dartplan/ground/decomposition.hpp"
+#include "dartplan/solve/lower_bound.hpp"
+
+namespace dartplan::solve {
+
+DecomposedPlanner::DecomposedPlanner(const ground::GroundTask& task, SolveOptions options, SolveObserver& observer,
+                                     PlanChecker checker)
+    : task_(task), options_(std::move(options)), observer_(observer), checker_(std::move(checker)) {}
+
+void DecomposedPlanner::interrupt() {
+  interrupted_ = true;
+  if (Planner* planner = current_.load()) planner->interrupt();
+}
+
+SolveResult DecomposedPlanner::solve() {
+  const auto started = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  std::vector<ground::TaskPart> parts =
+      options_.horizon ? std::vector<ground::TaskPart>{} : ground::split_independent(task_);
+  if (parts.size() <= 1) {
+    Planner planner(task_, options_, observer_, checker_);
+    current_ = &planner;
+    if (interrupted_) planner.interrupt();
+    SolveResult result = planner.solve();
+    current_ = nullptr;
+    return result;
+  }
+  observer_.on_parts(parts.size());
+
+  SolveResult whole;
+  whole.outcome = Outcome::kPlan;
+  whole.status = MakespanStatus::kOptimal;
+  whole.lower_bound = 0;
+  SolveObserver quiet;
+  const PlanChecker none = [](const TimedPlan&) { return std::string(); };
+  std::vector<SolveResult> results;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    SolveOptions options = options_;
+    options.time_limit_seconds = std::max(0.001, options_.time_limit_seconds - elapsed());
+    options.dump_smt2.clear();
+    Planner planner(parts[p].task, options, quiet, none);
+    current_ = &planner;
+    if (interrupted_) planner.interrupt();
+    SolveResult part = planner.solve();
+    current_ = nullptr;
+    observer_.on_part(p, parts.size(), part);
+    if (part.outcome != Outcome::kPlan) {
+      part.reason = "part " + std::to_string(p + 1) + " of " + std::to_string(parts.size()) + ": " + part.reason;
+      part.plan = {};
+      part.stats.seconds = elapsed();
+      return part;
+    }
+    for (const TimedStep& step : part.plan.steps) whole.plan.steps.push_back({parts[p].actions[step.action.index()], step.start, step.duration});
+    whole.plan.makespan = std::max(whole.plan.makespan, part.plan.makespan);
+    whole.lower_bound = std::max(*whole.lower_bound, part.lower_bound.value_or(0));
+    whole.stats.horizon = std::max(whole.stats.horizon, part.stats.horizon);
+    whole.stats.checks += part.stats.checks;
+    whole.stats.size.bool_vars += part.stats.size.bool_vars;
+    whole.stats.size.int_vars += part.stats.size.int_vars;
+    whole.stats.size.assertions += part.stats.size.assertions;
+    whole.stats.size.occurrences += part.stats.size.occurrences;
+    results.push_back(std::move(part));
+  }
+  // The makespan is set by the parts that reach it; its status is theirs, the weakest of them.
+  for (const SolveResult& part : results) {
+    if (part.plan.makespan != whole.plan.makespan) continue;
+    if (part.status == MakespanStatus::kBestFound || whole.status == MakespanStatus::kBestFound) {
+      whole.status = MakespanStatus::kBestFound;
+    } else if (part.status == MakespanStatus::kOptimalForHorizon) {
+      whole.status = MakespanStatus::kOptimalForHorizon;
+      whole.stats.proven_horizon = std::max(whole.stats.proven_horizon, part.stats.proven_horizon);
+    }
+  }
+  std::sort(whole.plan.steps.begin(), whole.plan.steps.end(), [&](const TimedStep& a, const TimedStep& b) {
+    if (a.start != b.start) return a.start < b.start;
+    return ground::action_name(task_, task_.action(a.action)) < ground::action_name(task_, task_.action(b.action));
+  });
+  whole.stats.seconds = elapsed();
+  const std::string problem = checker_(whole.plan);
+  if (!problem.empty()) {
+    whole.outcome = Outcome::kRejectedPlan;
+    whole.reason = problem;
+    return whole;
+  }
+  observer_.on_plan(whole.plan, whole.stats.horizon);
+  whole.reason = std::to_string(parts.size()) + " independent parts; " +
+                 (whole.status == MakespanStatus::kOptimal ? "the longest equals its lower bound" : "see the longest part");
+  return whole;
+}
+
+}  // namespace dartplan::solve
