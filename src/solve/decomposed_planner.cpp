@@ -39,11 +39,12 @@ SolveResult DecomposedPlanner::solve() {
   SolveObserver quiet;
   const PlanChecker none = [](const TimedPlan&) { return std::string(); };
   std::vector<SolveResult> results;
+  const std::shared_ptr<z3::context> context = Planner::make_context(options_);
   for (std::size_t p = 0; p < parts.size(); ++p) {
     SolveOptions options = options_;
     options.time_limit_seconds = std::max(0.001, options_.time_limit_seconds - elapsed());
     options.dump_smt2.clear();
-    Planner planner(parts[p].task, options, quiet, none);
+    Planner planner(parts[p].task, options, quiet, none, context);
     current_ = &planner;
     if (interrupted_) planner.interrupt();
     SolveResult part = planner.solve();

@@ -25,8 +25,12 @@ double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-std::unique_ptr<z3::context> configured_context(const SolveOptions& options) {
-  if (options.memory_limit_mb) z3::set_param("memory_max_size", static_cast<int>(*options.memory_limit_mb));
+}  // namespace
+
+std::shared_ptr<z3::context> Planner::make_context(const SolveOptions& options) {
+  // The high watermark makes Z3 give up (unknown) when it is reached; memory_max_size would
+  // make it throw from deep inside, which crashes Z3 4.8.
+  if (options.memory_limit_mb) z3::set_param("memory_high_watermark", static_cast<int>(*options.memory_limit_mb));
   // Z3's older simplex solver is about twice as fast as the default on these difference
   // constraints (measured on p100); the dedicated difference-logic solver is faster still but
   // answers `incomplete` once Booleans guard the constraints, so it is not used.
@@ -36,8 +40,10 @@ std::unique_ptr<z3::context> configured_context(const SolveOptions& options) {
     const auto eq = param.find('=');
     if (eq != std::string::npos) z3::set_param(param.substr(0, eq).c_str(), param.substr(eq + 1).c_str());
   }
-  return std::make_unique<z3::context>();
+  return std::make_shared<z3::context>();
 }
+
+namespace {
 
 bool holds_initially(const ground::GroundTask& task, const ground::Conjunction& c) {
   std::vector<bool> initial(task.atoms.size(), false);
@@ -57,9 +63,10 @@ std::string check_text(z3::check_result r) {
 
 }  // namespace
 
-Planner::Planner(const ground::GroundTask& task, SolveOptions options, SolveObserver& observer, PlanChecker checker)
+Planner::Planner(const ground::GroundTask& task, SolveOptions options, SolveObserver& observer, PlanChecker checker,
+                 std::shared_ptr<z3::context> context)
     : task_(task), options_(std::move(options)), observer_(observer), checker_(std::move(checker)),
-      context_(configured_context(options_)) {}
+      context_(context ? std::move(context) : make_context(options_)) {}
 
 void Planner::interrupt() {
   interrupted_ = true;
@@ -154,7 +161,7 @@ SolveResult Planner::solve() {
   if (options_.horizon) first = *options_.horizon;
   observer_.on_start(result_.lower_bound, first);
 
-  z3::solver solver(*context_);
+  z3::solver solver(*context_, z3::solver::simple());
   const std::unique_ptr<encodings::Encoding> encoding =
       encodings::make_encoding(options_.encoding, task_, *context_, solver, {epsilon_units});
   while (encoding->steps() < first) encoding->add_step();

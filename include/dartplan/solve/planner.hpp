@@ -81,7 +81,12 @@ using PlanChecker = std::function<std::string(const TimedPlan&)>;
 
 class Planner {
  public:
-  Planner(const ground::GroundTask& task, SolveOptions options, SolveObserver& observer, PlanChecker checker);
+  // `context`, when given, is shared with other planners (one per part of a task): creating a
+  // Z3 context per part would cost more than solving the small ones.
+  Planner(const ground::GroundTask& task, SolveOptions options, SolveObserver& observer, PlanChecker checker,
+          std::shared_ptr<z3::context> context = nullptr);
+  // A context configured for these options (Z3's global parameters are set first).
+  static std::shared_ptr<z3::context> make_context(const SolveOptions& options);
   SolveResult solve();
   // Stops the search at the next opportunity; safe to call from a signal handler.
   void interrupt();
@@ -99,7 +104,7 @@ class Planner {
   SolveOptions options_;
   SolveObserver& observer_;
   PlanChecker checker_;
-  std::unique_ptr<z3::context> context_;  // declared before everything that holds expressions
+  std::shared_ptr<z3::context> context_;  // declared before everything that holds expressions
   std::atomic<bool> interrupted_{false};
   double started_ = 0;
   SolveResult result_;
