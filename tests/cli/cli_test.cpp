@@ -204,6 +204,13 @@ TEST(Cli, SolveExitsFourWithoutAPlanWithinTheHorizon) {
   EXPECT_NE(r.err.find("no plan with 8 steps"), std::string::npos) << r.err;
 }
 
+TEST(Cli, SolveStopsCleanlyAtTheMemoryLimit) {
+  const CommandResult r = run("solve " + kDomain + " " + kExample + " --memory-limit 1");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find("memout"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
 TEST(Cli, SolveRejectsBadOptions) {
   EXPECT_EQ(run("solve " + kDomain + " " + kExample + " --encoding magic").exit_code, 2);
   EXPECT_EQ(run("solve " + kDomain + " " + kExample + " --epsilon -1").exit_code, 2);
