@@ -77,7 +77,8 @@ add_library(dartplan_solve
   solve/planner.cpp
   solve/timed_plan.cpp
 )
-target_link_libraries(dartplan_solve PUBLIC dartplan_encodings dartplan_validate dartplan_ground)
+find_package(Threads REQUIRED)
+target_link_libraries(dartplan_solve PUBLIC dartplan_encodings dartplan_validate dartplan_ground PRIVATE Threads::Threads)
 add_library(dartplan::solve ALIAS dartplan_solve)
 
 add_executable(dartplan

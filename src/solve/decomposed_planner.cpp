@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
+#include <thread>
 
 #include "dartplan/ground/decomposition.hpp"
 #include "dartplan/solve/lower_bound.hpp"
@@ -10,11 +12,15 @@ namespace dartplan::solve {
 
 DecomposedPlanner::DecomposedPlanner(const ground::GroundTask& task, SolveOptions options, SolveObserver& observer,
                                      PlanChecker checker)
-    : task_(task), options_(std::move(options)), observer_(observer), checker_(std::move(checker)) {}
+    : task_(task), options_(std::move(options)), observer_(observer), checker_(std::move(checker)),
+      current_(std::max<std::size_t>({1, options_.threads, std::thread::hardware_concurrency()})) {}
 
 void DecomposedPlanner::interrupt() {
   interrupted_ = true;
-  if (Planner* planner = current_.load()) planner->interrupt();
+  if (Planner* planner = whole_.load()) planner->interrupt();
+  for (std::atomic<Planner*>& worker : current_) {
+    if (Planner* planner = worker.load()) planner->interrupt();
+  }
 }
 
 SolveResult DecomposedPlanner::solve() {
@@ -24,32 +30,52 @@ SolveResult DecomposedPlanner::solve() {
       options_.horizon ? std::vector<ground::TaskPart>{} : ground::split_independent(task_);
   if (parts.size() <= 1) {
     Planner planner(task_, options_, observer_, checker_);
-    current_ = &planner;
+    whole_ = &planner;
     if (interrupted_) planner.interrupt();
     SolveResult result = planner.solve();
-    current_ = nullptr;
+    whole_ = nullptr;
     return result;
   }
   observer_.on_parts(parts.size());
+
+  // Parts are solved on as many threads as the machine has cores, each with its own Z3
+  // context (contexts are not shared between threads).
+  const std::size_t workers = std::max<std::size_t>(
+      1, std::min<std::size_t>({parts.size(), current_.size(),
+                                options_.threads ? options_.threads : std::thread::hardware_concurrency()}));
+  std::vector<SolveResult> results(parts.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex report;
+  SolveObserver quiet;
+  const PlanChecker none = [](const TimedPlan&) { return std::string(); };
+  auto work = [&](std::size_t worker) {
+    const std::shared_ptr<z3::context> context = Planner::make_context(options_);
+    for (std::size_t p = next++; p < parts.size(); p = next++) {
+      SolveOptions options = options_;
+      options.time_limit_seconds = std::max(0.001, options_.time_limit_seconds - elapsed());
+      options.dump_smt2.clear();
+      Planner planner(parts[p].task, options, quiet, none, context);
+      current_[worker] = &planner;
+      if (interrupted_) planner.interrupt();
+      results[p] = planner.solve();
+      current_[worker] = nullptr;
+      const std::lock_guard<std::mutex> lock(report);
+      observer_.on_part(p, parts.size(), results[p]);
+    }
+  };
+  {
+    std::vector<std::thread> threads;
+    for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(work, w);
+    work(0);
+    for (std::thread& t : threads) t.join();
+  }
 
   SolveResult whole;
   whole.outcome = Outcome::kPlan;
   whole.status = MakespanStatus::kOptimal;
   whole.lower_bound = 0;
-  SolveObserver quiet;
-  const PlanChecker none = [](const TimedPlan&) { return std::string(); };
-  std::vector<SolveResult> results;
-  const std::shared_ptr<z3::context> context = Planner::make_context(options_);
   for (std::size_t p = 0; p < parts.size(); ++p) {
-    SolveOptions options = options_;
-    options.time_limit_seconds = std::max(0.001, options_.time_limit_seconds - elapsed());
-    options.dump_smt2.clear();
-    Planner planner(parts[p].task, options, quiet, none, context);
-    current_ = &planner;
-    if (interrupted_) planner.interrupt();
-    SolveResult part = planner.solve();
-    current_ = nullptr;
-    observer_.on_part(p, parts.size(), part);
+    SolveResult& part = results[p];
     if (part.outcome != Outcome::kPlan) {
       part.reason = "part " + std::to_string(p + 1) + " of " + std::to_string(parts.size()) + ": " + part.reason;
       part.plan = {};
@@ -65,7 +91,6 @@ SolveResult DecomposedPlanner::solve() {
     whole.stats.size.int_vars += part.stats.size.int_vars;
     whole.stats.size.assertions += part.stats.size.assertions;
     whole.stats.size.occurrences += part.stats.size.occurrences;
-    results.push_back(std::move(part));
   }
   // The makespan is set by the parts that reach it; its status is theirs, the weakest of them.
   for (const SolveResult& part : results) {

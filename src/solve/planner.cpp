@@ -78,10 +78,16 @@ double Planner::elapsed() const { return now_seconds() - started_; }
 bool Planner::out_of_time() const { return interrupted_ || elapsed() >= options_.time_limit_seconds; }
 
 z3::check_result Planner::check(z3::solver& solver, const z3::expr_vector& assumptions) {
-  const double remaining = options_.time_limit_seconds - elapsed();
-  z3::params params(*context_);
-  params.set("timeout", static_cast<unsigned>(std::clamp(remaining * 1000.0, 1.0, 4.0e9)));
-  solver.set(params);
+  // Z3's timeout is per check. Updating solver parameters is not free (small parts make many
+  // quick checks), so it is lowered only once a second has passed: a check overruns the time
+  // limit by at most that.
+  const double remaining_ms = std::clamp((options_.time_limit_seconds - elapsed()) * 1000.0, 1.0, 4.0e9);
+  if (timeout_ms_ == 0 || remaining_ms + 1000.0 < static_cast<double>(timeout_ms_)) {
+    timeout_ms_ = static_cast<unsigned>(remaining_ms);
+    z3::params params(*context_);
+    params.set("timeout", timeout_ms_);
+    solver.set(params);
+  }
   ++result_.stats.checks;
   const z3::check_result r = solver.check(assumptions);
   if (!options_.dump_smt2.empty()) dump(solver, assumptions);
@@ -193,7 +199,26 @@ SolveResult Planner::solve() {
     observer_.on_encoded(encoding->steps(), encoding->size(), elapsed());
     z3::expr_vector assumptions(*context_);
     assumptions.push_back(horizon);
-    if (have_plan) assumptions.push_back(bound_literal(result_.plan.makespan - 1));
+    std::int64_t proven_below = *result_.lower_bound;  // at this horizon, no plan has a smaller makespan
+    if (!have_plan) {
+      // Optimistically ask for the lower bound first: where it is tight (the published
+      // instances, mostly) one check finds the plan and proves it optimal.
+      assumptions.push_back(bound_literal(*result_.lower_bound));
+      const z3::check_result o = check(solver, assumptions);
+      observer_.on_check(encoding->steps(), *result_.lower_bound,
+                         check_text(o) + (last_unknown_.empty() ? "" : " (" + last_unknown_ + ")"), encoding->size(),
+                         elapsed());
+      if (o == z3::unknown) break;
+      if (o == z3::sat) {
+        if (auto problem = accept(solver.get_model())) return finish(Outcome::kRejectedPlan, *problem);
+        result_.status = MakespanStatus::kOptimal;
+        return finish(Outcome::kPlan, "the makespan equals the lower bound");
+      }
+      proven_below = *result_.lower_bound + 1;
+      assumptions.resize(1);
+    } else {
+      assumptions.push_back(bound_literal(result_.plan.makespan - 1));
+    }
     const z3::check_result r = check(solver, assumptions);
     observer_.on_check(encoding->steps(), have_plan ? std::optional<std::int64_t>(result_.plan.makespan - 1) : std::nullopt,
                        check_text(r) + (last_unknown_.empty() ? "" : " (" + last_unknown_ + ")"), encoding->size(), elapsed());
@@ -202,7 +227,6 @@ SolveResult Planner::solve() {
       if (auto problem = accept(solver.get_model())) return finish(Outcome::kRejectedPlan, *problem);
       // Tighten at this horizon by bisection between what is proven impossible and the best
       // plan: each check asks for a makespan at most `mid`.
-      std::int64_t proven_below = *result_.lower_bound;  // no plan has a smaller makespan
       for (;;) {
         if (result_.plan.makespan <= proven_below) {
           if (result_.plan.makespan == *result_.lower_bound) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <vector>
 
 #include "dartplan/ground/ground_task.hpp"
 #include "dartplan/solve/planner.hpp"
@@ -10,7 +11,7 @@ namespace dartplan::solve {
 // Solves a task part by part when it splits into independent parts (ground::split_independent):
 // each part with its own Planner, the plans put together and validated as a whole. The
 // makespan's status is that of the part(s) that set it. A task that does not split is solved
-// by one Planner as it is.
+// by one Planner as it is. Parts are solved on SolveOptions::threads threads (0: one per core).
 class DecomposedPlanner {
  public:
   DecomposedPlanner(const ground::GroundTask& task, SolveOptions options, SolveObserver& observer, PlanChecker checker);
@@ -24,7 +25,8 @@ class DecomposedPlanner {
   SolveObserver& observer_;
   PlanChecker checker_;
   std::atomic<bool> interrupted_{false};
-  std::atomic<Planner*> current_{nullptr};
+  std::atomic<Planner*> whole_{nullptr};            // when the task does not split
+  std::vector<std::atomic<Planner*>> current_;      // by worker thread
 };
 
 }  // namespace dartplan::solve

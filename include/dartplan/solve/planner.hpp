@@ -30,6 +30,7 @@ struct SolveOptions {
   std::size_t max_horizon = 100000;
   bool anytime = false;  // after optimal-for-horizon, try longer horizons while time remains
   std::string dump_smt2;  // if set: write the formula of the last check there, assumptions asserted
+  std::size_t threads = 0;  // for independent parts: 0 = one per core
 };
 
 enum class MakespanStatus {
@@ -109,6 +110,7 @@ class Planner {
   double started_ = 0;
   SolveResult result_;
   std::string last_unknown_;  // Z3's reason for the last `unknown`
+  unsigned timeout_ms_ = 0;   // the per-check timeout the solver has
 };
 
 }  // namespace dartplan::solve
