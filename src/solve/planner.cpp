@@ -35,6 +35,8 @@ std::shared_ptr<z3::context> Planner::make_context(const SolveOptions& options) 
   // constraints (measured on p100); the dedicated difference-logic solver is faster still but
   // answers `incomplete` once Booleans guard the constraints, so it is not used.
   z3::set_param("smt.arith.solver", 2);
+  // SIGINT is ours (the CLI prints the best plan so far), not Z3's own Ctrl-C handler's.
+  z3::set_param("ctrl_c", false);
   if (const char* extra = std::getenv("DARTPLAN_Z3_PARAM")) {  // "name=value", for experiments
     const std::string param(extra);
     const auto eq = param.find('=');
