@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <mutex>
 #include <thread>
 
@@ -48,7 +49,7 @@ SolveResult DecomposedPlanner::solve() {
   std::mutex report;
   SolveObserver quiet;
   const PlanChecker none = [](const TimedPlan&) { return std::string(); };
-  auto work = [&](std::size_t worker) {
+  auto solve_parts = [&](std::size_t worker) {
     const std::shared_ptr<z3::context> context = Planner::make_context(options_);
     for (std::size_t p = next++; p < parts.size(); p = next++) {
       SolveOptions options = options_;
@@ -63,12 +64,23 @@ SolveResult DecomposedPlanner::solve() {
       observer_.on_part(p, parts.size(), results[p]);
     }
   };
+  std::exception_ptr failure;  // the first exception a worker met, rethrown after the join
+  auto work = [&](std::size_t worker) {
+    try {
+      solve_parts(worker);
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(report);
+      if (!failure) failure = std::current_exception();
+      interrupt();
+    }
+  };
   {
     std::vector<std::thread> threads;
     for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(work, w);
     work(0);
     for (std::thread& t : threads) t.join();
   }
+  if (failure) std::rethrow_exception(failure);
 
   SolveResult whole;
   whole.outcome = Outcome::kPlan;

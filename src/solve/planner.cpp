@@ -35,8 +35,6 @@ std::shared_ptr<z3::context> Planner::make_context(const SolveOptions& options) 
   // constraints (measured on p100); the dedicated difference-logic solver is faster still but
   // answers `incomplete` once Booleans guard the constraints, so it is not used.
   z3::set_param("smt.arith.solver", 2);
-  // SIGINT is ours (the CLI prints the best plan so far), not Z3's own Ctrl-C handler's.
-  z3::set_param("ctrl_c", false);
   if (const char* extra = std::getenv("DARTPLAN_Z3_PARAM")) {  // "name=value", for experiments
     const std::string param(extra);
     const auto eq = param.find('=');
@@ -88,6 +86,8 @@ z3::check_result Planner::check(z3::solver& solver, const z3::expr_vector& assum
     timeout_ms_ = static_cast<unsigned>(remaining_ms);
     z3::params params(*context_);
     params.set("timeout", timeout_ms_);
+    // SIGINT is ours (the CLI prints the best plan so far), not Z3's own Ctrl-C handler's.
+    params.set("ctrl_c", false);
     solver.set(params);
   }
   ++result_.stats.checks;
@@ -133,6 +133,20 @@ TimedPlan Planner::extract(const z3::model& model, const encodings::Encoding& en
 SolveResult Planner::solve() {
   started_ = now_seconds();
   result_ = {};
+  try {
+    return search();
+  } catch (const z3::exception&) {
+    // After an interrupt, Z3 calls may fail ("canceled", "no current model"): keep what we have.
+    if (!interrupted_) throw;
+    if (result_.outcome != Outcome::kPlan) result_.outcome = Outcome::kNoPlan;
+    result_.status = MakespanStatus::kBestFound;
+    result_.reason = result_.outcome == Outcome::kPlan ? "interrupted" : "interrupted before a plan was found";
+    result_.stats.seconds = elapsed();
+    return result_;
+  }
+}
+
+SolveResult Planner::search() {
   auto finish = [&](Outcome outcome, std::string reason) {
     result_.outcome = outcome;
     result_.reason = std::move(reason);

@@ -95,6 +95,7 @@ class Planner {
   const SolveResult& best() const { return result_; }
 
  private:
+  SolveResult search();
   TimedPlan extract(const z3::model& model, const encodings::Encoding& encoding) const;
   double elapsed() const;
   bool out_of_time() const;
