@@ -216,9 +216,10 @@ SolveResult Planner::search() {
     z3::expr_vector assumptions(*context_);
     assumptions.push_back(horizon);
     std::int64_t proven_below = *result_.lower_bound;  // at this horizon, no plan has a smaller makespan
-    if (!have_plan) {
-      // Optimistically ask for the lower bound first: where it is tight (the published
-      // instances, mostly) one check finds the plan and proves it optimal.
+    if (!have_plan && encoding->steps() == first) {
+      // Optimistically ask for the lower bound first, at the first horizon: where it is tight
+      // (the published instances, mostly) one check finds the plan and proves it optimal.
+      // Later horizons skip it: there an unsatisfiable bound only doubles the work.
       assumptions.push_back(bound_literal(*result_.lower_bound));
       const z3::check_result o = check(solver, assumptions);
       observer_.on_check(encoding->steps(), *result_.lower_bound,
@@ -232,7 +233,7 @@ SolveResult Planner::search() {
       }
       proven_below = *result_.lower_bound + 1;
       assumptions.resize(1);
-    } else {
+    } else if (have_plan) {
       assumptions.push_back(bound_literal(result_.plan.makespan - 1));
     }
     const z3::check_result r = check(solver, assumptions);
