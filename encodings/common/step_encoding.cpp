@@ -136,7 +136,9 @@ void StepEncoding::prepare() {
   states_.push_back(std::move(initial));
   occurrences_.emplace_back();
   running_.assign(task_.actions.size(), context_.bool_val(false));
+
   started_at_.assign(task_.actions.size(), context_.int_val(0));
+  ended_at_.assign(task_.actions.size(), no_touch_);
   start_condition_held_.resize(task_.actions.size());
   for (std::size_t a = 0; a < task_.actions.size(); ++a) {
     if (!task_.actions[a].durative) continue;
@@ -189,7 +191,12 @@ void StepEncoding::add_step() {
     const std::size_t a = happening.action.index();
     const UnitDuration& d = durations_[a];
     add(z3::implies(o.x, o.t >= 0 && makespan_ >= o.t && holds(happening.condition, before)));
-    if (happening.kind == Happening::Kind::kStart) add(z3::implies(o.x, !running_[a]));
+    if (happening.kind == Happening::Kind::kStart) {
+      // No self-overlap, in step order and in time: interfering or not, an execution starts an
+      // ε after the previous one of the same action ended.
+      add(z3::implies(o.x, !running_[a]));
+      if (!z3::eq(ended_at_[a], no_touch_)) add(z3::implies(o.x, o.t >= ended_at_[a] + context_.int_val(options_.epsilon_units)));
+    }
     if (happening.kind == Happening::Kind::kEnd) {
       const z3::expr length = o.t - started_at_[a];
       add(z3::implies(o.x, running_[a] && (d.lower == d.upper ? length == context_.int_val(d.lower)
@@ -262,6 +269,12 @@ void StepEncoding::add_step() {
       }
     }
     running_[a] = running;
+    if (e >= 0) {
+      const z3::expr end_time = new_int("end" + std::to_string(a) + suffix);
+      add(z3::implies(ends, end_time == occurrences[static_cast<std::size_t>(e)].t));
+      add(z3::implies(!ends, end_time == ended_at_[a]));
+      ended_at_[a] = end_time;
+    }
   }
   // Invariants hold in every state strictly inside an execution.
   for (std::size_t a = 0; a < task_.actions.size(); ++a) {
@@ -318,6 +331,16 @@ z3::expr StepEncoding::horizon_literal() {
   }
   add(z3::implies(literal, z3::mk_and(all)));
   return literal;
+}
+
+z3::expr StepEncoding::at_most_actions(std::size_t n) const {
+  z3::expr_vector starts(context_);
+  for (const std::vector<Occurrence>& step : occurrences_) {
+    for (const Occurrence& o : step) {
+      if (task_.happening(o.happening).kind != Happening::Kind::kEnd) starts.push_back(o.x);
+    }
+  }
+  return z3::atmost(starts, static_cast<unsigned>(n));
 }
 
 std::vector<ScheduledHappening> StepEncoding::schedule(const z3::model& model) const {

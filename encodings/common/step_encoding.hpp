@@ -26,6 +26,7 @@ class StepEncoding : public Encoding {
   z3::expr horizon_literal() override;
   const z3::expr& makespan() const override { return makespan_; }
   std::vector<ScheduledHappening> schedule(const z3::model& model) const override;
+  z3::expr at_most_actions(std::size_t n) const override;
   EncodingSize size() const override { return size_; }
 
  protected:
@@ -78,6 +79,7 @@ class StepEncoding : public Encoding {
   std::vector<std::vector<Occurrence>> occurrences_;  // by step (from 1; index 0 empty)
   std::vector<z3::expr> running_;                   // by action: executing after the last step
   std::vector<z3::expr> started_at_;                // by action: start time of that execution
+  std::vector<z3::expr> ended_at_;                  // by action: end time of the last execution
   // By action, by conditional effect of its end: whether its at-start condition held at the
   // start of the current execution.
   std::vector<std::vector<z3::expr>> start_condition_held_;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "dartplan/solve/lower_bound.hpp"
 
@@ -208,6 +209,24 @@ SolveResult Planner::search() {
     solver.add(z3::implies(literal, encoding->makespan() <= context_->int_val(at_most)));
     return literal;
   };
+  // The solver does not care how many actions a plan has; a plan that repeats a ground action
+  // (a turnout thrown and thrown back) usually carries useless ones. Ask for fewer actions at
+  // the same makespan until none are left to drop. Returns an error if a plan fails validation.
+  auto drop_useless_actions = [&](const z3::expr& horizon) -> std::optional<std::string> {
+    for (;;) {
+      std::set<std::uint32_t> distinct;
+      for (const TimedStep& step : result_.plan.steps) distinct.insert(step.action.value);
+      if (distinct.size() == result_.plan.steps.size() || out_of_time()) return std::nullopt;
+      const z3::expr fewer = context_->bool_const(("fewer_" + std::to_string(++bounds)).c_str());
+      solver.add(z3::implies(fewer, encoding->at_most_actions(result_.plan.steps.size() - 1)));
+      z3::expr_vector assumptions(*context_);
+      assumptions.push_back(horizon);
+      assumptions.push_back(bound_literal(result_.plan.makespan));
+      assumptions.push_back(fewer);
+      if (check(solver, assumptions) != z3::sat) return std::nullopt;
+      if (auto problem = accept(solver.get_model())) return problem;
+    }
+  };
 
   for (;;) {
     if (out_of_time()) break;
@@ -228,6 +247,7 @@ SolveResult Planner::search() {
       if (o == z3::unknown) break;
       if (o == z3::sat) {
         if (auto problem = accept(solver.get_model())) return finish(Outcome::kRejectedPlan, *problem);
+        if (auto problem = drop_useless_actions(horizon)) return finish(Outcome::kRejectedPlan, *problem);
         result_.status = MakespanStatus::kOptimal;
         return finish(Outcome::kPlan, "the makespan equals the lower bound");
       }
@@ -246,6 +266,7 @@ SolveResult Planner::search() {
       // plan: each check asks for a makespan at most `mid`.
       for (;;) {
         if (result_.plan.makespan <= proven_below) {
+          if (auto problem = drop_useless_actions(horizon)) return finish(Outcome::kRejectedPlan, *problem);
           if (result_.plan.makespan == *result_.lower_bound) {
             result_.status = MakespanStatus::kOptimal;
             return finish(Outcome::kPlan, "the makespan equals the lower bound");

@@ -59,6 +59,8 @@ class Encoding {
   // The makespan (in units): the time of the last happening.
   virtual const z3::expr& makespan() const = 0;
   virtual std::vector<ScheduledHappening> schedule(const z3::model& model) const = 0;
+  // A constraint: at most `n` actions are started (or happen, if instantaneous) in the plan.
+  virtual z3::expr at_most_actions(std::size_t n) const = 0;
   virtual EncodingSize size() const = 0;
 };
 
