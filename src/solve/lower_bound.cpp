@@ -49,6 +49,12 @@ std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task,
   for (std::uint32_t a = 0; a < task.atoms.size(); ++a) {
     if (initial[a]) queue.emplace(0, 0, a);
   }
+  // A timed initial literal makes its atom true at its time (rounded down: still a bound).
+  for (const ground::TimedInitialLiteral& til : task.timed_literals) {
+    if (!til.literal.positive) continue;
+    const auto at = (til.time * Rational(1000)).floor_int();
+    queue.emplace(std::max<long long>(0, at.value_or(0)), 0, til.literal.atom.value);
+  }
   for (std::uint32_t h = 0; h < n; ++h) {
     if (missing[h] == 0) queue.emplace(0, 1, h);
   }

@@ -281,7 +281,9 @@ SolveResult Planner::search() {
         const z3::check_result t = check(solver, assumptions);
         observer_.on_check(encoding->steps(), mid, check_text(t) + (last_unknown_.empty() ? "" : " (" + last_unknown_ + ")"),
                            encoding->size(), elapsed());
-        if (t == z3::unknown) return finish(Outcome::kPlan, interrupted_ ? "interrupted" : "stopped: " + last_unknown_);
+        if (t == z3::unknown) {
+          return finish(Outcome::kPlan, interrupted_ ? "interrupted" : out_of_time() ? "time limit" : "stopped: " + last_unknown_);
+        }
         if (t == z3::unsat) {
           proven_below = mid + 1;
           continue;
@@ -301,7 +303,9 @@ SolveResult Planner::search() {
     if (encoding->steps() >= options_.max_horizon) break;
     encoding->add_step();
   }
-  const std::string why = interrupted_ ? "interrupted" : last_unknown_.empty() ? "time limit" : last_unknown_;
+  const std::string why = interrupted_ ? "interrupted" : out_of_time() || last_unknown_ == "canceled" || last_unknown_ == "timeout"
+                                                             ? "time limit"
+                                                             : last_unknown_;
   if (have_plan) return finish(Outcome::kPlan, "stopped: " + why);
   return finish(Outcome::kNoPlan, "no plan found (" + std::to_string(encoding->steps()) + " steps tried; " + why + ")");
 }

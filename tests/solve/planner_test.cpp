@@ -11,6 +11,7 @@
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/simplifier.hpp"
 #include "dartplan/solve/decomposed_planner.hpp"
+#include "dartplan/solve/lower_bound.hpp"
 #include "dartplan/solve/plan_validation.hpp"
 #include "dartplan/solve/planner.hpp"
 #include "support/pddl_fixtures.hpp"
@@ -211,6 +212,20 @@ TEST(Planner, RandomSchedulingInstancesAgreeAcrossEncodings) {
     EXPECT_EQ(parallel->result.plan.makespan, sequential->result.plan.makespan)
         << problem << "\nparallel:\n" << parallel->text << "sequential:\n" << sequential->text;
   }
+}
+
+// Atoms that only a timed initial literal makes true are reachable from its time: the bound
+// must not call such a task unsolvable (IPC satellite with time windows once was).
+TEST(LowerBound, CountsTimedInitialLiteralsFromTheirTime) {
+  const std::string dir = source_dir() + "/tests/fixtures/grounding/";
+  const pddl::Domain domain = pddl::parse_domain_file(dir + "tils-domain.pddl");
+  const pddl::Problem problem = pddl::parse_problem_file(domain, dir + "tils-problem.pddl");
+  const ground::GroundTask task = ground::ground(domain, problem);
+  // (ship a) needs the window, open from 10, over all: its end an ε after 10 at the earliest.
+  EXPECT_EQ(solve::makespan_lower_bound(task, 1), std::optional<std::int64_t>(10001));
+  solve::SolveObserver quiet;
+  solve::Planner planner(task, {}, quiet, [](const solve::TimedPlan&) { return std::string(); });
+  EXPECT_THROW((void)planner.solve(), encodings::UnsupportedTask);
 }
 
 TEST(Decomposition, SplitsActionsThatShareNoAtomIntoParts) {

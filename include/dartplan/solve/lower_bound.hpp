@@ -10,7 +10,8 @@ namespace dartplan::solve {
 // An admissible lower bound on the makespan, in units: the earliest time each atom can be added
 // when deletes and resource conflicts are ignored (temporal h-max). A happening reads an atom an
 // ε after the happening that added it; an end comes its minimal duration after its start;
-// conditional effects count as unconditional. The goal's bound is the latest of its atoms (the
+// conditional effects count as unconditional; a timed literal's atom is there from its time. The
+// goal's bound is the latest of its atoms (the
 // best disjunct). nullopt if the goal is unreachable.
 std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task, std::int64_t epsilon_units);
 
