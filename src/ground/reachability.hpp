@@ -3,14 +3,17 @@
 // The relaxed (delete-free) reachability fixpoint that instantiates action schemas.
 //
 // Atoms become reached in layers: the initial state (and every timed literal's atom) is layer 0.
-// A fact popped from the queue triggers, for every schema literal it matches, a join of that
-// schema's other start conditions against the atoms reached so far (static facts first, through
-// indexes on argument positions), so a ground action is made exactly once, when the last of its
-// start conditions is reached, and parameter tuples are never enumerated blindly. A durative
-// action's end becomes reachable once its start is (one layer later) and its invariant and end
-// conditions are reached; a conditional effect once its happening and its condition are. Each
-// firing at layer L makes the atoms it adds reachable at layer L + 1. Negative literals and
-// numeric conditions on changing fluents are ignored (the relaxation); static ones are decided.
+// A fact popped from the queue triggers, for every schema pattern it matches, a join of that
+// schema's other patterns (its start atoms and its never-changing atoms) against the atoms
+// reached so far, taking at each step the pattern with the fewest candidates through indexes on
+// argument positions; so a ground action is made exactly once, when the last of its start
+// conditions is reached, and parameter tuples are never enumerated blindly. Parameters only the
+// invariant and end atoms bind are joined in a second stage, triggered by a virtual "started"
+// atom. A durative action's end becomes reachable once its start is (one layer later) and its
+// invariant and end conditions are reached; a conditional effect once its happening and its
+// condition are. Each firing at layer L makes the atoms it adds reachable at layer L + 1.
+// Negative literals and numeric conditions on changing fluents are ignored (the relaxation);
+// static ones are decided. src/ground/README.md states the relaxation precisely.
 
 #include <cstdint>
 #include <deque>
