@@ -83,6 +83,7 @@ add_library(dartplan::solve ALIAS dartplan_solve)
 
 add_executable(dartplan
   cli/main.cpp
+  cli/arguments.cpp
   cli/check_command.cpp
   cli/ground_command.cpp
   cli/solve_command.cpp

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "arguments.hpp"
 #include "commands.hpp"
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/io/diagnostics.hpp"
@@ -20,25 +21,14 @@ ExitCode run_ground(const std::vector<std::string>& args) {
   options.add_options()("help,h", "show this help")(
       "stats", "print sizes (atoms, actions per schema, happenings), time and peak memory of each phase")(
       "dump", "print the ground task: atoms, fluents, actions with their happenings, goal");
-  po::options_description hidden;
-  hidden.add_options()("domain", po::value<std::string>())("problem", po::value<std::string>());
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("domain", 1).add("problem", 1);
-
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-  if (vm.count("help") != 0U) {
-    std::cout << "Usage: dartplan ground DOMAIN PROBLEM [--stats] [--dump]\n\n"
-                 "Grounds a task by relaxed reachability into the happenings the planner encodes.\n"
-                 "Exit code 3 if the goal is unreachable even in the relaxation (no plan exists).\n\n"
-              << options;
-    return ExitCode::kOk;
-  }
-  if (vm.count("domain") == 0U || vm.count("problem") == 0U) {
-    throw UsageError("ground needs a DOMAIN and a PROBLEM file");
-  }
+  const auto parsed = parse_command_line(
+      args, options,
+      {"ground", "DOMAIN PROBLEM [--stats] [--dump]",
+       "Grounds a task by relaxed reachability into the happenings the planner encodes.\n"
+       "Exit code 3 if the goal is unreachable even in the relaxation (no plan exists).",
+       {"domain", "problem"}});
+  if (!parsed) return ExitCode::kOk;
+  const po::variables_map& vm = *parsed;
   const auto parse_start = std::chrono::steady_clock::now();
   const pddl::Domain domain = pddl::parse_domain_file(vm["domain"].as<std::string>());
   const pddl::Problem problem = pddl::parse_problem_file(domain, vm["problem"].as<std::string>());

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "arguments.hpp"
 #include "commands.hpp"
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/simplifier.hpp"
@@ -99,24 +100,15 @@ ExitCode run_solve(const std::vector<std::string>& args) {
       "json", "print the plan, makespan, status and statistics as JSON")(
       "out", po::value<std::string>(), "write the plan to FILE instead of stdout")(
       "no-validate", "do not validate plans before printing them")("quiet,q", "no progress on stderr");
-  po::options_description hidden;
-  hidden.add_options()("domain", po::value<std::string>())("problem", po::value<std::string>());
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("domain", 1).add("problem", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-  po::notify(vm);
-  if (vm.count("help") != 0U) {
-    std::cout << "Usage: dartplan solve DOMAIN PROBLEM [OPTIONS]\n\n"
-                 "Finds a temporal plan, validates it and prints it in IPC format; progress goes to stderr.\n"
-                 "Exit codes: 0 plan found, 1 input error, 2 usage, 3 proven unsolvable, 4 no plan within\n"
-                 "the limits, 5 a plan failed validation (a bug in dartplan).\n\n"
-              << options;
-    return ExitCode::kOk;
-  }
-  if (vm.count("domain") == 0U || vm.count("problem") == 0U) throw UsageError("solve needs a DOMAIN and a PROBLEM file");
+  const auto parsed = parse_command_line(
+      args, options,
+      {"solve", "DOMAIN PROBLEM [OPTIONS]",
+       "Finds a temporal plan, validates it and prints it in IPC format; progress goes to stderr.\n"
+       "Exit codes: 0 plan found, 1 input error, 2 usage, 3 proven unsolvable, 4 no plan within\n"
+       "the limits, 5 a plan failed validation (a bug in dartplan).",
+       {"domain", "problem"}});
+  if (!parsed) return ExitCode::kOk;
+  const po::variables_map& vm = *parsed;
 
   solve::SolveOptions solve_options;
   solve_options.time_limit_seconds = vm["time-limit"].as<double>();

@@ -1,6 +1,7 @@
 #include <boost/program_options.hpp>
 #include <iostream>
 
+#include "arguments.hpp"
 #include "commands.hpp"
 #include "dartplan/pddl/parser.hpp"
 #include "dartplan/validate/plan.hpp"
@@ -31,24 +32,15 @@ ExitCode run_validate(const std::vector<std::string>& args) {
        "a duration may differ from the required one by strictly less than this")
       ("float-durations", "compare durations in IEEE double arithmetic, as VAL does (default: exactly)")
       ("verbose,v", "print every happening and the state changes it makes");
-  po::options_description hidden;
-  hidden.add_options()("domain", po::value<std::string>())("problem", po::value<std::string>())(
-      "plan", po::value<std::string>());
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("domain", 1).add("problem", 1).add("plan", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-  if (vm.count("help") != 0U) {
-    std::cout << "Usage: dartplan validate DOMAIN PROBLEM PLAN\n\n"
-                 "Checks a temporal plan (IPC format, or a POPF/OPTIC log: its last plan) against PDDL 2.1\n"
-                 "semantics with epsilon-separation. Prints VALID and exits 0, or INVALID with the reason\n"
-                 "and exits 6.\n\n"
-              << options;
-    return ExitCode::kOk;
-  }
-  if (vm.count("plan") == 0U) throw UsageError("validate needs a DOMAIN, a PROBLEM and a PLAN file");
+  const auto parsed = parse_command_line(
+      args, options,
+      {"validate", "DOMAIN PROBLEM PLAN",
+       "Checks a temporal plan (IPC format, or a POPF/OPTIC log: its last plan) against PDDL 2.1\n"
+       "semantics with epsilon-separation. Prints VALID and exits 0, or INVALID with the reason\n"
+       "and exits 6.",
+       {"domain", "problem", "plan"}});
+  if (!parsed) return ExitCode::kOk;
+  const po::variables_map& vm = *parsed;
 
   validate::ValidatorOptions settings;
   settings.epsilon = positive_decimal(vm["epsilon"].as<std::string>(), "epsilon");

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <boost/program_options.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dartplan::cli {
+
+// What every subcommand parses: its options and the input files it names by position.
+struct CommandLine {
+  const char* command;              // "ground"
+  const char* usage;                // "DOMAIN PROBLEM [--stats] [--dump]"
+  const char* description;          // paragraph(s) printed under the usage line by --help
+  std::vector<const char*> files;   // positional names, in order: {"domain", "problem"}
+};
+
+// Parses `args`. With --help, prints the usage, the description and the options, and returns
+// nullopt. Throws UsageError if a file is missing, boost::program_options errors on bad options.
+std::optional<boost::program_options::variables_map> parse_command_line(
+    const std::vector<std::string>& args, const boost::program_options::options_description& options,
+    const CommandLine& line);
+
+}  // namespace dartplan::cli
