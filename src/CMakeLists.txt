@@ -34,7 +34,7 @@ add_library(dartplan_ground
   ground/static_info.cpp
   ground/simplifier.cpp
   ground/task_builder.cpp
-  ground/task_index.cpp
+  ground/task_assembly.cpp
   ground/tuple_table.cpp
 )
 target_link_libraries(dartplan_ground PUBLIC dartplan_pddl dartplan_core dartplan_options)

@@ -2,8 +2,7 @@
 
 #include <numeric>
 
-#include "id_visitor.hpp"
-#include "task_index.hpp"
+#include "task_assembly.hpp"
 
 namespace dartplan::ground {
 
@@ -33,16 +32,14 @@ std::vector<TaskPart> split_independent(const GroundTask& task) {
   if (task.goal.size() != 1 || !task.timed_literals.empty() || !task.fluents.empty() || task.actions.empty()) {
     return whole();
   }
-  // Atoms and actions in one union-find: an action joins every atom it touches.
+  // Atoms and actions in one union-find: an action joins every atom it touches (the task's
+  // indexes list every read, add and delete).
   const auto atoms = static_cast<std::uint32_t>(task.atoms.size());
   UnionFind groups(atoms + task.actions.size());
-  for (std::uint32_t a = 0; a < task.actions.size(); ++a) {
-    GroundTask one;
-    one.actions.push_back(task.actions[a]);
-    one.happenings.push_back(task.happening(task.actions[a].start));
-    if (task.actions[a].durative) one.happenings.push_back(task.happening(task.actions[a].end));
-    IdVisitor touch{[&](AtomId& atom) { groups.unite(atom.value, atoms + a); }, [](FluentId&) {}};
-    touch(one);
+  for (std::uint32_t atom = 0; atom < atoms; ++atom) {
+    for (const UsageIndex<HappeningId>* index : {&task.atom_readers, &task.atom_adders, &task.atom_deleters}) {
+      for (const HappeningId h : (*index)[atom]) groups.unite(atom, atoms + task.happening(h).action.value);
+    }
   }
   std::vector<std::int32_t> part_of_root(atoms + task.actions.size(), -1);
   std::vector<std::uint32_t> action_part(task.actions.size());
@@ -70,39 +67,10 @@ std::vector<TaskPart> split_independent(const GroundTask& task) {
   for (std::uint32_t a = 0; a < task.actions.size(); ++a) {
     out[action_part[a]].actions.emplace_back(a);
     GroundTask& part = out[action_part[a]].task;
-    GroundAction action = task.actions[a];
-    const ActionId id{part.actions.size()};
-    Happening start = task.happening(action.start);
-    start.action = id;
-    action.start = HappeningId{part.happenings.size()};
-    part.happenings.push_back(std::move(start));
-    if (action.durative) {
-      Happening end = task.happening(action.end);
-      end.action = id;
-      action.end = HappeningId{part.happenings.size()};
-      part.happenings.push_back(std::move(end));
-    } else {
-      action.end = action.start;
-    }
-    part.actions.push_back(std::move(action));
+    const GroundAction& action = task.actions[a];
+    append_action(part, action, task.happening(action.start), task.happening(action.end));
   }
-  std::vector<bool> initial(atoms, false);
-  for (const AtomId a : task.initial_atoms) initial[a.index()] = true;
-  for (TaskPart& piece : out) {
-    GroundTask& part = piece.task;
-    std::vector<std::uint32_t> map(atoms, UINT32_MAX);
-    IdVisitor mark{[&](AtomId& a) { map[a.index()] = 0; }, [](FluentId&) {}};
-    mark(part);
-    for (std::uint32_t a = 0; a < atoms; ++a) {
-      if (map[a] == UINT32_MAX) continue;
-      map[a] = static_cast<std::uint32_t>(part.atoms.size());
-      part.atoms.push_back(task.atoms[a]);
-      if (initial[a]) part.initial_atoms.push_back(AtomId{a});
-    }
-    IdVisitor rename{[&](AtomId& a) { a = AtomId{map[a.index()]}; }, [](FluentId&) {}};
-    rename(part);
-    index_task(part);
-  }
+  for (TaskPart& piece : out) finish_with_atoms_of(piece.task, task);
   return out;
 }
 

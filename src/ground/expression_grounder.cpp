@@ -1,5 +1,7 @@
 #include "expression_grounder.hpp"
 
+#include "term_binding.hpp"
+
 #include "dartplan/pddl/problem.hpp"
 
 namespace dartplan::ground {
@@ -7,13 +9,6 @@ namespace dartplan::ground {
 using Kind = pddl::NumericExpr::Kind;
 
 namespace {
-
-std::vector<std::uint32_t> bind_terms(const std::vector<pddl::Term>& terms, std::span<const std::uint32_t> binding) {
-  std::vector<std::uint32_t> args;
-  args.reserve(terms.size());
-  for (const pddl::Term& t : terms) args.push_back(t.is_variable() ? binding[t.id] : t.id);
-  return args;
-}
 
 GroundExpr constant(Rational value) {
   GroundExpr e;

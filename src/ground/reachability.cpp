@@ -1,5 +1,7 @@
 #include "reachability.hpp"
 
+#include "term_binding.hpp"
+
 #include <algorithm>
 #include <tuple>
 
@@ -39,13 +41,6 @@ struct ReachabilityGrounder::Plan {
 };
 
 namespace {
-
-std::vector<std::uint32_t> bind_terms(const std::vector<pddl::Term>& terms, std::span<const std::uint32_t> binding) {
-  std::vector<std::uint32_t> args;
-  args.reserve(terms.size());
-  for (const pddl::Term& t : terms) args.push_back(t.is_variable() ? binding[t.id] : t.id);
-  return args;
-}
 
 std::string instance_text(const pddl::Action& schema, const pddl::Problem& problem,
                           std::span<const std::uint32_t> binding, std::size_t num_params) {

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "id_visitor.hpp"
-#include "task_index.hpp"
+#include "task_assembly.hpp"
 
 namespace dartplan::ground {
 
@@ -148,38 +148,11 @@ GroundTask simplify(const GroundTask& input, SimplifyStats* stats_out) {
   out.metric = task.metric;
   for (std::size_t i = 0; i < task.actions.size(); ++i) {
     if (!alive[i]) continue;
-    GroundAction action = task.actions[i];
-    const ActionId id{out.actions.size()};
-    Happening start = task.happening(action.start);
-    start.action = id;
-    action.start = HappeningId{out.happenings.size()};
-    out.happenings.push_back(std::move(start));
-    if (action.durative) {
-      Happening end = task.happening(action.end);
-      end.action = id;
-      action.end = HappeningId{out.happenings.size()};
-      out.happenings.push_back(std::move(end));
-    } else {
-      action.end = action.start;
-    }
-    out.actions.push_back(std::move(action));
+    const GroundAction& action = task.actions[i];
+    append_action(out, action, task.happening(action.start), task.happening(action.end));
   }
-  std::vector<std::uint32_t> atom_map(task.atoms.size(), UINT32_MAX);
-  IdVisitor mark{[&](AtomId& a) { atom_map[a.index()] = 0; }, [](FluentId&) {}};
-  mark(out);
-  for (const AtomId a : task.initial_atoms) {
-    // Initial atoms that nothing reads or changes any more are not state.
-    if (atom_map[a.index()] != UINT32_MAX) out.initial_atoms.push_back(a);
-  }
-  for (std::uint32_t a = 0; a < task.atoms.size(); ++a) {
-    if (atom_map[a] == UINT32_MAX) continue;
-    atom_map[a] = static_cast<std::uint32_t>(out.atoms.size());
-    out.atoms.push_back(task.atoms[a]);
-  }
+  finish_with_atoms_of(out, task);
   stats.atoms_folded = task.atoms.size() - out.atoms.size();
-  IdVisitor rename{[&](AtomId& a) { a = AtomId{atom_map[a.index()]}; }, [](FluentId&) {}};
-  rename(out);
-  index_task(out);
   if (stats_out != nullptr) *stats_out = stats;
   return out;
 }

@@ -1,19 +1,10 @@
 #include "static_info.hpp"
 
+#include "term_binding.hpp"
+
 #include <algorithm>
 
 namespace dartplan::ground {
-
-namespace {
-
-std::vector<std::uint32_t> object_args(const std::vector<pddl::Term>& terms) {
-  std::vector<std::uint32_t> args;
-  args.reserve(terms.size());
-  for (const pddl::Term& t : terms) args.push_back(t.id);
-  return args;
-}
-
-}  // namespace
 
 StaticInfo::StaticInfo(const pddl::Domain& domain, const pddl::Problem& problem,
                        const std::vector<NormalAction>& actions)
@@ -54,10 +45,10 @@ StaticInfo::StaticInfo(const pddl::Domain& domain, const pddl::Problem& problem,
 
   for (const pddl::Atom& fact : problem.init_facts) {
     if (!is_static(fact.predicate)) continue;
-    fact_index_.add(facts_.intern(fact.predicate.value, object_args(fact.args)));
+    fact_index_.add(facts_.intern(fact.predicate.value, bind_terms(fact.args, {})));
   }
   for (const pddl::NumericInit& init : problem.init_values) {
-    const std::uint32_t id = value_keys_.intern(init.fluent.function.value, object_args(init.fluent.args));
+    const std::uint32_t id = value_keys_.intern(init.fluent.function.value, bind_terms(init.fluent.args, {}));
     if (id == values_.size()) {
       values_.push_back(init.value.exact());
     } else {

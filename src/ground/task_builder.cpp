@@ -1,7 +1,7 @@
 #include "task_builder.hpp"
 
 #include "id_visitor.hpp"
-#include "task_index.hpp"
+#include "task_assembly.hpp"
 
 #include <algorithm>
 #include <tuple>
@@ -96,19 +96,8 @@ GroundTask TaskBuilder::build(const std::vector<NormalConjunction>& goal, Ground
       ++stats.dropped_without_effect;
       continue;
     }
-    const ActionId id{task.actions.size()};
-    start.action = id;
-    end.action = id;
-    action.start = HappeningId{task.happenings.size()};
-    task.happenings.push_back(std::move(start));
-    if (action.durative) {
-      action.end = HappeningId{task.happenings.size()};
-      task.happenings.push_back(std::move(end));
-    } else {
-      action.end = action.start;
-    }
     ++stats.actions_per_schema[action.schema];
-    task.actions.push_back(std::move(action));
+    append_action(task, std::move(action), std::move(start), std::move(end));
   }
 
   task.initial_atoms = fixpoint_.initial_atoms();

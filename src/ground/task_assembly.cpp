@@ -1,6 +1,43 @@
-#include "task_index.hpp"
+#include "task_assembly.hpp"
+
+#include "id_visitor.hpp"
 
 namespace dartplan::ground {
+
+ActionId append_action(GroundTask& task, GroundAction action, Happening start, Happening end) {
+  const ActionId id{task.actions.size()};
+  start.action = id;
+  action.start = HappeningId{task.happenings.size()};
+  task.happenings.push_back(std::move(start));
+  if (action.durative) {
+    end.action = id;
+    action.end = HappeningId{task.happenings.size()};
+    task.happenings.push_back(std::move(end));
+  } else {
+    action.end = action.start;
+  }
+  task.actions.push_back(std::move(action));
+  return id;
+}
+
+void finish_with_atoms_of(GroundTask& task, const GroundTask& from) {
+  std::vector<std::uint32_t> map(from.atoms.size(), UINT32_MAX);
+  IdVisitor mark{[&](AtomId& a) { map[a.index()] = 0; }, [](FluentId&) {}};
+  mark(task);
+  task.atoms.clear();
+  task.initial_atoms.clear();
+  for (std::uint32_t a = 0; a < from.atoms.size(); ++a) {
+    if (map[a] == UINT32_MAX) continue;
+    map[a] = static_cast<std::uint32_t>(task.atoms.size());
+    task.atoms.push_back(from.atoms[a]);
+  }
+  for (const AtomId a : from.initial_atoms) {
+    if (map[a.index()] != UINT32_MAX) task.initial_atoms.push_back(a);
+  }
+  IdVisitor rename{[&](AtomId& a) { a = AtomId{map[a.index()]}; }, [](FluentId&) {}};
+  rename(task);
+  index_task(task);
+}
 
 void index_task(GroundTask& task) {
   using Entries = std::vector<std::pair<std::uint32_t, HappeningId>>;
