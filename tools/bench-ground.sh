@@ -4,23 +4,17 @@
 # Writes CSV to bench-results/ground.csv (or $1), then prints medians per scale group.
 # DOMAIN=path overrides the domain (default: the project's domains/railway/domain.pddl).
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+name=bench-ground
+source "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
 out="${1:-$root/bench-results/ground.csv}"
-railway="$root/../shared/benchmarks/railway"
-domain="${DOMAIN:-$root/domains/railway/domain.pddl}"
 runs="${RUNS:-3}"
-[ -d "$railway" ] || { echo "bench-ground: $railway is absent; nothing to measure" >&2; exit 0; }
-[ -x "$root/build/dartplan" ] || "$root/tools/setup.sh" >/dev/null
-
-groups=(S1 S2 M1 M2 L1 L2 L3 VL1 VL2 VL3)
-median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 field() { awk -v label="$1" -v col="$2" 'index($0, label) == 1 { gsub(/[()]/, " "); print $col; exit }'; }
 
 mkdir -p "$(dirname "$out")"
 echo "instance,kind,group,atoms,reachable_atoms,ground_actions,happenings,reachability_s,grounding_s,peak_mb,wall_s" > "$out"
 for n in $(seq 1 200); do
-  kind=nominal; [ "$n" -gt 100 ] && kind=disrupted
-  group=${groups[$(( (n - 1) % 100 / 10 ))]}
+  kind=$(kind_of "$n")
+  group=$(group_of "$n")
   problem="$railway/$kind/p$n.pddl"
   walls=()
   for _ in $(seq 1 "$runs"); do
@@ -40,7 +34,7 @@ for n in $(seq 1 200); do
   echo "p$n,$kind,$group,$atoms,$reachable,$actions,$happenings,$reach,$grounding,$peak,$wall" >> "$out"
 done
 
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); domain $domain" >&2
+echo "$(machine); domain $domain" >&2
 printf '%-10s %-4s %10s %10s %12s %12s %10s\n' kind group actions atoms grounding_s wall_s peak_mb
 for kind in nominal disrupted; do
   for group in "${groups[@]}"; do

@@ -4,25 +4,19 @@
 # per-instance CSV to bench-results/solve.csv (or $1) with the published POPF and OPTIC
 # makespans beside ours, then prints per-group medians. INSTANCES="1 5 101" limits the set.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+name=bench-solve
+source "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
 out="${1:-$root/bench-results/solve.csv}"
-railway="$root/../shared/benchmarks/railway"
-domain="${DOMAIN:-$root/domains/railway/domain.pddl}"
 limit="${TIME_LIMIT:-60}"
 encoding="${ENCODING:-parallel}"
-[ -d "$railway" ] || { echo "bench-solve: $railway is absent; nothing to measure" >&2; exit 0; }
-[ -x "$root/build/dartplan" ] || "$root/tools/setup.sh" >/dev/null
-
-groups=(S1 S2 M1 M2 L1 L2 L3 VL1 VL2 VL3)
-median() { sort -g | awk '{v[NR] = $1} END {if (NR == 0) print "-"; else print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 json() { grep -m1 "\"$1\":" <<<"$2" | sed -e 's/.*": //' -e 's/[",]//g'; }
 published() { awk -F, -v i="$1" -v p="$2" '$1 == i && $3 == p {print $10}' "$railway/anchor_results.csv"; }
 
 mkdir -p "$(dirname "$out")"
 echo "instance,kind,group,encoding,exit,status,makespan,lower_bound,popf,optic,wall_s,horizon,actions,checks,occurrences,bool_vars,int_vars,assertions" > "$out"
 for n in ${INSTANCES:-$(seq 1 200)}; do
-  kind=nominal; [ "$n" -gt 100 ] && kind=disrupted
-  group=${groups[$(( (n - 1) % 100 / 10 ))]}
+  kind=$(kind_of "$n")
+  group=$(group_of "$n")
   start=$(date +%s%N)
   set +e
   result=$("$root/build/dartplan" solve "$domain" "$railway/$kind/p$n.pddl" --json -q --time-limit "$limit" --encoding "$encoding" 2>/dev/null)
@@ -33,7 +27,7 @@ for n in ${INSTANCES:-$(seq 1 200)}; do
   echo "p$n,$kind,$group,$encoding,$code,$(json status "$result" | tr ' ' '-'),$(json makespan "$result"),$(json lower_bound "$result"),$(published "p$n" POPF),$(published "p$n" OPTIC),$wall,$(json horizon "$result"),$actions,$(json checks "$result"),$(json occurrences "$result"),$(json bool_vars "$result"),$(json int_vars "$result"),$(json assertions "$result")" >> "$out"
 done
 
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); encoding $encoding, limit ${limit}s" >&2
+echo "$(machine); encoding $encoding, limit ${limit}s" >&2
 printf '%-10s %-4s %7s %9s %9s %9s %8s\n' kind group solved optimal wall_s max_wall same_as_popf
 for kind in nominal disrupted; do
   for group in "${groups[@]}"; do
