@@ -91,8 +91,6 @@ class Planner {
   SolveResult solve();
   // Stops the search at the next opportunity; safe to call from a signal handler.
   void interrupt();
-  // The best plan so far (valid), for an interrupted caller.
-  const SolveResult& best() const { return result_; }
 
  private:
   SolveResult search();
