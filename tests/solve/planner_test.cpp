@@ -88,6 +88,13 @@ const char* kInvariantDomain = R"((define (domain invariant) (:requirements :dur
   (:durative-action close :parameters () :duration (= ?duration 1)
     :condition (at start (door-open)) :effect (and (at end (not (door-open))) (at end (closed-once))))))";
 
+// Ringing twice gives `full`: the second ring's end finds `half` from the first. One ground
+// action may not overlap itself, in steps or in time, so the second ring starts after the first.
+const char* kBellDomain = R"((define (domain bell) (:requirements :durative-actions :conditional-effects)
+  (:predicates (half) (full))
+  (:durative-action ring :parameters () :duration (= ?duration 10) :condition ()
+    :effect (and (at end (half)) (when (at end (half)) (at end (full)))))))";
+
 const std::vector<Case> kCases{
     // Each needs the previous one's end: two ε-separations.
     {"chain", kChainDomain, "(define (problem p) (:domain chain) (:init) (:goal (c)))", "9.002", true},
@@ -110,6 +117,7 @@ const std::vector<Case> kCases{
     {"invariant", kInvariantDomain,
      "(define (problem p) (:domain invariant) (:init (door-open)) (:goal (and (painted) (closed-once))))",
      "4.001", false},
+    {"no-self-overlap", kBellDomain, "(define (problem p) (:domain bell) (:init) (:goal (full)))", "20.001", false},
 };
 
 class PlannerFixtures : public ::testing::TestWithParam<Case> {};
