@@ -44,6 +44,8 @@ add_library(dartplan::ground ALIAS dartplan_ground)
 add_library(dartplan_encodings
   ${PROJECT_SOURCE_DIR}/encodings/common/encoding_factory.cpp
   ${PROJECT_SOURCE_DIR}/encodings/common/step_encoding.cpp
+  ${PROJECT_SOURCE_DIR}/encodings/common/touches.cpp
+  ${PROJECT_SOURCE_DIR}/encodings/causal/causal_encoding.cpp
   ${PROJECT_SOURCE_DIR}/encodings/parallel/parallel_encoding.cpp
   ${PROJECT_SOURCE_DIR}/encodings/sequential/sequential_encoding.cpp
 )
@@ -75,6 +77,7 @@ add_library(dartplan_solve
   solve/lower_bound.cpp
   solve/plan_validation.cpp
   solve/planner.cpp
+  solve/sequential_search.cpp
   solve/timed_plan.cpp
 )
 find_package(Threads REQUIRED)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <optional>
 
+#include "touches.hpp"
+
 namespace dartplan::encodings {
 
 using ground::Conjunction;
@@ -11,8 +13,6 @@ using ground::Happening;
 using ground::HappeningId;
 
 namespace {
-
-bool numeric_free(const Conjunction& c) { return c.numeric.empty(); }
 
 std::int64_t units(const Rational& seconds_value, bool round_up, bool round_down) {
   const Rational scaled = seconds_value * Rational(1000);
@@ -64,72 +64,11 @@ void StepEncoding::add(const z3::expr& assertion) {
 }
 
 void StepEncoding::prepare() {
-  if (!task_.timed_literals.empty()) throw UnsupportedTask("timed initial literals are not supported by the encodings yet");
-  for (const Conjunction& goal : task_.goal) {
-    if (!numeric_free(goal)) throw UnsupportedTask("numeric goal conditions are not supported by the encodings yet");
-  }
-  for (const GroundAction& action : task_.actions) {
-    if (!numeric_free(action.invariant)) {
-      throw UnsupportedTask("numeric conditions (in " + ground::action_name(task_, action) +
-                            ") are not supported by the encodings yet");
-    }
-  }
-  for (const Happening& h : task_.happenings) {
-    bool numeric = !numeric_free(h.condition) || !h.effects.numeric.empty();
-    for (const ground::ConditionalEffect& c : h.conditional) {
-      numeric = numeric || !numeric_free(c.at_start) || !numeric_free(c.at_end) || !c.effects.numeric.empty();
-      if (!c.over_all.empty()) {
-        throw UnsupportedTask("an 'over all' condition of a conditional effect (in " +
-                              ground::action_name(task_, task_.action(h.action)) + ") is not supported");
-      }
-    }
-    if (numeric) {
-      throw UnsupportedTask("numeric fluents (in " + ground::action_name(task_, task_.action(h.action)) +
-                            ") are not supported by the encodings yet");
-    }
-  }
-
+  require_expressible(task_, /*conditional_effects_ok=*/true, "the step encodings");
   durations_ = unit_durations(task_);
   happening_layer_.resize(task_.happenings.size());
-  touches_by_happening_.resize(task_.happenings.size());
   for (std::size_t i = 0; i < task_.happenings.size(); ++i) happening_layer_[i] = task_.happenings[i].layer;
-  auto touch = [&](HappeningId h, ground::AtomId a, std::uint8_t role) {
-    touches_by_happening_[h.index()].push_back({a.value, role});
-  };
-  auto reads = [&](HappeningId h, const Conjunction& c) {
-    for (const ground::Literal& l : c.literals) touch(h, l.atom, kRead);
-  };
-  auto changes = [&](HappeningId h, const ground::EffectList& e) {
-    for (const ground::AtomId a : e.adds) touch(h, a, kAdd);
-    for (const ground::AtomId a : e.deletes) touch(h, a, kDelete);
-  };
-  for (const GroundAction& action : task_.actions) {
-    for (const HappeningId h : {action.start, action.end}) {
-      const Happening& happening = task_.happening(h);
-      reads(h, happening.condition);
-      reads(h, action.invariant);
-      changes(h, happening.effects);
-      for (const ground::ConditionalEffect& c : happening.conditional) {
-        reads(h, c.at_start);
-        reads(h, c.at_end);
-        if (happening.kind == Happening::Kind::kEnd) reads(action.start, c.at_start);
-        changes(h, c.effects);
-      }
-      if (!action.durative) break;
-    }
-  }
-  for (std::vector<AtomTouch>& list : touches_by_happening_) {
-    std::sort(list.begin(), list.end(), [](const AtomTouch& a, const AtomTouch& b) { return a.atom < b.atom; });
-    std::vector<AtomTouch> merged;
-    for (const AtomTouch& t : list) {
-      if (!merged.empty() && merged.back().atom == t.atom) {
-        merged.back().roles |= t.roles;
-      } else {
-        merged.push_back(t);
-      }
-    }
-    list = std::move(merged);
-  }
+  touches_by_happening_ = atom_touches(task_);
 
   std::vector<z3::expr> initial(task_.atoms.size(), context_.bool_val(false));
   for (const ground::AtomId a : task_.initial_atoms) initial[a.index()] = context_.bool_val(true);

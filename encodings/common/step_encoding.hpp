@@ -14,6 +14,7 @@
 
 #include "dartplan/encodings/encoding.hpp"
 #include "dartplan/ground/ground_task.hpp"
+#include "touches.hpp"
 
 namespace dartplan::encodings {
 
@@ -30,8 +31,6 @@ class StepEncoding : public Encoding {
   EncodingSize size() const override { return size_; }
 
  protected:
-  // How a happening touches an atom, as the validator counts it.
-  enum Role : std::uint8_t { kRead = 1, kAdd = 2, kDelete = 4 };
   struct Occurrence {
     ground::HappeningId happening;
     z3::expr x;  // it happens at this step
@@ -60,10 +59,6 @@ class StepEncoding : public Encoding {
   EncodingOptions options_;
 
  private:
-  struct AtomTouch {
-    std::uint32_t atom;
-    std::uint8_t roles;
-  };
   void prepare();
   z3::expr holds(const ground::Conjunction& c, const std::vector<z3::expr>& state) const;
   z3::expr any_of(const std::vector<z3::expr>& literals) const;

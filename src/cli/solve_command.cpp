@@ -94,8 +94,9 @@ ExitCode run_solve(const std::vector<std::string>& args) {
       "memory-limit", po::value<std::size_t>(), "megabytes for Z3 (the process may use a little more)")(
       "horizon", po::value<std::size_t>(), "solve with exactly this many steps")(
       "epsilon", po::value<std::string>()->default_value("0.001"), "separation of interfering happenings")(
-      "encoding", po::value<std::string>()->default_value("parallel"), "parallel or sequential")(
+      "encoding", po::value<std::string>()->default_value("parallel"), "parallel, sequential or causal")(
       "anytime", "after the best makespan for a horizon, try longer horizons while time remains")(
+      "no-warm-start", "causal encoding: do not start from a plan of the quick sequential search")(
       "dump-smt2", po::value<std::string>(), "write the formula of the last check to FILE (z3 FILE reads it)")(
       "json", "print the plan, makespan, status and statistics as JSON")(
       "out", po::value<std::string>(), "write the plan to FILE instead of stdout")(
@@ -119,9 +120,12 @@ ExitCode run_solve(const std::vector<std::string>& args) {
   solve_options.encoding = vm["encoding"].as<std::string>();
   const std::vector<std::string> names = encodings::encoding_names();
   if (std::find(names.begin(), names.end(), solve_options.encoding) == names.end()) {
-    throw UsageError("unknown encoding '" + solve_options.encoding + "' (known: parallel, sequential)");
+    std::string known;
+    for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
+    throw UsageError("unknown encoding '" + solve_options.encoding + "' (known: " + known + ")");
   }
   solve_options.anytime = vm.count("anytime") != 0U;
+  solve_options.warm_start = vm.count("no-warm-start") == 0U;
   if (vm.count("horizon") != 0U) {
     solve_options.horizon = vm["horizon"].as<std::size_t>();
     if (*solve_options.horizon == 0) throw UsageError("--horizon must be at least 1");

@@ -10,10 +10,12 @@
 
 namespace dartplan::solve {
 
-std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task, std::int64_t epsilon_units) {
-  constexpr std::int64_t kNever = INT64_MAX;
+EarliestTimes earliest_times(const ground::GroundTask& task, std::int64_t epsilon_units) {
   const std::vector<encodings::UnitDuration> durations = encodings::unit_durations(task);
-  std::vector<std::int64_t> earliest(task.atoms.size(), kNever);
+  EarliestTimes out;
+  std::vector<std::int64_t>& earliest = out.atoms;
+  earliest.assign(task.atoms.size(), kNever);
+  out.happenings.assign(task.happenings.size(), kNever);
   std::vector<bool> initial(task.atoms.size(), false);
   std::vector<bool> final_atom(task.atoms.size(), false);
   for (const ground::AtomId a : task.initial_atoms) initial[a.index()] = true;
@@ -75,6 +77,7 @@ std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task,
     }
     if (fired[id]) continue;
     fired[id] = true;
+    out.happenings[id] = time;
     const ground::Happening& h = task.happenings[id];
     auto added = [&](const ground::EffectList& e) {
       for (const ground::AtomId a : e.adds) {
@@ -89,12 +92,21 @@ std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task,
     }
   }
 
+  return out;
+}
+
+std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task, std::int64_t epsilon_units) {
+  return makespan_lower_bound(task, earliest_times(task, epsilon_units));
+}
+
+std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task, const EarliestTimes& times) {
+  const std::vector<std::int64_t>& earliest = times.atoms;
   std::optional<std::int64_t> best;
   for (const ground::Conjunction& disjunct : task.goal) {
     std::int64_t bound = 0;
     for (const ground::Literal& l : disjunct.literals) {
       if (!l.positive) continue;
-      if (!final_atom[l.atom.index()]) {
+      if (earliest[l.atom.index()] == kNever) {
         bound = kNever;
         break;
       }

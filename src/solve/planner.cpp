@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
 
 #include "dartplan/solve/lower_bound.hpp"
+#include "dartplan/solve/sequential_search.hpp"
 
 namespace dartplan::solve {
 
@@ -78,12 +80,13 @@ double Planner::elapsed() const { return now_seconds() - started_; }
 
 bool Planner::out_of_time() const { return interrupted_ || elapsed() >= options_.time_limit_seconds; }
 
-z3::check_result Planner::check(z3::solver& solver, const z3::expr_vector& assumptions) {
+z3::check_result Planner::check(z3::solver& solver, const z3::expr_vector& assumptions, double at_most_seconds) {
   // Z3's timeout is per check. Updating solver parameters is not free (small parts make many
-  // quick checks), so it is lowered only once a second has passed: a check overruns the time
+  // quick checks), so it is changed only when it is a second off: a check overruns the time
   // limit by at most that.
-  const double remaining_ms = std::clamp((options_.time_limit_seconds - elapsed()) * 1000.0, 1.0, 4.0e9);
-  if (timeout_ms_ == 0 || remaining_ms + 1000.0 < static_cast<double>(timeout_ms_)) {
+  const double remaining_ms =
+      std::clamp(std::min(options_.time_limit_seconds - elapsed(), at_most_seconds) * 1000.0, 1.0, 4.0e9);
+  if (timeout_ms_ == 0 || std::abs(remaining_ms - static_cast<double>(timeout_ms_)) > 1000.0) {
     timeout_ms_ = static_cast<unsigned>(remaining_ms);
     z3::params params(*context_);
     params.set("timeout", timeout_ms_);
@@ -161,7 +164,9 @@ SolveResult Planner::search() {
   }
   const std::int64_t epsilon_units =
       std::max<std::int64_t>(1, (options_.epsilon * Rational(kUnitsPerSecond)).ceil_int().value_or(1));
-  result_.lower_bound = makespan_lower_bound(task_, epsilon_units);
+  const EarliestTimes earliest = earliest_times(task_, epsilon_units);
+  const encodings::EncodingOptions encoding_options{epsilon_units, earliest.happenings};
+  result_.lower_bound = makespan_lower_bound(task_, earliest);
   if (!result_.lower_bound) {
     return finish(Outcome::kUnsolvable, "the goal is unreachable once durations are taken into account");
   }
@@ -181,12 +186,11 @@ SolveResult Planner::search() {
     }
     first = std::min(first, layers);
   }
-  if (options_.horizon) first = *options_.horizon;
-  observer_.on_start(result_.lower_bound, first);
-
   z3::solver solver(*context_, z3::solver::simple());
   const std::unique_ptr<encodings::Encoding> encoding =
-      encodings::make_encoding(options_.encoding, task_, *context_, solver, {epsilon_units});
+      encodings::make_encoding(options_.encoding, task_, *context_, solver, encoding_options);
+  first = options_.horizon ? *options_.horizon : encoding->first_horizon(first);
+  observer_.on_start(result_.lower_bound, first);
   while (encoding->steps() < first) encoding->add_step();
 
   bool have_plan = false;
@@ -196,6 +200,8 @@ SolveResult Planner::search() {
     TimedPlan plan = extract(model, *encoding);
     const std::string problem = checker_(plan);
     if (!problem.empty()) return std::optional<std::string>(problem);
+    // A warm-started model may place actions the given plan lacks after its end: keep the better.
+    if (have_plan && plan.makespan > result_.plan.makespan) return std::optional<std::string>();
     result_.plan = std::move(plan);
     result_.outcome = Outcome::kPlan;
     result_.stats.horizon = encoding->steps();
@@ -228,40 +234,82 @@ SolveResult Planner::search() {
     }
   };
 
+  // Where the encoding can start from a given plan, a quick sequential search provides one: a
+  // first answer, and (assumed once) a model from which the solver's search goes on.
+  std::optional<z3::expr_vector> warm_start;
+  if (options_.warm_start && encoding->plan_literals({})) {
+    const SequentialSearchLimits limits{std::min(options_.time_limit_seconds / 10, 30.0), 2'000'000, &interrupted_};
+    if (const auto actions = find_sequential_plan(task_, limits)) {
+      TimedPlan seed = sequential_schedule(task_, *actions, epsilon_units);  // steps in execution order
+      const std::string problem = checker_(seed);
+      if (!problem.empty()) return finish(Outcome::kRejectedPlan, "the plan of the sequential search: " + problem);
+      result_.plan = std::move(seed);
+      result_.outcome = Outcome::kPlan;
+      have_plan = true;
+      observer_.on_plan(result_.plan, 0);
+      std::vector<encodings::PlannedAction> planned;
+      for (const TimedStep& step : result_.plan.steps) planned.push_back({step.action, step.start});
+      warm_start = encoding->plan_literals(planned);
+    }
+  }
+
+  bool tried_lower_bound = false;
+  bool bisect_now = false;  // the warm start gave this horizon's first plan
   for (;;) {
     if (out_of_time()) break;
     const z3::expr horizon = encoding->horizon_literal();
     observer_.on_encoded(encoding->steps(), encoding->size(), elapsed());
     z3::expr_vector assumptions(*context_);
     assumptions.push_back(horizon);
+    if (warm_start) {
+      for (const z3::expr& l : *warm_start) assumptions.push_back(l);
+      const z3::check_result w = check(solver, assumptions);
+      observer_.on_check(encoding->steps(), std::nullopt, "warm start: " + check_text(w), encoding->size(), elapsed());
+      if (w == z3::sat) {
+        if (auto problem = accept(solver.get_model())) return finish(Outcome::kRejectedPlan, *problem);
+        bisect_now = true;
+      }
+      warm_start.reset();
+      assumptions.resize(1);
+    }
     std::int64_t proven_below = *result_.lower_bound;  // at this horizon, no plan has a smaller makespan
-    if (!have_plan && encoding->steps() == first) {
+    if (encoding->steps() == first && !tried_lower_bound) {
+      tried_lower_bound = true;
       // Optimistically ask for the lower bound first, at the first horizon: where it is tight
       // (the published instances, mostly) one check finds the plan and proves it optimal.
       // Later horizons skip it: there an unsatisfiable bound only doubles the work.
+      // It gets a tenth of the time: where the bound is loose, proving it so can cost more than
+      // finding a plan (routes through passing loops).
       assumptions.push_back(bound_literal(*result_.lower_bound));
-      const z3::check_result o = check(solver, assumptions);
+      const z3::check_result o = check(solver, assumptions, options_.time_limit_seconds / 10);
       observer_.on_check(encoding->steps(), *result_.lower_bound,
                          check_text(o) + (last_unknown_.empty() ? "" : " (" + last_unknown_ + ")"), encoding->size(),
                          elapsed());
-      if (o == z3::unknown) break;
+      if (o == z3::unknown && out_of_time()) break;
       if (o == z3::sat) {
         if (auto problem = accept(solver.get_model())) return finish(Outcome::kRejectedPlan, *problem);
         if (auto problem = drop_useless_actions(horizon)) return finish(Outcome::kRejectedPlan, *problem);
         result_.status = MakespanStatus::kOptimal;
         return finish(Outcome::kPlan, "the makespan equals the lower bound");
       }
-      proven_below = *result_.lower_bound + 1;
+      if (o == z3::unsat) proven_below = *result_.lower_bound + 1;
       assumptions.resize(1);
-    } else if (have_plan) {
-      assumptions.push_back(bound_literal(result_.plan.makespan - 1));
     }
-    const z3::check_result r = check(solver, assumptions);
-    observer_.on_check(encoding->steps(), have_plan ? std::optional<std::int64_t>(result_.plan.makespan - 1) : std::nullopt,
-                       check_text(r) + (last_unknown_.empty() ? "" : " (" + last_unknown_ + ")"), encoding->size(), elapsed());
+    if (have_plan) assumptions.push_back(bound_literal(result_.plan.makespan - 1));
+    // After a warm start the model is the given plan: asking for just below it first costs more
+    // than bisecting at once (measured on routes through passing loops).
+    const bool warm = bisect_now;
+    bisect_now = false;
+    const z3::check_result r = warm ? z3::sat : check(solver, assumptions);
+    if (!warm) {
+      observer_.on_check(encoding->steps(), have_plan ? std::optional<std::int64_t>(result_.plan.makespan - 1) : std::nullopt,
+                         check_text(r) + (last_unknown_.empty() ? "" : " (" + last_unknown_ + ")"), encoding->size(), elapsed());
+    }
     if (r == z3::unknown) break;
     if (r == z3::sat) {
-      if (auto problem = accept(solver.get_model())) return finish(Outcome::kRejectedPlan, *problem);
+      if (!warm) {
+        if (auto problem = accept(solver.get_model())) return finish(Outcome::kRejectedPlan, *problem);
+      }
       // Tighten at this horizon by bisection between what is proven impossible and the best
       // plan: each check asks for a makespan at most `mid`.
       for (;;) {
@@ -295,8 +343,12 @@ SolveResult Planner::search() {
         return finish(Outcome::kPlan, "no shorter plan with " + std::to_string(encoding->steps()) + " steps");
       }
     } else if (have_plan) {
-      result_.stats.proven_horizon = encoding->steps();  // anytime: no shorter plan here either
-      if (options_.horizon) return finish(Outcome::kPlan, "no shorter plan with " + std::to_string(encoding->steps()) + " steps");
+      // No shorter plan at this horizon than the one found at a smaller one or by the search.
+      result_.stats.proven_horizon = encoding->steps();
+      result_.status = MakespanStatus::kOptimalForHorizon;
+      if (!options_.anytime || options_.horizon) {
+        return finish(Outcome::kPlan, "no shorter plan with " + std::to_string(encoding->steps()) + " steps");
+      }
     } else if (options_.horizon) {
       return finish(Outcome::kNoPlan, "no plan with " + std::to_string(encoding->steps()) + " steps");
     }

@@ -1,4 +1,4 @@
-// The planner on temporal fixtures with known optimal makespans, with both encodings; every plan
+// The planner on temporal fixtures with known optimal makespans, with every encoding; every plan
 // is validated as printed (the planner's checker), and the encodings must agree.
 
 #include <gtest/gtest.h>
@@ -28,7 +28,7 @@ struct Solved {
 };
 
 std::unique_ptr<Solved> solve_with(pddl::Domain domain, const std::string& problem_text, const std::string& encoding,
-                                   const std::string& problem_path = "") {
+                                   const std::string& problem_path = "", bool warm_start = true) {
   auto s = std::make_unique<Solved>();
   s->domain = std::move(domain);
   s->problem = problem_path.empty() ? pddl::parse_problem_text(s->domain, problem_text)
@@ -37,6 +37,7 @@ std::unique_ptr<Solved> solve_with(pddl::Domain domain, const std::string& probl
   solve::SolveOptions options;
   options.encoding = encoding;
   options.time_limit_seconds = 60;
+  options.warm_start = warm_start;
   solve::SolveObserver quiet;
   solve::Planner planner(s->task, options, quiet, solve::validating_checker(s->domain, s->problem, s->task, options.epsilon));
   s->result = planner.solve();
@@ -90,6 +91,20 @@ const char* kInvariantDomain = R"((define (domain invariant) (:requirements :dur
 
 // Ringing twice gives `full`: the second ring's end finds `half` from the first. One ground
 // action may not overlap itself, in steps or in time, so the second ring starts after the first.
+// A switch thrown on, off and on again: turn-on happens twice (the causal encoding needs two
+// copies of it). Each job runs while the switch holds still, an ε after it was thrown.
+const char* kToggleDomain = R"((define (domain toggle) (:requirements :durative-actions)
+  (:predicates (on) (off) (done1) (done2) (done3))
+  (:durative-action turn-on :parameters () :duration (= ?duration 1)
+    :condition (at start (off)) :effect (and (at start (not (off))) (at end (on))))
+  (:durative-action turn-off :parameters () :duration (= ?duration 1)
+    :condition (at start (on)) :effect (and (at start (not (on))) (at end (off))))
+  (:durative-action job1 :parameters () :duration (= ?duration 1) :condition (over all (on)) :effect (at end (done1)))
+  (:durative-action job2 :parameters () :duration (= ?duration 1)
+    :condition (and (at start (done1)) (over all (off))) :effect (at end (done2)))
+  (:durative-action job3 :parameters () :duration (= ?duration 1)
+    :condition (and (at start (done2)) (over all (on))) :effect (at end (done3)))))";
+
 const char* kBellDomain = R"((define (domain bell) (:requirements :durative-actions :conditional-effects)
   (:predicates (half) (full))
   (:durative-action ring :parameters () :duration (= ?duration 10) :condition ()
@@ -117,14 +132,29 @@ const std::vector<Case> kCases{
     {"invariant", kInvariantDomain,
      "(define (problem p) (:domain invariant) (:init (door-open)) (:goal (and (painted) (closed-once))))",
      "4.001", false},
+    {"toggle", kToggleDomain, "(define (problem p) (:domain toggle) (:init (off)) (:goal (done3)))", "6.005", false},
     {"no-self-overlap", kBellDomain, "(define (problem p) (:domain bell) (:init) (:goal (full)))", "20.001", false},
 };
 
 class PlannerFixtures : public ::testing::TestWithParam<Case> {};
 
-TEST_P(PlannerFixtures, BothEncodingsFindTheOptimalMakespan) {
+TEST_P(PlannerFixtures, EveryEncodingFindsTheOptimalMakespan) {
   const Case& c = GetParam();
-  for (const char* encoding : {"parallel", "sequential"}) {
+  for (const char* encoding : {"parallel", "sequential", "causal"}) {
+    if (std::string(encoding) == "causal" && std::string(c.domain).find("(when") != std::string::npos) {
+      // Not expressible there yet, and refused by name rather than solved wrongly.
+      EXPECT_THROW(
+          {
+            try {
+              (void)solve_with(pddl::parse_domain_text(c.domain), c.problem, encoding);
+            } catch (const encodings::UnsupportedTask& e) {
+              EXPECT_NE(std::string(e.what()).find("conditional effects"), std::string::npos) << e.what();
+              throw;
+            }
+          },
+          encodings::UnsupportedTask);
+      continue;
+    }
     const auto s = solve_with(pddl::parse_domain_text(c.domain), c.problem, encoding);
     ASSERT_EQ(s->result.outcome, solve::Outcome::kPlan) << encoding << ": " << s->result.reason << "\n" << s->text;
     EXPECT_EQ(solve::units_text(s->result.plan.makespan), c.makespan) << encoding << "\n" << s->text;
@@ -148,9 +178,20 @@ TEST(Planner, ProvesUnsolvableFromTheRelaxation) {
   EXPECT_EQ(s->result.outcome, solve::Outcome::kUnsolvable) << s->result.reason;
 }
 
-TEST(Planner, SolvesTheSixPointExampleWithThePapersActions) {
+TEST(Planner, TheCausalEncodingAddsACopyWhenAnActionMustRepeat) {
+  const auto s = solve_with(pddl::parse_domain_text(kToggleDomain),
+                            "(define (problem p) (:domain toggle) (:init (off)) (:goal (done3)))", "causal", "",
+                            /*warm_start=*/false);
+  ASSERT_EQ(s->result.outcome, solve::Outcome::kPlan) << s->result.reason;
+  EXPECT_EQ(s->result.stats.horizon, 2U);  // one copy of turn-on is not enough
+  EXPECT_EQ(solve::units_text(s->result.plan.makespan), "6.005") << s->text;
+}
+
+class SixPointExample : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SixPointExample, IsSolvedWithThePapersActions) {
   const std::string root = source_dir();
-  const auto s = solve_with(pddl::parse_domain_file(root + "/domains/railway/domain.pddl"), "", "parallel",
+  const auto s = solve_with(pddl::parse_domain_file(root + "/domains/railway/domain.pddl"), "", GetParam(),
                             root + "/problems/railway/example.pddl");
   ASSERT_EQ(s->result.outcome, solve::Outcome::kPlan) << s->result.reason;
   // Table 1 of the paper as validated in the CLI tests: 134.640 with the ε-separations.
@@ -167,6 +208,19 @@ TEST(Planner, SolvesTheSixPointExampleWithThePapersActions) {
   EXPECT_EQ(actions, table1) << s->text;
 }
 
+INSTANTIATE_TEST_SUITE_P(Encodings, SixPointExample, ::testing::Values("parallel", "causal"));
+
+// A hand-built route (tools/route-instance.sh 2 2): two trains in opposite directions through
+// two passing loops, stopping at both. Long chains of moves are what the causal encoding is for.
+TEST(Planner, TheCausalEncodingSolvesARouteThroughPassingLoops) {
+  const std::string root = source_dir();
+  const auto s = solve_with(pddl::parse_domain_file(root + "/domains/railway/domain.pddl"), "", "causal",
+                            root + "/tests/fixtures/solve/route-2-2.pddl");
+  ASSERT_EQ(s->result.outcome, solve::Outcome::kPlan) << s->result.reason;  // validated as printed
+  EXPECT_GE(s->result.plan.makespan, *s->result.lower_bound);
+  EXPECT_GE(s->result.plan.steps.size(), 18U) << s->text;  // 14 drives and 4 boardings at least
+}
+
 TEST(Planner, SolvesPublishedInstanceP1Optimally) {
   const std::string shared = shared_dir();
   if (shared.empty()) GTEST_SKIP() << "../shared is absent";
@@ -178,7 +232,7 @@ TEST(Planner, SolvesPublishedInstanceP1Optimally) {
 }
 
 // Random job-shop-like instances: jobs of random durations on a few machines, some jobs needing
-// another job done first. Both encodings must find valid plans of the same optimal makespan.
+// another job done first. Every encoding must find valid plans of the same optimal makespan.
 TEST(Planner, RandomSchedulingInstancesAgreeAcrossEncodings) {
   const char* domain = R"((define (domain shop) (:requirements :typing :durative-actions :numeric-fluents)
   (:types job machine)
@@ -214,11 +268,13 @@ TEST(Planner, RandomSchedulingInstancesAgreeAcrossEncodings) {
     const std::string problem = "(define (problem r) (:domain shop) (:objects" + objects + " - machine) (:init" + init +
                                 ") (:goal (and" + goal + ")))";
     const auto parallel = solve_with(pddl::parse_domain_text(domain), problem, "parallel");
-    const auto sequential = solve_with(pddl::parse_domain_text(domain), problem, "sequential");
     ASSERT_EQ(parallel->result.outcome, solve::Outcome::kPlan) << problem << "\n" << parallel->result.reason;
-    ASSERT_EQ(sequential->result.outcome, solve::Outcome::kPlan) << problem << "\n" << sequential->result.reason;
-    EXPECT_EQ(parallel->result.plan.makespan, sequential->result.plan.makespan)
-        << problem << "\nparallel:\n" << parallel->text << "sequential:\n" << sequential->text;
+    for (const char* other : {"sequential", "causal"}) {
+      const auto s = solve_with(pddl::parse_domain_text(domain), problem, other);
+      ASSERT_EQ(s->result.outcome, solve::Outcome::kPlan) << other << "\n" << problem << "\n" << s->result.reason;
+      EXPECT_EQ(parallel->result.plan.makespan, s->result.plan.makespan)
+          << problem << "\nparallel:\n" << parallel->text << other << ":\n" << s->text;
+    }
   }
 }
 

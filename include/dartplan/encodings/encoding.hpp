@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,6 +27,8 @@ class UnsupportedTask : public std::runtime_error {
 
 struct EncodingOptions {
   std::int64_t epsilon_units = 1;  // ε in units of the resolution (at least 1)
+  // By happening: no occurrence is earlier than this (units), INT64_MAX: none; empty: no bounds.
+  std::vector<std::int64_t> earliest;
 };
 
 // One happening of the plan the model describes: which, when (in units), at which step.
@@ -33,6 +36,12 @@ struct ScheduledHappening {
   ground::HappeningId happening;
   std::int64_t time = 0;
   std::size_t step = 0;
+};
+
+// An action of a plan found by other means, and when it starts (units).
+struct PlannedAction {
+  ground::ActionId action;
+  std::int64_t start = 0;
 };
 
 struct EncodingSize {
@@ -53,9 +62,18 @@ class Encoding {
   // Adds the next step (the first call adds step 1).
   virtual void add_step() = 0;
   virtual std::size_t steps() const = 0;
+  // The horizon to try first, given the relaxed layer of the goal: step encodings need at least
+  // that many steps; other encodings count their horizon differently.
+  virtual std::size_t first_horizon(std::size_t relaxed_layers) const { return relaxed_layers; }
   // Assumed, this literal requires the goal to hold after the last step and every started
   // action to have ended by then.
   virtual z3::expr horizon_literal() = 0;
+  // Literals that, assumed, make the model this plan (each action started at its time, in the
+  // order given), so a plan found by other means can start the search; nullopt if the encoding
+  // cannot say that. Called before the horizon literal of the current horizon is taken.
+  virtual std::optional<z3::expr_vector> plan_literals(const std::vector<PlannedAction>& /*plan*/) {
+    return std::nullopt;
+  }
   // The makespan (in units): the time of the last happening.
   virtual const z3::expr& makespan() const = 0;
   virtual std::vector<ScheduledHappening> schedule(const z3::model& model) const = 0;
@@ -73,7 +91,7 @@ struct UnitDuration {
 };
 std::vector<UnitDuration> unit_durations(const ground::GroundTask& task);
 
-// "parallel" (the default) or "sequential"; throws std::invalid_argument for another name.
+// "parallel" (the default), "sequential" or "causal"; throws std::invalid_argument for another name.
 std::unique_ptr<Encoding> make_encoding(const std::string& name, const ground::GroundTask& task, z3::context& context,
                                         z3::solver& solver, const EncodingOptions& options);
 std::vector<std::string> encoding_names();

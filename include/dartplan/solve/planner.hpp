@@ -29,6 +29,8 @@ struct SolveOptions {
   std::optional<std::size_t> horizon;          // solve this number of steps only
   std::size_t max_horizon = 100000;
   bool anytime = false;  // after optimal-for-horizon, try longer horizons while time remains
+  // Where the encoding can start from a plan (causal), find one by sequential search first.
+  bool warm_start = true;
   std::string dump_smt2;  // if set: write the formula of the last check there, assumptions asserted
   std::size_t threads = 0;  // for independent parts: 0 = one per core
 };
@@ -97,7 +99,8 @@ class Planner {
   TimedPlan extract(const z3::model& model, const encodings::Encoding& encoding) const;
   double elapsed() const;
   bool out_of_time() const;
-  z3::check_result check(z3::solver& solver, const z3::expr_vector& assumptions);
+  // A check under the time limit, and under `at_most_seconds` if that is sooner.
+  z3::check_result check(z3::solver& solver, const z3::expr_vector& assumptions, double at_most_seconds = 1e9);
   void dump(z3::solver& solver, const z3::expr_vector& assumptions) const;
 
   const ground::GroundTask& task_;

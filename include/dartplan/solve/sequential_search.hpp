@@ -1,0 +1,35 @@
+#pragma once
+
+// A quick way to some plan: greedy best-first search over the ground task with one action at a
+// time, each running from start to end before the next starts (an ε apart), guided by the
+// additive relaxed-plan heuristic. Such a plan is valid whenever it is found (tasks that need
+// concurrency have none) and is usually far from the shortest makespan; the solve loop uses it
+// as a first answer and as a warm start for encodings that can take one.
+
+#include <atomic>
+#include <optional>
+#include <vector>
+
+#include "dartplan/encodings/encoding.hpp"
+#include "dartplan/ground/ground_task.hpp"
+#include "dartplan/solve/timed_plan.hpp"
+
+namespace dartplan::solve {
+
+struct SequentialSearchLimits {
+  double seconds = 10;
+  std::size_t max_states = 2'000'000;
+  const std::atomic<bool>* interrupted = nullptr;
+};
+
+// The actions of a plan in execution order, or nullopt if none was found within the limits.
+// Tasks with conditional effects or numeric fluents are not searched (nullopt).
+std::optional<std::vector<ground::ActionId>> find_sequential_plan(const ground::GroundTask& task,
+                                                                   const SequentialSearchLimits& limits);
+
+// Those actions one after another, each an ε after the previous one ended, with the durations
+// the encodings use.
+TimedPlan sequential_schedule(const ground::GroundTask& task, const std::vector<ground::ActionId>& actions,
+                              std::int64_t epsilon_units);
+
+}  // namespace dartplan::solve

@@ -1,0 +1,292 @@
+#include "dartplan/solve/sequential_search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <queue>
+#include <tuple>
+#include <unordered_map>
+#include <utility>
+
+namespace dartplan::solve {
+
+using ground::GroundAction;
+using ground::Literal;
+
+namespace {
+
+using State = std::vector<std::uint64_t>;  // one bit per atom
+
+bool test(const State& s, std::uint32_t atom) { return ((s[atom / 64] >> (atom % 64)) & 1U) != 0; }
+void set(State& s, std::uint32_t atom, bool value) {
+  const std::uint64_t bit = std::uint64_t{1} << (atom % 64);
+  s[atom / 64] = value ? (s[atom / 64] | bit) : (s[atom / 64] & ~bit);
+}
+
+struct StateHash {
+  std::size_t operator()(const State& s) const {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (const std::uint64_t w : s) h = (h ^ w) * 1099511628211ULL;
+    return static_cast<std::size_t>(h);
+  }
+};
+
+// One action run from start to end with nothing in between.
+struct MacroAction {
+  std::vector<Literal> before;  // read before the start
+  std::vector<Literal> during;  // read after the start's effects (invariant and end condition)
+  std::vector<std::uint32_t> start_adds, start_deletes, end_adds, end_deletes;
+  std::vector<std::uint32_t> relaxed_needs;  // positive atoms it needs from before it starts
+  std::vector<std::uint32_t> relaxed_adds;
+};
+
+bool holds(const State& s, const std::vector<Literal>& literals) {
+  for (const Literal& l : literals) {
+    if (test(s, l.atom.value) != l.positive) return false;
+  }
+  return true;
+}
+
+void apply(State& s, const std::vector<std::uint32_t>& deletes, const std::vector<std::uint32_t>& adds) {
+  for (const std::uint32_t a : deletes) set(s, a, false);
+  for (const std::uint32_t a : adds) set(s, a, true);
+}
+
+std::vector<std::uint32_t> ids(const std::vector<ground::AtomId>& atoms) {
+  std::vector<std::uint32_t> out;
+  for (const ground::AtomId a : atoms) out.push_back(a.value);
+  return out;
+}
+
+bool searchable(const ground::GroundTask& task) {
+  if (!task.timed_literals.empty() || !task.fluents.empty()) return false;
+  for (const ground::Happening& h : task.happenings) {
+    if (!h.conditional.empty() || !h.condition.numeric.empty() || !h.effects.numeric.empty()) return false;
+  }
+  for (const GroundAction& a : task.actions) {
+    if (!a.invariant.numeric.empty()) return false;
+  }
+  for (const ground::Conjunction& g : task.goal) {
+    if (!g.numeric.empty()) return false;
+  }
+  return true;
+}
+
+class Search {
+ public:
+  Search(const ground::GroundTask& task, const SequentialSearchLimits& limits) : task_(task), limits_(limits) {
+    const std::vector<encodings::UnitDuration> durations = encodings::unit_durations(task);
+    for (std::size_t i = 0; i < task.actions.size(); ++i) {
+      const GroundAction& a = task.actions[i];
+      if (!durations[i].usable) continue;
+      MacroAction m;
+      const ground::Happening& start = task.happening(a.start);
+      m.before = start.condition.literals;
+      m.start_adds = ids(start.effects.adds);
+      m.start_deletes = ids(start.effects.deletes);
+      if (a.durative) {
+        const ground::Happening& end = task.happening(a.end);
+        m.during = a.invariant.literals;
+        m.during.insert(m.during.end(), end.condition.literals.begin(), end.condition.literals.end());
+        m.end_adds = ids(end.effects.adds);
+        m.end_deletes = ids(end.effects.deletes);
+      }
+      auto need = [&](const Literal& l, bool after_start) {
+        if (!l.positive) return;
+        if (after_start && std::find(m.start_adds.begin(), m.start_adds.end(), l.atom.value) != m.start_adds.end()) return;
+        m.relaxed_needs.push_back(l.atom.value);
+      };
+      for (const Literal& l : m.before) need(l, false);
+      for (const Literal& l : m.during) need(l, true);
+      std::sort(m.relaxed_needs.begin(), m.relaxed_needs.end());
+      m.relaxed_needs.erase(std::unique(m.relaxed_needs.begin(), m.relaxed_needs.end()), m.relaxed_needs.end());
+      m.relaxed_adds = m.start_adds;
+      m.relaxed_adds.insert(m.relaxed_adds.end(), m.end_adds.begin(), m.end_adds.end());
+      macros_.emplace_back(static_cast<std::uint32_t>(i), std::move(m));
+    }
+    needed_by_.resize(task.atoms.size());
+    for (std::uint32_t m = 0; m < macros_.size(); ++m) {
+      for (const std::uint32_t a : macros_[m].second.relaxed_needs) needed_by_[a].push_back(m);
+    }
+  }
+
+  // Does executing these macros one after another from the initial state reach the goal?
+  bool reaches_goal(const std::vector<std::uint32_t>& plan) const {
+    State s = initial_state();
+    for (const std::uint32_t m : plan) {
+      const MacroAction& macro = macros_[m].second;
+      if (!holds(s, macro.before)) return false;
+      apply(s, macro.start_deletes, macro.start_adds);
+      if (!holds(s, macro.during)) return false;
+      apply(s, macro.end_deletes, macro.end_adds);
+    }
+    return is_goal(s);
+  }
+
+  // Drops, latest first, every action the plan reaches the goal without: what is left is
+  // needed, each action establishing something a later one or the goal reads.
+  std::vector<ground::ActionId> without_useless_actions(std::vector<std::uint32_t> plan) const {
+    for (std::size_t i = plan.size(); i-- > 0;) {
+      std::vector<std::uint32_t> shorter = plan;
+      shorter.erase(shorter.begin() + static_cast<std::ptrdiff_t>(i));
+      if (reaches_goal(shorter)) plan = std::move(shorter);
+    }
+    std::vector<ground::ActionId> out;
+    for (const std::uint32_t m : plan) out.push_back(ground::ActionId{macros_[m].first});
+    return out;
+  }
+
+  State initial_state() const {
+    State initial((task_.atoms.size() + 63) / 64, 0);
+    for (const ground::AtomId a : task_.initial_atoms) set(initial, a.value, true);
+    return initial;
+  }
+
+  std::optional<std::vector<ground::ActionId>> run() {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits_.seconds);
+    const State initial = initial_state();
+    struct Node {
+      std::uint32_t parent;
+      std::uint32_t macro;
+    };
+    std::vector<State> states{initial};
+    std::vector<Node> nodes{{UINT32_MAX, UINT32_MAX}};
+    std::unordered_map<State, std::uint32_t, StateHash> seen{{initial, 0}};
+    using Entry = std::tuple<std::uint64_t, std::uint32_t, std::uint32_t>;  // h, depth, node
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    std::vector<std::uint32_t> depth{0};
+    const auto h0 = heuristic(initial);
+    if (!h0) return std::nullopt;
+    open.emplace(*h0, 0, 0);
+    std::size_t expanded = 0;
+    while (!open.empty()) {
+      const auto [h, d, n] = open.top();
+      open.pop();
+      if (is_goal(states[n])) return without_useless_actions(path(nodes, n));
+      if ((++expanded & 63U) == 0 && (std::chrono::steady_clock::now() > deadline ||
+                                      (limits_.interrupted != nullptr && limits_.interrupted->load()))) {
+        return std::nullopt;
+      }
+      for (std::uint32_t m = 0; m < macros_.size(); ++m) {
+        const MacroAction& macro = macros_[m].second;
+        const State& s = states[n];
+        if (!holds(s, macro.before)) continue;
+        State next = s;
+        apply(next, macro.start_deletes, macro.start_adds);
+        if (!holds(next, macro.during)) continue;
+        apply(next, macro.end_deletes, macro.end_adds);
+        if (seen.count(next) != 0U) continue;
+        const auto hn = heuristic(next);
+        if (!hn) continue;
+        if (states.size() >= limits_.max_states) return std::nullopt;
+        const auto id = static_cast<std::uint32_t>(states.size());
+        seen.emplace(next, id);
+        states.push_back(std::move(next));
+        nodes.push_back({n, m});
+        depth.push_back(d + 1);
+        open.emplace(*hn, d + 1, id);
+      }
+    }
+    return std::nullopt;
+  }
+
+ private:
+  bool is_goal(const State& s) const {
+    for (const ground::Conjunction& g : task_.goal) {
+      if (holds(s, g.literals)) return true;
+    }
+    return false;
+  }
+
+  template <class Nodes>
+  static std::vector<std::uint32_t> path(const Nodes& nodes, std::uint32_t n) {
+    std::vector<std::uint32_t> out;
+    for (; nodes[n].parent != UINT32_MAX; n = nodes[n].parent) out.push_back(nodes[n].macro);
+    std::reverse(out.begin(), out.end());
+    return out;
+  }
+
+  // h_add with unit costs: the sum of the relaxed costs of the goal's positive atoms (of its
+  // cheapest disjunct); nullopt if the relaxation cannot reach the goal.
+  std::optional<std::uint64_t> heuristic(const State& s) {
+    constexpr std::uint64_t kInf = UINT64_MAX / 4;
+    cost_.assign(task_.atoms.size(), kInf);
+    missing_.resize(macros_.size());
+    accumulated_.assign(macros_.size(), 0);
+    using Item = std::pair<std::uint64_t, std::uint32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    for (std::uint32_t a = 0; a < task_.atoms.size(); ++a) {
+      if (test(s, a)) {
+        cost_[a] = 0;
+        queue.emplace(0, a);
+      }
+    }
+    auto fire = [&](std::uint32_t m) {
+      const std::uint64_t c = 1 + accumulated_[m];
+      for (const std::uint32_t a : macros_[m].second.relaxed_adds) {
+        if (c < cost_[a]) {
+          cost_[a] = c;
+          queue.emplace(c, a);
+        }
+      }
+    };
+    for (std::uint32_t m = 0; m < macros_.size(); ++m) {
+      missing_[m] = static_cast<std::uint32_t>(macros_[m].second.relaxed_needs.size());
+      if (missing_[m] == 0) fire(m);
+    }
+    std::vector<bool> done(task_.atoms.size(), false);
+    while (!queue.empty()) {
+      const auto [c, a] = queue.top();
+      queue.pop();
+      if (done[a] || c != cost_[a]) continue;
+      done[a] = true;
+      for (const std::uint32_t m : needed_by_[a]) {
+        accumulated_[m] += c;
+        if (--missing_[m] == 0) fire(m);
+      }
+    }
+    std::optional<std::uint64_t> best;
+    for (const ground::Conjunction& g : task_.goal) {
+      std::uint64_t sum = 0;
+      for (const Literal& l : g.literals) {
+        if (!l.positive) continue;
+        sum = cost_[l.atom.index()] >= kInf || sum >= kInf ? kInf : sum + cost_[l.atom.index()];
+      }
+      if (sum < kInf && (!best || sum < *best)) best = sum;
+    }
+    return best;
+  }
+
+  const ground::GroundTask& task_;
+  SequentialSearchLimits limits_;
+  std::vector<std::pair<std::uint32_t, MacroAction>> macros_;  // (action, macro)
+  std::vector<std::vector<std::uint32_t>> needed_by_;          // by atom: macros needing it
+  std::vector<std::uint64_t> cost_;
+  std::vector<std::uint32_t> missing_;
+  std::vector<std::uint64_t> accumulated_;
+};
+
+}  // namespace
+
+std::optional<std::vector<ground::ActionId>> find_sequential_plan(const ground::GroundTask& task,
+                                                                   const SequentialSearchLimits& limits) {
+  if (!searchable(task) || task.goal.empty()) return std::nullopt;
+  return Search(task, limits).run();
+}
+
+TimedPlan sequential_schedule(const ground::GroundTask& task, const std::vector<ground::ActionId>& actions,
+                              std::int64_t epsilon_units) {
+  const std::vector<encodings::UnitDuration> durations = encodings::unit_durations(task);
+  TimedPlan plan;
+  std::int64_t now = 0;
+  for (const ground::ActionId a : actions) {
+    const std::int64_t d = task.action(a).durative ? durations[a.index()].lower : 0;
+    plan.steps.push_back({a, now, d});
+    plan.makespan = now + d;
+    now += d + epsilon_units;
+  }
+  return plan;
+}
+
+}  // namespace dartplan::solve

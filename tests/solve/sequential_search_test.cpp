@@ -1,0 +1,84 @@
+// The quick sequential search: its plans are validated as printed, it drops what the goal does
+// not need, and it finds nothing where actions must overlap.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "dartplan/ground/grounder.hpp"
+#include "dartplan/ground/simplifier.hpp"
+#include "dartplan/solve/plan_validation.hpp"
+#include "dartplan/solve/sequential_search.hpp"
+#include "support/pddl_fixtures.hpp"
+
+namespace dartplan::testing {
+namespace {
+
+struct Searched {
+  pddl::Domain domain;
+  pddl::Problem problem;
+  ground::GroundTask task;
+  std::optional<std::vector<ground::ActionId>> actions;
+};
+
+Searched search(pddl::Domain domain, const std::string& problem_text, const std::string& problem_path = "") {
+  Searched s{std::move(domain), {}, {}, {}};
+  s.problem = problem_path.empty() ? pddl::parse_problem_text(s.domain, problem_text)
+                                   : pddl::parse_problem_file(s.domain, problem_path);
+  s.task = ground::simplify(ground::ground(s.domain, s.problem));
+  s.actions = solve::find_sequential_plan(s.task, {});
+  return s;
+}
+
+std::string validate(const Searched& s) {
+  const solve::TimedPlan plan = solve::sequential_schedule(s.task, *s.actions, 1);
+  return solve::validating_checker(s.domain, s.problem, s.task, Rational(1, 1000))(plan);
+}
+
+TEST(SequentialSearch, FindsAChainInOrderOneAfterAnother) {
+  const Searched s = search(pddl::parse_domain_text(R"((define (domain chain) (:requirements :durative-actions)
+  (:predicates (a) (b) (c) (noise))
+  (:durative-action do-a :parameters () :duration (= ?duration 2) :condition () :effect (at end (a)))
+  (:durative-action do-b :parameters () :duration (= ?duration 3) :condition (at start (a)) :effect (at end (b)))
+  (:durative-action do-c :parameters () :duration (= ?duration 4) :condition (at start (b)) :effect (at end (c)))
+  (:durative-action make-noise :parameters () :duration (= ?duration 1) :condition () :effect (at end (noise)))))"),
+                            "(define (problem p) (:domain chain) (:init) (:goal (c)))");
+  ASSERT_TRUE(s.actions);
+  ASSERT_EQ(s.actions->size(), 3U);  // nothing the goal does not need
+  EXPECT_EQ(ground::action_name(s.task, s.task.action(s.actions->back())), "(do-c)");
+  const solve::TimedPlan plan = solve::sequential_schedule(s.task, *s.actions, 1);
+  EXPECT_EQ(plan.makespan, 9002);  // 2 + 3 + 4 seconds and two ε gaps
+  EXPECT_EQ(validate(s), "");
+}
+
+TEST(SequentialSearch, FindsNothingWhereActionsMustOverlap) {
+  // Mending needs the match burning throughout, and the match goes out at its own end.
+  const Searched s = search(pddl::parse_domain_text(R"((define (domain match) (:requirements :durative-actions)
+  (:predicates (unused) (light) (handfree) (mended))
+  (:durative-action light-match :parameters () :duration (= ?duration 8) :condition (at start (unused))
+    :effect (and (at start (not (unused))) (at start (light)) (at end (not (light)))))
+  (:durative-action mend :parameters () :duration (= ?duration 5)
+    :condition (and (at start (handfree)) (over all (light)))
+    :effect (and (at start (not (handfree))) (at end (handfree)) (at end (mended))))))"),
+                            "(define (problem p) (:domain match) (:init (unused) (handfree)) (:goal (mended)))");
+  EXPECT_FALSE(s.actions);
+}
+
+TEST(SequentialSearch, MovesBothTrainsOfTheSixPointExample) {
+  const std::string root = source_dir();
+  const Searched s = search(pddl::parse_domain_file(root + "/domains/railway/domain.pddl"), "",
+                            root + "/problems/railway/example.pddl");
+  ASSERT_TRUE(s.actions);
+  EXPECT_EQ(validate(s), "");
+}
+
+TEST(SequentialSearch, FindsARouteThroughPassingLoops) {
+  const std::string root = source_dir();
+  const Searched s = search(pddl::parse_domain_file(root + "/domains/railway/domain.pddl"), "",
+                            root + "/tests/fixtures/solve/route-2-2.pddl");
+  ASSERT_TRUE(s.actions);
+  EXPECT_EQ(validate(s), "");
+}
+
+}  // namespace
+}  // namespace dartplan::testing
