@@ -106,14 +106,52 @@ std::optional<z3::expr_vector> CausalEncoding::plan_literals(const std::vector<P
     if (short_of_copies.empty()) break;
     add_copies(short_of_copies);
   }
-  z3::expr_vector literals(context_);
+  // The plan as a model: its copies used at its times, every other copy unused, and each
+  // condition supported by the latest producer before it (so the check only propagates).
+  std::vector<std::optional<std::pair<std::int64_t, std::int64_t>>> when(occurrences_.size());  // start, end
+  z3::expr_vector parts(context_);
   std::map<std::uint32_t, std::size_t> copy;
   for (const PlannedAction& p : plan) {
-    const Occurrence& o = occurrences_[copies_of_[p.action.value][copy[p.action.value]++]];
-    const z3::expr literal = new_bool("planned_" + std::to_string(++extensions_));
-    add(z3::implies(literal, o.used && o.start == context_.int_val(p.start)));
-    literals.push_back(literal);
+    const std::uint32_t o = copies_of_[p.action.value][copy[p.action.value]++];
+    const std::int64_t d = task_.actions[p.action.index()].durative ? durations_[p.action.index()].lower : 0;
+    when[o] = std::make_pair(p.start, p.start + d);
+    // Two bounds rather than an equation, which sends Z3 4.8 into a long search on large plans.
+    const z3::expr at = context_.int_val(p.start);
+    parts.push_back(occurrences_[o].used && occurrences_[o].start >= at && occurrences_[o].start <= at);
   }
+  for (std::size_t o = 0; o < occurrences_.size(); ++o) {
+    if (!when[o]) parts.push_back(!occurrences_[o].used);
+  }
+  auto event_time = [&](std::int32_t producer) -> std::optional<std::int64_t> {
+    if (producer == kInitially) return -1;
+    const Event& e = events_[static_cast<std::uint32_t>(producer)];
+    if (!when[e.occurrence]) return std::nullopt;
+    return e.is_end ? when[e.occurrence]->second : when[e.occurrence]->first;
+  };
+  for (const Need& need : needs_) {
+    std::int64_t read_at = INT64_MAX;  // a goal literal is read after everything
+    if (need.occurrence >= 0) {
+      const auto& w = when[static_cast<std::size_t>(need.occurrence)];
+      if (!w) continue;
+      read_at = need.condition->from_end ? w->second : w->first;
+    } else if (task_.goal.size() != 1) {
+      continue;  // which disjunct the plan reaches is not worked out here
+    }
+    const z3::expr* latest = nullptr;
+    std::int64_t latest_time = -2;
+    for (const auto& [producer, choice] : need.choices) {
+      const auto t = event_time(producer);
+      if (t && *t <= read_at && *t > latest_time) {
+        latest_time = *t;
+        latest = &choice;
+      }
+    }
+    if (latest != nullptr) parts.push_back(*latest);
+  }
+  const z3::expr literal = new_bool("planned_" + std::to_string(++extensions_));
+  add(z3::implies(literal, z3::mk_and(parts)));
+  z3::expr_vector literals(context_);
+  if (!plan.empty()) literals.push_back(literal);
   return literals;
 }
 
@@ -128,37 +166,20 @@ void CausalEncoding::add_copies(const std::vector<std::uint32_t>& actions) {
   for (std::size_t o = first_new_occurrence; o < occurrences_.size(); ++o) {
     const Occurrence& occurrence = occurrences_[o];
     for (const ConditionTemplate& c : conditions_[occurrence.action]) {
-      needs_.push_back({c.literal, static_cast<std::int32_t>(o), &c, occurrence.used, context_.bool_val(false)});
+      needs_.push_back({c.literal, static_cast<std::int32_t>(o), &c, occurrence.used, context_.bool_val(false), 0, false, {}});
     }
   }
   if (!goal_encoded_) {
     goal_encoded_ = true;
     for (std::size_t d = 0; d < task_.goal.size(); ++d) {
       for (const ground::Literal& l : task_.goal[d].literals) {
-        needs_.push_back({literal_of(l), -1, nullptr, goal_choices_[d], context_.bool_val(false)});
+        needs_.push_back({literal_of(l), -1, nullptr, goal_choices_[d], context_.bool_val(false), 0, false, {}});
       }
     }
   }
   for (Need& need : needs_) extend_support(need);
-  require_usefulness();
 }
 
-// A used copy must support some condition or goal: a plan with a copy that supports nothing
-// is still a plan without it, so this loses no plan and keeps the solver from wandering.
-void CausalEncoding::require_usefulness() {
-  for (std::size_t o = 0; o < occurrences_.size(); ++o) {
-    const bool first = useful_open_[o].is_false();
-    std::vector<z3::expr>& given = supports_given_[o];
-    if (!first && given.empty()) continue;
-    z3::expr_vector options(context_);
-    for (const z3::expr& choice : given) options.push_back(choice);
-    const z3::expr open = new_bool("useful" + std::to_string(o) + "_" + std::to_string(++extensions_));
-    options.push_back(open);
-    add(z3::implies(first ? occurrences_[o].used : useful_open_[o], z3::mk_or(options)));
-    useful_open_[o] = open;
-    given.clear();
-  }
-}
 
 void CausalEncoding::add_occurrence(std::uint32_t a) {
   const GroundAction& action = task_.actions[a];
@@ -193,8 +214,6 @@ void CausalEncoding::add_occurrence(std::uint32_t a) {
   const auto index = static_cast<std::uint32_t>(occurrences_.size());
   copies_of_[a].push_back(index);
   occurrences_.push_back({a, static_cast<std::uint32_t>(copies_of_[a].size() - 1), used, start, end});
-  supports_given_.emplace_back();
-  useful_open_.push_back(context_.bool_val(false));
   size_.occurrences += 1;
   events_.push_back({index, false});
   if (action.durative) {
@@ -325,7 +344,7 @@ void CausalEncoding::extend_support(Need& need) {
     }
     add(z3::implies(choice, then));
     options.push_back(choice);
-    if (producer != kInitially) supports_given_[events_[static_cast<std::uint32_t>(producer)].occurrence].push_back(choice);
+    need.choices.emplace_back(producer, choice);
   };
   if (first && initially_[need.literal]) supported_by(kInitially);
   need.initial_seen = true;
@@ -344,9 +363,6 @@ z3::expr CausalEncoding::horizon_literal() {
   const z3::expr literal = new_bool("horizon_" + std::to_string(++extensions_));
   for (const Need& need : needs_) {
     if (!need.open.is_false()) add(z3::implies(literal, !need.open));
-  }
-  for (const z3::expr& open : useful_open_) {
-    if (!open.is_false()) add(z3::implies(literal, !open));
   }
   return literal;
 }

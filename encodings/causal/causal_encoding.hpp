@@ -81,6 +81,7 @@ class CausalEncoding : public Encoding {
     z3::expr open;    // the support is a producer not encoded yet
     std::size_t producers_seen = 0;
     bool initial_seen = false;
+    std::vector<std::pair<std::int32_t, z3::expr>> choices;  // (producer, its `by` literal)
   };
 
   static std::uint32_t literal_of(const ground::Literal& l) { return 2 * l.atom.value + (l.positive ? 0 : 1); }
@@ -99,7 +100,6 @@ class CausalEncoding : public Encoding {
   void constrain_latest(const Window& w, std::uint32_t other_producer);
   bool may_support(const Need& need, std::uint32_t producer) const;
   void extend_support(Need& need);
-  void require_usefulness();
 
   const ground::GroundTask& task_;
   z3::context& context_;
@@ -123,10 +123,6 @@ class CausalEncoding : public Encoding {
   std::vector<LiteralUse> literals_;  // by literal
   std::vector<Need> needs_;
   std::vector<z3::expr> goal_choices_;  // by goal disjunct
-  // By occurrence: the support choices naming it since the last copy was added, and the literal
-  // that leaves its usefulness to supports not encoded yet.
-  std::vector<std::vector<z3::expr>> supports_given_;
-  std::vector<z3::expr> useful_open_;
   EncodingSize size_;
 };
 

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <set>
+#include <thread>
 
 #include "dartplan/solve/lower_bound.hpp"
 #include "dartplan/solve/sequential_search.hpp"
@@ -37,7 +40,10 @@ std::shared_ptr<z3::context> Planner::make_context(const SolveOptions& options) 
   // Z3's older simplex solver is about twice as fast as the default on these difference
   // constraints (measured on p100); the dedicated difference-logic solver is faster still but
   // answers `incomplete` once Booleans guard the constraints, so it is not used.
-  z3::set_param("smt.arith.solver", 2);
+  // The causal encoding's large formulas with a makespan bound kept that solver busy past every
+  // timeout and interrupt (routes, 8 loops x 8 trains: three minutes over a 60 s limit); the
+  // difference-logic solver honours them and is about as good there.
+  z3::set_param("smt.arith.solver", options.encoding == "causal" ? 1 : 2);
   if (const char* extra = std::getenv("DARTPLAN_Z3_PARAM")) {  // "name=value", for experiments
     const std::string param(extra);
     const auto eq = param.find('=');
@@ -137,16 +143,45 @@ TimedPlan Planner::extract(const z3::model& model, const encodings::Encoding& en
 SolveResult Planner::solve() {
   started_ = now_seconds();
   result_ = {};
+  // Z3 does not always look at its timeout (a large formula's first check overran a 60 s limit
+  // by 90 s): at the limit a watchdog interrupts it.
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false;
+  std::atomic<bool> overran{false};
+  std::thread watchdog([&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.time_limit_seconds + 1);
+    if (!finished.wait_until(lock, deadline, [&] { return done; })) {
+      overran = true;
+      context_->interrupt();
+    }
+  });
+  auto stop_watchdog = [&] {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      done = true;
+    }
+    finished.notify_one();
+    watchdog.join();
+  };
   try {
-    return search();
+    SolveResult result = search();
+    stop_watchdog();
+    return result;
   } catch (const z3::exception&) {
+    stop_watchdog();
     // After an interrupt, Z3 calls may fail ("canceled", "no current model"): keep what we have.
-    if (!interrupted_) throw;
+    if (!interrupted_ && !overran) throw;
     if (result_.outcome != Outcome::kPlan) result_.outcome = Outcome::kNoPlan;
     result_.status = MakespanStatus::kBestFound;
-    result_.reason = result_.outcome == Outcome::kPlan ? "interrupted" : "interrupted before a plan was found";
+    const char* why = interrupted_ ? "interrupted" : "time limit";
+    result_.reason = result_.outcome == Outcome::kPlan ? why : std::string(why) + " before a plan was found";
     result_.stats.seconds = elapsed();
     return result_;
+  } catch (...) {
+    stop_watchdog();
+    throw;
   }
 }
 
@@ -240,7 +275,7 @@ SolveResult Planner::search() {
   if (options_.warm_start && encoding->plan_literals({})) {
     const SequentialSearchLimits limits{std::min(options_.time_limit_seconds / 10, 30.0), 2'000'000, &interrupted_};
     if (const auto actions = find_sequential_plan(task_, limits)) {
-      TimedPlan seed = sequential_schedule(task_, *actions, epsilon_units);  // steps in execution order
+      TimedPlan seed = earliest_schedule(task_, *actions, epsilon_units);
       const std::string problem = checker_(seed);
       if (!problem.empty()) return finish(Outcome::kRejectedPlan, "the plan of the sequential search: " + problem);
       result_.plan = std::move(seed);
@@ -261,6 +296,13 @@ SolveResult Planner::search() {
     observer_.on_encoded(encoding->steps(), encoding->size(), elapsed());
     z3::expr_vector assumptions(*context_);
     assumptions.push_back(horizon);
+    // Propagating a large assumed plan takes long (routes, 8 loops x 8 trains: 217 k assertions,
+    // no answer in a minute; 94 k took 14 s): beyond this size the plan is only the first answer.
+    constexpr std::size_t kWarmStartMaxAssertions = 150'000;
+    if (warm_start && encoding->size().assertions > kWarmStartMaxAssertions) {
+      observer_.on_check(encoding->steps(), std::nullopt, "warm start skipped (formula too large)", encoding->size(), elapsed());
+      warm_start.reset();
+    }
     if (warm_start) {
       for (const z3::expr& l : *warm_start) assumptions.push_back(l);
       const z3::check_result w = check(solver, assumptions);

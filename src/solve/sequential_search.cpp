@@ -1,6 +1,9 @@
 #include "dartplan/solve/sequential_search.hpp"
 
+#include "../../encodings/common/touches.hpp"
+
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -275,17 +278,49 @@ std::optional<std::vector<ground::ActionId>> find_sequential_plan(const ground::
   return Search(task, limits).run();
 }
 
-TimedPlan sequential_schedule(const ground::GroundTask& task, const std::vector<ground::ActionId>& actions,
-                              std::int64_t epsilon_units) {
+TimedPlan earliest_schedule(const ground::GroundTask& task, const std::vector<ground::ActionId>& actions,
+                            std::int64_t epsilon_units) {
   const std::vector<encodings::UnitDuration> durations = encodings::unit_durations(task);
+  const std::vector<std::vector<encodings::AtomTouch>> touches = encodings::atom_touches(task);
+  // By atom and role (read, add, delete): the latest time an event so placed touched it so.
+  std::vector<std::array<std::int64_t, 3>> latest(task.atoms.size(), {INT64_MIN, INT64_MIN, INT64_MIN});
+  const std::array<std::uint8_t, 3> roles{encodings::kRead, encodings::kAdd, encodings::kDelete};
+  std::vector<std::int64_t> last_end(task.actions.size(), INT64_MIN);
+  // The earliest time an event touching like `list` may happen: an ε after every earlier touch of
+  // another kind (two touches interfere unless both only read, only add or only delete).
+  auto after_interfering = [&](const std::vector<encodings::AtomTouch>& list) {
+    std::int64_t t = 0;
+    for (const encodings::AtomTouch& touch : list) {
+      for (std::size_t r = 0; r < 3; ++r) {
+        if (touch.roles == roles[r] || latest[touch.atom][r] == INT64_MIN) continue;
+        t = std::max(t, latest[touch.atom][r] + epsilon_units);
+      }
+    }
+    return t;
+  };
+  auto place = [&](const std::vector<encodings::AtomTouch>& list, std::int64_t at) {
+    for (const encodings::AtomTouch& touch : list) {
+      for (std::size_t r = 0; r < 3; ++r) {
+        if ((touch.roles & roles[r]) != 0) latest[touch.atom][r] = std::max(latest[touch.atom][r], at);
+      }
+    }
+  };
   TimedPlan plan;
-  std::int64_t now = 0;
   for (const ground::ActionId a : actions) {
-    const std::int64_t d = task.action(a).durative ? durations[a.index()].lower : 0;
-    plan.steps.push_back({a, now, d});
-    plan.makespan = now + d;
-    now += d + epsilon_units;
+    const GroundAction& action = task.action(a);
+    const std::int64_t d = action.durative ? durations[a.index()].lower : 0;
+    const auto& at_start = touches[action.start.index()];
+    std::int64_t start = after_interfering(at_start);
+    if (last_end[a.index()] != INT64_MIN) start = std::max(start, last_end[a.index()] + epsilon_units);
+    if (action.durative) start = std::max(start, after_interfering(touches[action.end.index()]) - d);
+    place(at_start, start);
+    if (action.durative) place(touches[action.end.index()], start + d);
+    last_end[a.index()] = start + d;
+    plan.steps.push_back({a, start, d});
+    plan.makespan = std::max(plan.makespan, start + d);
   }
+  std::stable_sort(plan.steps.begin(), plan.steps.end(),
+                   [](const TimedStep& x, const TimedStep& y) { return x.start < y.start; });
   return plan;
 }
 

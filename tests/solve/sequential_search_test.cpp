@@ -31,7 +31,7 @@ Searched search(pddl::Domain domain, const std::string& problem_text, const std:
 }
 
 std::string validate(const Searched& s) {
-  const solve::TimedPlan plan = solve::sequential_schedule(s.task, *s.actions, 1);
+  const solve::TimedPlan plan = solve::earliest_schedule(s.task, *s.actions, 1);
   return solve::validating_checker(s.domain, s.problem, s.task, Rational(1, 1000))(plan);
 }
 
@@ -46,8 +46,24 @@ TEST(SequentialSearch, FindsAChainInOrderOneAfterAnother) {
   ASSERT_TRUE(s.actions);
   ASSERT_EQ(s.actions->size(), 3U);  // nothing the goal does not need
   EXPECT_EQ(ground::action_name(s.task, s.task.action(s.actions->back())), "(do-c)");
-  const solve::TimedPlan plan = solve::sequential_schedule(s.task, *s.actions, 1);
-  EXPECT_EQ(plan.makespan, 9002);  // 2 + 3 + 4 seconds and two ε gaps
+  const solve::TimedPlan plan = solve::earliest_schedule(s.task, *s.actions, 1);
+  EXPECT_EQ(plan.makespan, 9002);  // each waits for the one before: 2 + 3 + 4 seconds and two ε gaps
+  EXPECT_EQ(validate(s), "");
+}
+
+TEST(SequentialSearch, SchedulesWhatDoesNotInterfereAtOnce) {
+  const Searched s = search(pddl::parse_domain_text(R"((define (domain agents) (:requirements :typing :durative-actions)
+  (:types robot)
+  (:predicates (idle ?r - robot) (done ?r - robot) (free))
+  (:durative-action work :parameters (?r - robot) :duration (= ?duration 5)
+    :condition (at start (idle ?r)) :effect (and (at start (not (idle ?r))) (at end (done ?r))))
+  (:durative-action tidy :parameters (?r - robot) :duration (= ?duration 1)
+    :condition (and (at start (done ?r)) (at start (free))) :effect (and (at start (not (free))) (at end (free))))))"),
+                            "(define (problem p) (:domain agents) (:objects r1 r2 r3 - robot)"
+                            " (:init (idle r1) (idle r2) (idle r3) (free)) (:goal (and (done r1) (done r2) (done r3))))");
+  ASSERT_TRUE(s.actions);
+  const solve::TimedPlan plan = solve::earliest_schedule(s.task, *s.actions, 1);
+  EXPECT_EQ(plan.makespan, 5000);  // the three robots work together, not one after another
   EXPECT_EQ(validate(s), "");
 }
 

@@ -27,9 +27,11 @@ struct SequentialSearchLimits {
 std::optional<std::vector<ground::ActionId>> find_sequential_plan(const ground::GroundTask& task,
                                                                    const SequentialSearchLimits& limits);
 
-// Those actions one after another, each an ε after the previous one ended, with the durations
-// the encodings use.
-TimedPlan sequential_schedule(const ground::GroundTask& task, const std::vector<ground::ActionId>& actions,
-                              std::int64_t epsilon_units);
+// Those actions in that order, each as early as the order allows: an event comes an ε after every
+// earlier event it interferes with (so every state the order gives is kept), an execution an ε
+// after the previous one of the same action. Durations are the encodings'. A plan valid one
+// action at a time stays valid, usually much shorter. Steps sorted by start time.
+TimedPlan earliest_schedule(const ground::GroundTask& task, const std::vector<ground::ActionId>& actions,
+                            std::int64_t epsilon_units);
 
 }  // namespace dartplan::solve
