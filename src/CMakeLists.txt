@@ -92,7 +92,7 @@ add_executable(dartplan
   cli/solve_command.cpp
   cli/validate_command.cpp
 )
-target_link_libraries(dartplan PRIVATE dartplan_solve dartplan_io dartplan_ground dartplan_validate dartplan_pddl
+target_link_libraries(dartplan PRIVATE Threads::Threads dartplan_solve dartplan_io dartplan_ground dartplan_validate dartplan_pddl
   Boost::program_options fmt::fmt nlohmann_json::nlohmann_json)
 # The executable sits at build/dartplan, where the README and scripts expect it.
 set_target_properties(dartplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

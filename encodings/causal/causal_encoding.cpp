@@ -12,24 +12,9 @@ using ground::Happening;
 
 CausalEncoding::CausalEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver,
                                const EncodingOptions& options)
-    : task_(task), context_(context), solver_(solver), options_(options),
+    : CountedEncoding(task, context, solver, options),
       eps_(context.int_val(options.epsilon_units)), makespan_(context.int_val(0)) {
   prepare();
-}
-
-z3::expr CausalEncoding::new_bool(const std::string& name) {
-  ++size_.bool_vars;
-  return context_.bool_const(name.c_str());
-}
-
-z3::expr CausalEncoding::new_int(const std::string& name) {
-  ++size_.int_vars;
-  return context_.int_const(name.c_str());
-}
-
-void CausalEncoding::add(const z3::expr& assertion) {
-  ++size_.assertions;
-  solver_.add(assertion);
 }
 
 const z3::expr& CausalEncoding::time(std::uint32_t event) const {
@@ -246,10 +231,10 @@ void CausalEncoding::register_event(std::uint32_t event) {
     const bool adds = (t.roles & kAdd) != 0;
     LiteralUse& made_true = literals_[2 * t.atom + (adds ? 0 : 1)];
     LiteralUse& made_false = literals_[2 * t.atom + (adds ? 1 : 0)];
-    for (const Window& w : made_true.windows) constrain_latest(w, event);
+    for (const Window& w : made_true.windows) keep_out(w, w.last_from, event);
     made_true.producers.push_back(event);
     made_false.opposers.push_back(event);
-    for (const Window& w : made_false.windows) constrain_window(w, event);
+    for (const Window& w : made_false.windows) keep_out(w, w.until, event);
   }
 }
 
@@ -272,38 +257,24 @@ const CausalEncoding::Window& CausalEncoding::window(std::uint32_t literal, std:
   const std::string tag = std::to_string(literal) + "_" + (producer == kInitially ? std::string("init") : std::to_string(producer));
   use.window_of[producer] = use.windows.size();
   use.windows.push_back({producer, new_int("until" + tag), new_int("from" + tag)});
-  for (const std::uint32_t z : use.opposers) constrain_window(use.windows.back(), z);
-  for (const std::uint32_t y : use.producers) constrain_latest(use.windows.back(), y);
+  for (const std::uint32_t z : use.opposers) keep_out(use.windows.back(), use.windows.back().until, z);
+  for (const std::uint32_t y : use.producers) keep_out(use.windows.back(), use.windows.back().last_from, y);
   return use.windows.back();
 }
 
-// No opposer happens inside a window: it comes before the producer or at or after `until`.
-void CausalEncoding::constrain_window(const Window& w, std::uint32_t opposer) {
-  const Occurrence& z = occurrences_[events_[opposer].occurrence];
-  const z3::expr& tz = time(opposer);
+// `event` does not happen after the window's producer and before `bound`: an opposer before its
+// `until`, another producer before its `last_from`.
+void CausalEncoding::keep_out(const Window& w, const z3::expr& bound, std::uint32_t event) {
+  const Occurrence& z = occurrences_[events_[event].occurrence];
+  const z3::expr& tz = time(event);
   if (w.producer == kInitially) {
-    add(z3::implies(z.used, tz >= w.until));
+    add(z3::implies(z.used, tz >= bound));
     return;
   }
   const auto producer = static_cast<std::uint32_t>(w.producer);
-  if (producer == opposer) return;
+  if (producer == event) return;
   const Occurrence& y = occurrences_[events_[producer].occurrence];
-  add(z3::implies(y.used && z.used, tz <= time(producer) || tz >= w.until));
-}
-
-// No other producer comes after the window's producer and before its supported conditions'
-// first reads.
-void CausalEncoding::constrain_latest(const Window& w, std::uint32_t other_producer) {
-  const Occurrence& other = occurrences_[events_[other_producer].occurrence];
-  const z3::expr& t = time(other_producer);
-  if (w.producer == kInitially) {
-    add(z3::implies(other.used, t >= w.last_from));
-    return;
-  }
-  const auto producer = static_cast<std::uint32_t>(w.producer);
-  if (producer == other_producer) return;
-  const Occurrence& y = occurrences_[events_[producer].occurrence];
-  add(z3::implies(y.used && other.used, t <= time(producer) || t >= w.last_from));
+  add(z3::implies(y.used && z.used, tz <= time(producer) || tz >= bound));
 }
 
 // Can `producer` establish what `need` reads? Not an effect of its own occurrence that comes

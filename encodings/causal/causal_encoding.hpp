@@ -15,12 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "../common/counted_encoding.hpp"
 #include "../common/touches.hpp"
 #include "dartplan/encodings/encoding.hpp"
 
 namespace dartplan::encodings {
 
-class CausalEncoding : public Encoding {
+class CausalEncoding : public CountedEncoding {
  public:
   CausalEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver, const EncodingOptions& options);
 
@@ -35,7 +36,6 @@ class CausalEncoding : public Encoding {
   const z3::expr& makespan() const override { return makespan_; }
   std::vector<ScheduledHappening> schedule(const z3::model& model) const override;
   z3::expr at_most_actions(std::size_t n) const override;
-  EncodingSize size() const override { return size_; }
 
  private:
   static constexpr std::int32_t kInitially = -1;  // the initial state, as a producer
@@ -86,9 +86,6 @@ class CausalEncoding : public Encoding {
 
   static std::uint32_t literal_of(const ground::Literal& l) { return 2 * l.atom.value + (l.positive ? 0 : 1); }
   const z3::expr& time(std::uint32_t event) const;
-  z3::expr new_bool(const std::string& name);
-  z3::expr new_int(const std::string& name);
-  void add(const z3::expr& assertion);
 
   void prepare();
   void add_copies(const std::vector<std::uint32_t>& actions);
@@ -96,15 +93,10 @@ class CausalEncoding : public Encoding {
   void register_event(std::uint32_t event);
   void separate(std::uint32_t event, std::uint32_t other, std::uint8_t roles, std::uint8_t other_roles);
   const Window& window(std::uint32_t literal, std::int32_t producer);
-  void constrain_window(const Window& w, std::uint32_t opposer);
-  void constrain_latest(const Window& w, std::uint32_t other_producer);
+  void keep_out(const Window& w, const z3::expr& bound, std::uint32_t event);
   bool may_support(const Need& need, std::uint32_t producer) const;
   void extend_support(Need& need);
 
-  const ground::GroundTask& task_;
-  z3::context& context_;
-  z3::solver& solver_;
-  EncodingOptions options_;
   z3::expr eps_;
   z3::expr makespan_;
 
@@ -123,7 +115,6 @@ class CausalEncoding : public Encoding {
   std::vector<LiteralUse> literals_;  // by literal
   std::vector<Need> needs_;
   std::vector<z3::expr> goal_choices_;  // by goal disjunct
-  EncodingSize size_;
 };
 
 }  // namespace dartplan::encodings

@@ -43,24 +43,9 @@ std::vector<UnitDuration> unit_durations(const ground::GroundTask& task) {
 
 StepEncoding::StepEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver,
                            const EncodingOptions& options)
-    : task_(task), context_(context), solver_(solver), options_(options), makespan_(context.int_val(0)),
+    : CountedEncoding(task, context, solver, options), makespan_(context.int_val(0)),
       no_touch_(context.int_val(-options.epsilon_units)) {
   prepare();
-}
-
-z3::expr StepEncoding::new_bool(const std::string& name) {
-  ++size_.bool_vars;
-  return context_.bool_const(name.c_str());
-}
-
-z3::expr StepEncoding::new_int(const std::string& name) {
-  ++size_.int_vars;
-  return context_.int_const(name.c_str());
-}
-
-void StepEncoding::add(const z3::expr& assertion) {
-  ++size_.assertions;
-  solver_.add(assertion);
 }
 
 void StepEncoding::prepare() {

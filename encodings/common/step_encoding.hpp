@@ -14,11 +14,12 @@
 
 #include "dartplan/encodings/encoding.hpp"
 #include "dartplan/ground/ground_task.hpp"
+#include "counted_encoding.hpp"
 #include "touches.hpp"
 
 namespace dartplan::encodings {
 
-class StepEncoding : public Encoding {
+class StepEncoding : public CountedEncoding {
  public:
   StepEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver, const EncodingOptions& options);
 
@@ -28,7 +29,6 @@ class StepEncoding : public Encoding {
   const z3::expr& makespan() const override { return makespan_; }
   std::vector<ScheduledHappening> schedule(const z3::model& model) const override;
   z3::expr at_most_actions(std::size_t n) const override;
-  EncodingSize size() const override { return size_; }
 
  protected:
   struct Occurrence {
@@ -49,14 +49,7 @@ class StepEncoding : public Encoding {
                                    const std::vector<std::uint32_t>& touched,
                                    const std::vector<std::vector<Touch>>& touches) = 0;
 
-  z3::expr new_bool(const std::string& name);
-  z3::expr new_int(const std::string& name);
-  void add(const z3::expr& assertion);
 
-  const ground::GroundTask& task_;
-  z3::context& context_;
-  z3::solver& solver_;
-  EncodingOptions options_;
 
  private:
   void prepare();
@@ -81,7 +74,6 @@ class StepEncoding : public Encoding {
   std::vector<z3::expr> last_read_, last_add_, last_delete_;  // by atom: latest touch so far
   z3::expr makespan_;
   z3::expr no_touch_;  // the "latest touch" before any: -ε, so anything at time >= 0 is after it
-  EncodingSize size_;
   std::vector<std::int32_t> occurrence_index_;  // by happening, for the step being built
 };
 

@@ -1,11 +1,15 @@
 #include <sys/resource.h>
 
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <boost/program_options.hpp>
 #include <csignal>
 #include <fmt/format.h>
 #include <fstream>
 #include <iostream>
+#include <mutex>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "arguments.hpp"
@@ -35,7 +39,16 @@ void on_interrupt(int /*signal*/) {
 class ProgressLog : public solve::SolveObserver {
  public:
   explicit ProgressLog(io::Logger& log) : log_(log) {}
+  // The latest plan reported (validated, of the whole task: parts report to a quiet observer).
+  std::optional<solve::SolveResult> best() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return best_;
+  }
   void on_start(std::optional<std::int64_t> lower_bound, std::size_t first_horizon) override {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      lower_bound_ = lower_bound;
+    }
     log_.info(fmt::format("makespan lower bound {}, first horizon {}",
                           lower_bound ? solve::units_text(*lower_bound) : "none", first_horizon));
   }
@@ -56,10 +69,20 @@ class ProgressLog : public solve::SolveObserver {
   void on_plan(const solve::TimedPlan& plan, std::size_t horizon) override {
     log_.info(fmt::format("plan with makespan {} ({} actions, {} steps), validated", solve::units_text(plan.makespan),
                           plan.steps.size(), horizon));
+    const std::lock_guard<std::mutex> lock(mutex_);
+    best_ = solve::SolveResult{};
+    best_->outcome = solve::Outcome::kPlan;
+    best_->plan = plan;
+    best_->lower_bound = lower_bound_;
+    best_->stats.horizon = horizon;
+    best_->reason = "time limit; the solver did not stop, so the last plan reported is printed";
   }
 
  private:
   io::Logger& log_;
+  mutable std::mutex mutex_;
+  std::optional<std::int64_t> lower_bound_;
+  std::optional<solve::SolveResult> best_;
 };
 
 nlohmann::json to_json(const ground::GroundTask& task, const solve::SolveResult& result) {
@@ -159,16 +182,51 @@ ExitCode run_solve(const std::vector<std::string>& args) {
                                    ? solve::PlanChecker([](const solve::TimedPlan&) { return std::string(); })
                                    : solve::validating_checker(domain, problem, task, solve_options.epsilon);
   solve::DecomposedPlanner planner(task, solve_options, progress, checker);
+  // Z3 4.8's simplex solver sometimes ignores both its timeout and an interrupt on large
+  // formulas; the time limit still holds: 15 s after it, print the last plan reported (or none)
+  // and leave.
+  std::mutex finished_mutex;
+  std::condition_variable finished_signal;
+  bool finished = false;
+  std::thread hard_limit([&] {
+    std::unique_lock<std::mutex> lock(finished_mutex);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(solve_options.time_limit_seconds + 15);
+    if (finished_signal.wait_until(lock, deadline, [&] { return finished; })) return;
+    const std::optional<solve::SolveResult> best = progress.best();
+    if (!best) {
+      std::cerr << "no plan: the solver did not stop at the time limit\n" << std::flush;
+      std::_Exit(static_cast<int>(ExitCode::kNoPlanInLimits));
+    }
+    std::cout << (vm.count("json") != 0U ? to_json(task, *best).dump(2) + "\n" : solve::plan_text(task, best->plan))
+              << std::flush;
+    std::cerr << "makespan " << solve::units_text(best->plan.makespan) << " (best found): " << best->reason << "\n"
+              << std::flush;
+    std::_Exit(static_cast<int>(ExitCode::kOk));
+  });
+  auto stop_hard_limit = [&] {
+    {
+      const std::lock_guard<std::mutex> lock(finished_mutex);
+      finished = true;
+    }
+    finished_signal.notify_one();
+    hard_limit.join();
+  };
   interrupt_target = &planner;
   const auto previous = std::signal(SIGINT, on_interrupt);
   solve::SolveResult result;
   try {
     result = planner.solve();
   } catch (const encodings::UnsupportedTask& error) {
+    stop_hard_limit();
     interrupt_target = nullptr;
     std::signal(SIGINT, previous);
     throw pddl::UnsupportedFeature(vm["problem"].as<std::string>(), error.what());
+  } catch (...) {
+    stop_hard_limit();
+    throw;
   }
+  stop_hard_limit();
   interrupt_target = nullptr;
   std::signal(SIGINT, previous);
 

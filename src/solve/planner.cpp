@@ -294,6 +294,7 @@ SolveResult Planner::search() {
     if (out_of_time()) break;
     const z3::expr horizon = encoding->horizon_literal();
     observer_.on_encoded(encoding->steps(), encoding->size(), elapsed());
+    result_.stats.size = encoding->size();  // also when the plan is the sequential search's
     z3::expr_vector assumptions(*context_);
     assumptions.push_back(horizon);
     // Propagating a large assumed plan takes long (routes, 8 loops x 8 trains: 217 k assertions,

@@ -50,7 +50,7 @@ enum class Outcome {
 };
 
 struct SolveStats {
-  std::size_t horizon = 0;         // steps of the encoding that gave the best plan
+  std::size_t horizon = 0;         // steps of the encoding that gave the best plan; 0: the sequential search did
   std::size_t proven_horizon = 0;  // the largest horizon at which no shorter plan exists
   encodings::EncodingSize size;
   std::size_t checks = 0;
