@@ -80,21 +80,18 @@ TEST(SequentialSearch, FindsNothingWhereActionsMustOverlap) {
   EXPECT_FALSE(s.actions);
 }
 
-TEST(SequentialSearch, MovesBothTrainsOfTheSixPointExample) {
+// The six-point example and a route through two passing loops: valid plans, validated as printed.
+class SequentialSearchOnRailway : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SequentialSearchOnRailway, FindsAValidPlan) {
   const std::string root = source_dir();
-  const Searched s = search(pddl::parse_domain_file(root + "/domains/railway/domain.pddl"), "",
-                            root + "/problems/railway/example.pddl");
+  const Searched s = search(pddl::parse_domain_file(root + "/domains/railway/domain.pddl"), "", root + GetParam());
   ASSERT_TRUE(s.actions);
   EXPECT_EQ(validate(s), "");
 }
 
-TEST(SequentialSearch, FindsARouteThroughPassingLoops) {
-  const std::string root = source_dir();
-  const Searched s = search(pddl::parse_domain_file(root + "/domains/railway/domain.pddl"), "",
-                            root + "/tests/fixtures/solve/route-2-2.pddl");
-  ASSERT_TRUE(s.actions);
-  EXPECT_EQ(validate(s), "");
-}
+INSTANTIATE_TEST_SUITE_P(Instances, SequentialSearchOnRailway,
+                         ::testing::Values("/problems/railway/example.pddl", "/tests/fixtures/solve/route-2-2.pddl"));
 
 }  // namespace
 }  // namespace dartplan::testing
