@@ -183,7 +183,7 @@ ExitCode run_solve(const std::vector<std::string>& args) {
                                    : solve::validating_checker(domain, problem, task, solve_options.epsilon);
   solve::DecomposedPlanner planner(task, solve_options, progress, checker);
   // Z3 4.8's simplex solver sometimes ignores both its timeout and an interrupt on large
-  // formulas; the time limit still holds: 15 s after it, print the last plan reported (or none)
+  // formulas; the time limit still holds: 5 s after it, print the last plan reported (or none)
   // and leave.
   std::mutex finished_mutex;
   std::condition_variable finished_signal;
@@ -191,7 +191,7 @@ ExitCode run_solve(const std::vector<std::string>& args) {
   std::thread hard_limit([&] {
     std::unique_lock<std::mutex> lock(finished_mutex);
     const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(solve_options.time_limit_seconds + 15);
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(solve_options.time_limit_seconds + 5);
     if (finished_signal.wait_until(lock, deadline, [&] { return finished; })) return;
     const std::optional<solve::SolveResult> best = progress.best();
     if (!best) {

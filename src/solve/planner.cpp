@@ -40,10 +40,11 @@ std::shared_ptr<z3::context> Planner::make_context(const SolveOptions& options) 
   // Z3's older simplex solver is about twice as fast as the default on these difference
   // constraints (measured on p100); the dedicated difference-logic solver is faster still but
   // answers `incomplete` once Booleans guard the constraints, so it is not used.
-  // The causal encoding's large formulas with a makespan bound kept that solver busy past every
-  // timeout and interrupt (routes, 8 loops x 8 trains: three minutes over a 60 s limit); the
-  // difference-logic solver honours them and is about as good there.
-  z3::set_param("smt.arith.solver", options.encoding == "causal" ? 1 : 2);
+  // On the causal encoding's largest formulas this solver can ignore its timeout and interrupts
+  // (the CLI enforces the time limit then). The difference-logic solver keeps to them, but it
+  // returned a model violating the goal constraints (IPC turn-and-open 1, caught by validation),
+  // so its unsat answers cannot be trusted either.
+  z3::set_param("smt.arith.solver", 2);
   if (const char* extra = std::getenv("DARTPLAN_Z3_PARAM")) {  // "name=value", for experiments
     const std::string param(extra);
     const auto eq = param.find('=');
