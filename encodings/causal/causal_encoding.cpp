@@ -91,6 +91,7 @@ std::optional<z3::expr_vector> CausalEncoding::plan_literals(const std::vector<P
     if (short_of_copies.empty()) break;
     add_copies(short_of_copies);
   }
+  if (plan.empty()) return z3::expr_vector(context_);  // asked whether plans are taken at all
   // The plan as a model: its copies used at its times, every other copy unused, and each
   // condition supported by the latest producer before it (so the check only propagates).
   std::vector<std::optional<std::pair<std::int64_t, std::int64_t>>> when(occurrences_.size());  // start, end
@@ -136,7 +137,7 @@ std::optional<z3::expr_vector> CausalEncoding::plan_literals(const std::vector<P
   const z3::expr literal = new_bool("planned_" + std::to_string(++extensions_));
   add(z3::implies(literal, z3::mk_and(parts)));
   z3::expr_vector literals(context_);
-  if (!plan.empty()) literals.push_back(literal);
+  literals.push_back(literal);
   return literals;
 }
 

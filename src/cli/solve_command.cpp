@@ -1,18 +1,16 @@
 #include <sys/resource.h>
 
 #include <atomic>
-#include <chrono>
-#include <condition_variable>
 #include <boost/program_options.hpp>
 #include <csignal>
 #include <fmt/format.h>
 #include <fstream>
 #include <iostream>
 #include <mutex>
-#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "arguments.hpp"
+#include "dartplan/alarm.hpp"
 #include "commands.hpp"
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/simplifier.hpp"
@@ -185,14 +183,7 @@ ExitCode run_solve(const std::vector<std::string>& args) {
   // Z3 4.8's simplex solver sometimes ignores both its timeout and an interrupt on large
   // formulas; the time limit still holds: 5 s after it, print the last plan reported (or none)
   // and leave.
-  std::mutex finished_mutex;
-  std::condition_variable finished_signal;
-  bool finished = false;
-  std::thread hard_limit([&] {
-    std::unique_lock<std::mutex> lock(finished_mutex);
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(solve_options.time_limit_seconds + 5);
-    if (finished_signal.wait_until(lock, deadline, [&] { return finished; })) return;
+  const auto hard_stop = [&] {
     const std::optional<solve::SolveResult> best = progress.best();
     if (!best) {
       std::cerr << "no plan: the solver did not stop at the time limit\n" << std::flush;
@@ -203,30 +194,21 @@ ExitCode run_solve(const std::vector<std::string>& args) {
     std::cerr << "makespan " << solve::units_text(best->plan.makespan) << " (best found): " << best->reason << "\n"
               << std::flush;
     std::_Exit(static_cast<int>(ExitCode::kOk));
-  });
-  auto stop_hard_limit = [&] {
-    {
-      const std::lock_guard<std::mutex> lock(finished_mutex);
-      finished = true;
-    }
-    finished_signal.notify_one();
-    hard_limit.join();
   };
+  std::optional<Alarm> hard_limit;
+  hard_limit.emplace(solve_options.time_limit_seconds + 5, hard_stop);
   interrupt_target = &planner;
   const auto previous = std::signal(SIGINT, on_interrupt);
   solve::SolveResult result;
   try {
     result = planner.solve();
   } catch (const encodings::UnsupportedTask& error) {
-    stop_hard_limit();
+    hard_limit.reset();
     interrupt_target = nullptr;
     std::signal(SIGINT, previous);
     throw pddl::UnsupportedFeature(vm["problem"].as<std::string>(), error.what());
-  } catch (...) {
-    stop_hard_limit();
-    throw;
   }
-  stop_hard_limit();
+  hard_limit.reset();
   interrupt_target = nullptr;
   std::signal(SIGINT, previous);
 

@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <mutex>
 #include <set>
-#include <thread>
 
+#include "dartplan/alarm.hpp"
 #include "dartplan/solve/lower_bound.hpp"
 #include "dartplan/solve/sequential_search.hpp"
 
@@ -38,12 +36,11 @@ std::shared_ptr<z3::context> Planner::make_context(const SolveOptions& options) 
   // make it throw from deep inside, which crashes Z3 4.8.
   if (options.memory_limit_mb) z3::set_param("memory_high_watermark", static_cast<int>(*options.memory_limit_mb));
   // Z3's older simplex solver is about twice as fast as the default on these difference
-  // constraints (measured on p100); the dedicated difference-logic solver is faster still but
-  // answers `incomplete` once Booleans guard the constraints, so it is not used.
-  // On the causal encoding's largest formulas this solver can ignore its timeout and interrupts
-  // (the CLI enforces the time limit then). The difference-logic solver keeps to them, but it
-  // returned a model violating the goal constraints (IPC turn-and-open 1, caught by validation),
-  // so its unsat answers cannot be trusted either.
+  // constraints (measured on p100). On the causal encoding's largest formulas it can ignore its
+  // timeout and interrupts (the CLI enforces the time limit then). The difference-logic solver
+  // keeps to them, but it answered `incomplete` on the step encodings and returned a model
+  // violating the goal constraints on the causal one (IPC turn-and-open 1, caught by
+  // validation), so none of its answers are trusted.
   z3::set_param("smt.arith.solver", 2);
   if (const char* extra = std::getenv("DARTPLAN_Z3_PARAM")) {  // "name=value", for experiments
     const std::string param(extra);
@@ -145,33 +142,15 @@ SolveResult Planner::solve() {
   started_ = now_seconds();
   result_ = {};
   // Z3 does not always look at its timeout (a large formula's first check overran a 60 s limit
-  // by 90 s): at the limit a watchdog interrupts it.
-  std::mutex mutex;
-  std::condition_variable finished;
-  bool done = false;
+  // by 90 s): a second after the limit an alarm interrupts it.
   std::atomic<bool> overran{false};
-  std::thread watchdog([&] {
-    std::unique_lock<std::mutex> lock(mutex);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.time_limit_seconds + 1);
-    if (!finished.wait_until(lock, deadline, [&] { return done; })) {
+  try {
+    const Alarm alarm(options_.time_limit_seconds + 1, [&] {
       overran = true;
       context_->interrupt();
-    }
-  });
-  auto stop_watchdog = [&] {
-    {
-      const std::lock_guard<std::mutex> lock(mutex);
-      done = true;
-    }
-    finished.notify_one();
-    watchdog.join();
-  };
-  try {
-    SolveResult result = search();
-    stop_watchdog();
-    return result;
+    });
+    return search();
   } catch (const z3::exception&) {
-    stop_watchdog();
     // After an interrupt, Z3 calls may fail ("canceled", "no current model"): keep what we have.
     if (!interrupted_ && !overran) throw;
     if (result_.outcome != Outcome::kPlan) result_.outcome = Outcome::kNoPlan;
@@ -180,9 +159,6 @@ SolveResult Planner::solve() {
     result_.reason = result_.outcome == Outcome::kPlan ? why : std::string(why) + " before a plan was found";
     result_.stats.seconds = elapsed();
     return result_;
-  } catch (...) {
-    stop_watchdog();
-    throw;
   }
 }
 
