@@ -75,6 +75,7 @@ add_library(dartplan::validate ALIAS dartplan_validate)
 add_library(dartplan_solve
   solve/decomposed_planner.cpp
   solve/lower_bound.cpp
+  solve/pair_lower_bound.cpp
   solve/plan_validation.cpp
   solve/planner.cpp
   solve/sequential_search.cpp

@@ -2,7 +2,8 @@
 # Solving benchmark on the 200 published railway instances (../shared): runs `dartplan solve
 # --json` on each with TIME_LIMIT seconds (default 60), ENCODING (default parallel), and writes
 # per-instance CSV to bench-results/solve.csv (or $1) with the published POPF and OPTIC
-# makespans beside ours, then prints per-group medians. INSTANCES="1 5 101" limits the set.
+# makespans beside ours, then prints per-group medians. INSTANCES="1 5 101" limits the set;
+# SOLVE_ARGS="--no-search" passes more options to `dartplan solve`.
 set -euo pipefail
 name=bench-solve
 source "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
@@ -19,7 +20,7 @@ for n in ${INSTANCES:-$(seq 1 200)}; do
   group=$(group_of "$n")
   start=$(date +%s%N)
   set +e
-  result=$("$root/build/dartplan" solve "$domain" "$railway/$kind/p$n.pddl" --json -q --time-limit "$limit" --encoding "$encoding" 2>/dev/null)
+  result=$("$root/build/dartplan" solve "$domain" "$railway/$kind/p$n.pddl" --json -q --time-limit "$limit" --encoding "$encoding" ${SOLVE_ARGS:-} 2>/dev/null)
   code=$?
   set -e
   wall=$(awk -v ns="$(( $(date +%s%N) - start ))" 'BEGIN {printf "%.3f", ns / 1e9}')
@@ -27,7 +28,7 @@ for n in ${INSTANCES:-$(seq 1 200)}; do
   echo "p$n,$kind,$group,$encoding,$code,$(json status "$result" | tr ' ' '-'),$(json makespan "$result"),$(json lower_bound "$result"),$(published "p$n" POPF),$(published "p$n" OPTIC),$wall,$(json horizon "$result"),$actions,$(json checks "$result"),$(json occurrences "$result"),$(json bool_vars "$result"),$(json int_vars "$result"),$(json assertions "$result")" >> "$out"
 done
 
-echo "$(machine); encoding $encoding, limit ${limit}s" >&2
+echo "$(machine); encoding $encoding, limit ${limit}s${SOLVE_ARGS:+, $SOLVE_ARGS}" >&2
 printf '%-10s %-4s %7s %9s %9s %9s %8s\n' kind group solved optimal wall_s max_wall same_as_popf
 for kind in nominal disrupted; do
   for group in "${groups[@]}"; do

@@ -1,6 +1,7 @@
 #include <sys/resource.h>
 
 #include <atomic>
+#include <chrono>
 #include <boost/program_options.hpp>
 #include <csignal>
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 #include "dartplan/alarm.hpp"
 #include "commands.hpp"
 #include "dartplan/ground/grounder.hpp"
+#include "dartplan/io/diagnostics.hpp"
 #include "dartplan/ground/simplifier.hpp"
 #include "dartplan/io/logger.hpp"
 #include "dartplan/pddl/errors.hpp"
@@ -27,6 +29,11 @@ namespace dartplan::cli {
 
 namespace {
 
+// Horizon 0: the plan came from the sequential search, not from an encoding's steps.
+std::string steps_text(std::size_t horizon) {
+  return horizon == 0 ? std::string("by sequential search") : fmt::format("{} steps", horizon);
+}
+
 // The planner a SIGINT interrupts. A signal handler can reach nothing else.
 std::atomic<solve::DecomposedPlanner*> interrupt_target{nullptr};
 
@@ -37,10 +44,12 @@ void on_interrupt(int /*signal*/) {
 class ProgressLog : public solve::SolveObserver {
  public:
   explicit ProgressLog(io::Logger& log) : log_(log) {}
-  // The latest plan reported (validated, of the whole task: parts report to a quiet observer).
+  // The shortest plan reported (validated, of the whole task: parts report to a quiet observer).
   std::optional<solve::SolveResult> best() const {
     const std::lock_guard<std::mutex> lock(mutex_);
-    return best_;
+    std::optional<solve::SolveResult> out = best_;
+    if (out) out->lower_bound = lower_bound_;  // the search's plan comes before the bound is reported
+    return out;
   }
   void on_start(std::optional<std::int64_t> lower_bound, std::size_t first_horizon) override {
     {
@@ -60,20 +69,21 @@ class ProgressLog : public solve::SolveObserver {
   }
   void on_parts(std::size_t parts) override { log_.info(fmt::format("the task splits into {} independent parts", parts)); }
   void on_part(std::size_t index, std::size_t parts, const solve::SolveResult& result) override {
-    log_.info(fmt::format("part {}/{}: makespan {} ({}), {} actions, {} steps, {} checks", index + 1, parts,
+    log_.info(fmt::format("part {}/{}: makespan {} ({}), {} actions, {}, {} checks", index + 1, parts,
                           solve::units_text(result.plan.makespan), solve::to_string(result.status),
-                          result.plan.steps.size(), result.stats.horizon, result.stats.checks));
+                          result.plan.steps.size(), steps_text(result.stats.horizon), result.stats.checks));
   }
   void on_plan(const solve::TimedPlan& plan, std::size_t horizon) override {
-    log_.info(fmt::format("plan with makespan {} ({} actions, {} steps), validated", solve::units_text(plan.makespan),
-                          plan.steps.size(), horizon));
+    log_.info(fmt::format("plan with makespan {} ({} actions, {}), validated", solve::units_text(plan.makespan),
+                          plan.steps.size(), steps_text(horizon)));
     const std::lock_guard<std::mutex> lock(mutex_);
+    // The sequential search's plan comes first and the solver's first one may be longer.
+    if (best_ && best_->plan.makespan <= plan.makespan) return;
     best_ = solve::SolveResult{};
     best_->outcome = solve::Outcome::kPlan;
     best_->plan = plan;
-    best_->lower_bound = lower_bound_;
     best_->stats.horizon = horizon;
-    best_->reason = "time limit; the solver did not stop, so the last plan reported is printed";
+    best_->reason = "time limit (the solver was still busy; the last plan reported is printed)";
   }
 
  private:
@@ -109,6 +119,7 @@ nlohmann::json to_json(const ground::GroundTask& task, const solve::SolveResult&
 }  // namespace
 
 ExitCode run_solve(const std::vector<std::string>& args) {
+  const auto started = std::chrono::steady_clock::now();
   po::options_description options("Options");
   options.add_options()("help,h", "show this help")(
       "time-limit", po::value<double>()->default_value(300), "stop after this many seconds with the best plan found")(
@@ -117,7 +128,7 @@ ExitCode run_solve(const std::vector<std::string>& args) {
       "epsilon", po::value<std::string>()->default_value("0.001"), "separation of interfering happenings")(
       "encoding", po::value<std::string>()->default_value("parallel"), "parallel, sequential or causal")(
       "anytime", "after the best makespan for a horizon, try longer horizons while time remains")(
-      "no-warm-start", "causal encoding: do not start from a plan of the quick sequential search")(
+      "no-search", "skip the quick sequential search run before the solver (its plan is the answer when it meets the lower bound, a fallback otherwise, and the causal encoding starts from it)")(
       "dump-smt2", po::value<std::string>(), "write the formula of the last check to FILE (z3 FILE reads it)")(
       "json", "print the plan, makespan, status and statistics as JSON")(
       "out", po::value<std::string>(), "write the plan to FILE instead of stdout")(
@@ -146,7 +157,7 @@ ExitCode run_solve(const std::vector<std::string>& args) {
     throw UsageError("unknown encoding '" + solve_options.encoding + "' (known: " + known + ")");
   }
   solve_options.anytime = vm.count("anytime") != 0U;
-  solve_options.warm_start = vm.count("no-warm-start") == 0U;
+  solve_options.search_first = vm.count("no-search") == 0U;
   if (vm.count("horizon") != 0U) {
     solve_options.horizon = vm["horizon"].as<std::size_t>();
     if (*solve_options.horizon == 0) throw UsageError("--horizon must be at least 1");
@@ -180,23 +191,42 @@ ExitCode run_solve(const std::vector<std::string>& args) {
                                    ? solve::PlanChecker([](const solve::TimedPlan&) { return std::string(); })
                                    : solve::validating_checker(domain, problem, task, solve_options.epsilon);
   solve::DecomposedPlanner planner(task, solve_options, progress, checker);
-  // Z3 4.8's simplex solver sometimes ignores both its timeout and an interrupt on large
-  // formulas; the time limit still holds: 5 s after it, print the last plan reported (or none)
-  // and leave.
+  const auto write_plan = [&](const solve::SolveResult& result) {
+    const std::string text = vm.count("json") != 0U ? to_json(task, result).dump(2) + "\n" : solve::plan_text(task, result.plan);
+    if (vm.count("out") != 0U) {
+      std::ofstream out(vm["out"].as<std::string>());
+      out << text;
+      if (!out) throw pddl::FileError(vm["out"].as<std::string>(), "cannot write the plan");
+    } else {
+      std::cout << text << std::flush;
+    }
+  };
+  // The time limit is the whole process's: parsing and grounding count, and a margin is kept
+  // for printing. Z3 4.8's simplex solver sometimes ignores both its timeout and an interrupt
+  // on large formulas; then, just before the limit, print the last plan reported (or none) and
+  // leave.
+  const double limit = solve_options.time_limit_seconds;
+  const double margin = std::min(1.0, 0.05 * limit);
+  const double remaining = limit - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  solve_options.time_limit_seconds = std::max(0.001, remaining - margin);
   const auto hard_stop = [&] {
     const std::optional<solve::SolveResult> best = progress.best();
     if (!best) {
-      std::cerr << "no plan: the solver did not stop at the time limit\n" << std::flush;
+      std::cerr << "no plan: time limit (the solver was still busy)\n" << std::flush;
       std::_Exit(static_cast<int>(ExitCode::kNoPlanInLimits));
     }
-    std::cout << (vm.count("json") != 0U ? to_json(task, *best).dump(2) + "\n" : solve::plan_text(task, best->plan))
-              << std::flush;
+    try {
+      write_plan(*best);
+    } catch (const pddl::FileError& error) {
+      std::cerr << io::format_diagnostic(error) << std::flush;
+      std::_Exit(static_cast<int>(ExitCode::kInputError));
+    }
     std::cerr << "makespan " << solve::units_text(best->plan.makespan) << " (best found): " << best->reason << "\n"
               << std::flush;
     std::_Exit(static_cast<int>(ExitCode::kOk));
   };
   std::optional<Alarm> hard_limit;
-  hard_limit.emplace(solve_options.time_limit_seconds + 5, hard_stop);
+  hard_limit.emplace(std::max(0.001, remaining - margin / 2), hard_stop);
   interrupt_target = &planner;
   const auto previous = std::signal(SIGINT, on_interrupt);
   solve::SolveResult result;
@@ -225,20 +255,13 @@ ExitCode run_solve(const std::vector<std::string>& args) {
       return ExitCode::kPlanRejected;
     case solve::Outcome::kPlan: break;
   }
-  const std::string text = vm.count("json") != 0U ? to_json(task, result).dump(2) + "\n" : solve::plan_text(task, result.plan);
-  if (vm.count("out") != 0U) {
-    std::ofstream out(vm["out"].as<std::string>());
-    out << text;
-    if (!out) throw pddl::FileError(vm["out"].as<std::string>(), "cannot write the plan");
-  } else {
-    std::cout << text;
-  }
+  write_plan(result);
   std::string status = solve::to_string(result.status);
   if (result.status == solve::MakespanStatus::kOptimalForHorizon) status += " " + std::to_string(result.stats.proven_horizon);
-  log.info(fmt::format("makespan {} ({}; lower bound {}), {} actions, {} steps, {} checks; {}",
+  log.info(fmt::format("makespan {} ({}; lower bound {}), {} actions, {}, {} checks; {}",
                        solve::units_text(result.plan.makespan), status,
                        result.lower_bound ? solve::units_text(*result.lower_bound) : "none", result.plan.steps.size(),
-                       result.stats.horizon, result.stats.checks, result.reason));
+                       steps_text(result.stats.horizon), result.stats.checks, result.reason));
   return ExitCode::kOk;
 }
 

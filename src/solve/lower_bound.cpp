@@ -118,3 +118,74 @@ std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task,
 }
 
 }  // namespace dartplan::solve
+
+namespace dartplan::solve {
+
+std::optional<ground::GroundTask> complement_negations(const ground::GroundTask& task) {
+  const std::size_t n = task.atoms.size();
+  std::vector<std::uint32_t> complement(n, UINT32_MAX);
+  std::vector<std::uint32_t> complemented;  // the atoms read negatively, in complement order
+  auto note = [&](const ground::Conjunction& c) {
+    for (const ground::Literal& l : c.literals) {
+      if (l.positive || complement[l.atom.index()] != UINT32_MAX) continue;
+      complement[l.atom.index()] = static_cast<std::uint32_t>(n + complemented.size());
+      complemented.push_back(l.atom.value);
+    }
+  };
+  for (const ground::Happening& h : task.happenings) {
+    note(h.condition);
+    for (const ground::ConditionalEffect& c : h.conditional) {
+      note(c.at_start);
+      note(c.over_all);
+      note(c.at_end);
+    }
+  }
+  for (const ground::GroundAction& a : task.actions) note(a.invariant);
+  for (const ground::Conjunction& d : task.goal) note(d);
+  if (complemented.empty()) return std::nullopt;
+  ground::GroundTask out = task;
+  for (const std::uint32_t a : complemented) out.atoms.push_back(task.atoms[a]);
+
+  auto flip = [&](ground::Conjunction& c) {
+    for (ground::Literal& l : c.literals) {
+      if (!l.positive) l = {ground::AtomId{complement[l.atom.index()]}, true};
+    }
+  };
+  // Deleting an atom adds its complement (unless the same effects add the atom back: adds win).
+  auto mirror = [&](ground::EffectList& e) {
+    std::vector<ground::AtomId> adds, deletes;
+    for (const ground::AtomId a : e.deletes) {
+      if (complement[a.index()] == UINT32_MAX) continue;
+      if (std::find(e.adds.begin(), e.adds.end(), a) == e.adds.end()) adds.push_back(ground::AtomId{complement[a.index()]});
+    }
+    for (const ground::AtomId a : e.adds) {
+      if (complement[a.index()] != UINT32_MAX) deletes.push_back(ground::AtomId{complement[a.index()]});
+    }
+    e.adds.insert(e.adds.end(), adds.begin(), adds.end());
+    e.deletes.insert(e.deletes.end(), deletes.begin(), deletes.end());
+  };
+  for (ground::Happening& h : out.happenings) {
+    flip(h.condition);
+    mirror(h.effects);
+    for (ground::ConditionalEffect& c : h.conditional) {
+      flip(c.at_start);
+      flip(c.over_all);
+      flip(c.at_end);
+      mirror(c.effects);
+    }
+  }
+  for (ground::GroundAction& a : out.actions) flip(a.invariant);
+  for (ground::Conjunction& d : out.goal) flip(d);
+  std::vector<bool> initial(n, false);
+  for (const ground::AtomId a : task.initial_atoms) initial[a.index()] = true;
+  for (std::size_t a = 0; a < n; ++a) {
+    if (complement[a] != UINT32_MAX && !initial[a]) out.initial_atoms.push_back(ground::AtomId{complement[a]});
+  }
+  for (const ground::TimedInitialLiteral& til : task.timed_literals) {
+    const std::uint32_t c = complement[til.literal.atom.index()];
+    if (c != UINT32_MAX) out.timed_literals.push_back({til.time, {ground::AtomId{c}, !til.literal.positive}});
+  }
+  return out;
+}
+
+}  // namespace dartplan::solve

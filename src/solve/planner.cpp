@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "dartplan/alarm.hpp"
 #include "dartplan/solve/lower_bound.hpp"
@@ -142,10 +143,10 @@ SolveResult Planner::solve() {
   started_ = now_seconds();
   result_ = {};
   // Z3 does not always look at its timeout (a large formula's first check overran a 60 s limit
-  // by 90 s): a second after the limit an alarm interrupts it.
+  // by 90 s): at the limit an alarm interrupts it.
   std::atomic<bool> overran{false};
   try {
-    const Alarm alarm(options_.time_limit_seconds + 1, [&] {
+    const Alarm alarm(options_.time_limit_seconds, [&] {
       overran = true;
       context_->interrupt();
     });
@@ -157,15 +158,38 @@ SolveResult Planner::solve() {
     result_.status = MakespanStatus::kBestFound;
     const char* why = interrupted_ ? "interrupted" : "time limit";
     result_.reason = result_.outcome == Outcome::kPlan ? why : std::string(why) + " before a plan was found";
+    prefer_searched_plan();
     result_.stats.seconds = elapsed();
     return result_;
   }
+}
+
+void Planner::check_against_bound(const TimedPlan& plan) const {
+  if (result_.lower_bound && plan.makespan < *result_.lower_bound) {
+    throw std::logic_error("a validated plan of makespan " + units_text(plan.makespan) +
+                           " is shorter than the lower bound " + units_text(*result_.lower_bound) +
+                           ": the bound is wrong");
+  }
+}
+
+void Planner::prefer_searched_plan() {
+  if (!searched_) return;
+  if (result_.outcome == Outcome::kPlan && result_.plan.makespan <= searched_->makespan) return;
+  if (result_.outcome != Outcome::kPlan && result_.outcome != Outcome::kNoPlan) return;
+  const bool had_plan = result_.outcome == Outcome::kPlan;
+  result_.plan = *searched_;
+  result_.outcome = Outcome::kPlan;
+  result_.status = MakespanStatus::kBestFound;
+  result_.stats.horizon = 0;
+  result_.reason = "the sequential search's plan (" +
+                   std::string(had_plan ? "shorter than the solver's" : "the solver found none") + "); " + result_.reason;
 }
 
 SolveResult Planner::search() {
   auto finish = [&](Outcome outcome, std::string reason) {
     result_.outcome = outcome;
     result_.reason = std::move(reason);
+    prefer_searched_plan();
     result_.stats.seconds = elapsed();
     return result_;
   };
@@ -176,16 +200,59 @@ SolveResult Planner::search() {
   }
   const std::int64_t epsilon_units =
       std::max<std::int64_t>(1, (options_.epsilon * Rational(kUnitsPerSecond)).ceil_int().value_or(1));
-  const EarliestTimes earliest = earliest_times(task_, epsilon_units);
-  const encodings::EncodingOptions encoding_options{epsilon_units, earliest.happenings};
-  result_.lower_bound = makespan_lower_bound(task_, earliest);
+  // The bounds read negative conditions through complement atoms.
+  const std::optional<ground::GroundTask> complemented = complement_negations(task_);
+  const ground::GroundTask& relaxed = complemented ? *complemented : task_;
+  EarliestTimes earliest = earliest_times(relaxed, epsilon_units);
+  result_.lower_bound = makespan_lower_bound(relaxed, earliest);
   if (!result_.lower_bound) {
     return finish(Outcome::kUnsolvable, "the goal is unreachable once durations are taken into account");
   }
+  // Pairs see what single atoms miss (a train rescued by an engine cannot also drive itself).
+  if (const std::optional<PairBound> pairs = pair_lower_bound(relaxed, epsilon_units)) {
+    if (!pairs->makespan) {
+      std::string why = "no state can hold all of the goal";
+      if (pairs->never_together) {
+        // A complement atom (past the task's own) stands for the atom's absence.
+        auto name = [&](ground::AtomId a) {
+          const std::string atom = ground::atom_name(relaxed, relaxed.atom(a));
+          return a.index() < task_.atoms.size() ? atom : "(not " + atom + ")";
+        };
+        why = "the goal atoms " + name(pairs->never_together->first) + " and " + name(pairs->never_together->second) +
+              " can never hold together";
+      }
+      return finish(Outcome::kUnsolvable, why + " (temporal h2, deletes counted)");
+    }
+    result_.lower_bound = std::max(*result_.lower_bound, *pairs->makespan);
+    for (std::size_t h = 0; h < earliest.happenings.size(); ++h) {
+      earliest.happenings[h] = std::max(earliest.happenings[h], pairs->happenings[h]);
+    }
+  }
+  const encodings::EncodingOptions encoding_options{epsilon_units, earliest.happenings};
   for (const ground::Conjunction& disjunct : task_.goal) {
     if (holds_initially(task_, disjunct)) {
       result_.status = MakespanStatus::kOptimal;
       return finish(Outcome::kPlan, "the goal holds initially");
+    }
+  }
+
+  // A quick sequential search first. Where its plan meets the lower bound it is optimal and no
+  // formula is needed (the published railway instances' parts, mostly); otherwise it is the
+  // answer if the solver finds nothing better, and the encodings that accept a plan start from it.
+  if (options_.search_first && !options_.horizon) {
+    const SequentialSearchLimits limits{std::min(options_.time_limit_seconds / 10, 30.0), 2'000'000, &interrupted_};
+    if (const auto actions = find_sequential_plan(task_, limits)) {
+      TimedPlan seed = earliest_schedule(task_, *actions, epsilon_units);
+      const std::string problem = checker_(seed);
+      if (!problem.empty()) return finish(Outcome::kRejectedPlan, "the plan of the sequential search: " + problem);
+      check_against_bound(seed);
+      observer_.on_plan(seed, 0);
+      if (seed.makespan == *result_.lower_bound) {
+        result_.plan = std::move(seed);
+        result_.status = MakespanStatus::kOptimal;
+        return finish(Outcome::kPlan, "the sequential search's plan meets the lower bound");
+      }
+      searched_ = std::move(seed);
     }
   }
 
@@ -212,6 +279,7 @@ SolveResult Planner::search() {
     TimedPlan plan = extract(model, *encoding);
     const std::string problem = checker_(plan);
     if (!problem.empty()) return std::optional<std::string>(problem);
+    check_against_bound(plan);
     // A warm-started model may place actions the given plan lacks after its end: keep the better.
     if (have_plan && plan.makespan > result_.plan.makespan) return std::optional<std::string>();
     result_.plan = std::move(plan);
@@ -246,23 +314,16 @@ SolveResult Planner::search() {
     }
   };
 
-  // Where the encoding can start from a given plan, a quick sequential search provides one: a
-  // first answer, and (assumed once) a model from which the solver's search goes on.
+  // Where the encoding can start from a given plan, the search's plan is the first answer, and
+  // (assumed once) a model from which the solver's search goes on.
   std::optional<z3::expr_vector> warm_start;
-  if (options_.warm_start && encoding->plan_literals({})) {
-    const SequentialSearchLimits limits{std::min(options_.time_limit_seconds / 10, 30.0), 2'000'000, &interrupted_};
-    if (const auto actions = find_sequential_plan(task_, limits)) {
-      TimedPlan seed = earliest_schedule(task_, *actions, epsilon_units);
-      const std::string problem = checker_(seed);
-      if (!problem.empty()) return finish(Outcome::kRejectedPlan, "the plan of the sequential search: " + problem);
-      result_.plan = std::move(seed);
-      result_.outcome = Outcome::kPlan;
-      have_plan = true;
-      observer_.on_plan(result_.plan, 0);
-      std::vector<encodings::PlannedAction> planned;
-      for (const TimedStep& step : result_.plan.steps) planned.push_back({step.action, step.start});
-      warm_start = encoding->plan_literals(planned);
-    }
+  if (searched_ && encoding->plan_literals({})) {
+    result_.plan = *searched_;
+    result_.outcome = Outcome::kPlan;
+    have_plan = true;
+    std::vector<encodings::PlannedAction> planned;
+    for (const TimedStep& step : result_.plan.steps) planned.push_back({step.action, step.start});
+    warm_start = encoding->plan_literals(planned);
   }
 
   bool tried_lower_bound = false;

@@ -205,10 +205,15 @@ TEST(Cli, SolveExitsFourWithoutAPlanWithinTheHorizon) {
 }
 
 TEST(Cli, SolveStopsCleanlyAtTheMemoryLimit) {
-  const CommandResult r = run("solve " + kDomain + " " + kExample + " --memory-limit 1");
+  const CommandResult r = run("solve " + kDomain + " " + kExample + " --memory-limit 1 --no-search");
   EXPECT_EQ(r.exit_code, 4) << r.err;
   EXPECT_NE(r.err.find("memout"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
+  // The sequential search needs no solver: its plan is still the answer, as best found.
+  const CommandResult searched = run("solve " + kDomain + " " + kExample + " --memory-limit 1");
+  EXPECT_EQ(searched.exit_code, 0) << searched.err;
+  EXPECT_NE(searched.err.find("best found"), std::string::npos) << searched.err;
+  EXPECT_NE(searched.out.find("(board-passengers t1"), std::string::npos) << searched.out;
 }
 
 TEST(Cli, SolveRejectsBadOptions) {

@@ -28,7 +28,7 @@ struct Solved {
 };
 
 std::unique_ptr<Solved> solve_with(pddl::Domain domain, const std::string& problem_text, const std::string& encoding,
-                                   const std::string& problem_path = "", bool warm_start = true) {
+                                   const std::string& problem_path = "", bool search_first = true) {
   auto s = std::make_unique<Solved>();
   s->domain = std::move(domain);
   s->problem = problem_path.empty() ? pddl::parse_problem_text(s->domain, problem_text)
@@ -37,7 +37,7 @@ std::unique_ptr<Solved> solve_with(pddl::Domain domain, const std::string& probl
   solve::SolveOptions options;
   options.encoding = encoding;
   options.time_limit_seconds = 60;
-  options.warm_start = warm_start;
+  options.search_first = search_first;
   solve::SolveObserver quiet;
   solve::Planner planner(s->task, options, quiet, solve::validating_checker(s->domain, s->problem, s->task, options.epsilon));
   s->result = planner.solve();
@@ -155,8 +155,10 @@ TEST_P(PlannerFixtures, EveryEncodingFindsTheOptimalMakespan) {
           encodings::UnsupportedTask);
       continue;
     }
-    const auto s = solve_with(pddl::parse_domain_text(c.domain), c.problem, encoding);
+    // Without the sequential search, which would answer the easy ones before any formula.
+    const auto s = solve_with(pddl::parse_domain_text(c.domain), c.problem, encoding, "", /*search_first=*/false);
     ASSERT_EQ(s->result.outcome, solve::Outcome::kPlan) << encoding << ": " << s->result.reason << "\n" << s->text;
+    EXPECT_LE(*s->result.lower_bound, s->result.plan.makespan);
     EXPECT_EQ(solve::units_text(s->result.plan.makespan), c.makespan) << encoding << "\n" << s->text;
     EXPECT_EQ(s->result.status, c.optimal_by_bound ? solve::MakespanStatus::kOptimal : solve::MakespanStatus::kOptimalForHorizon)
         << encoding << ": " << s->result.reason;
@@ -181,7 +183,7 @@ TEST(Planner, ProvesUnsolvableFromTheRelaxation) {
 TEST(Planner, TheCausalEncodingAddsACopyWhenAnActionMustRepeat) {
   const auto s = solve_with(pddl::parse_domain_text(kToggleDomain),
                             "(define (problem p) (:domain toggle) (:init (off)) (:goal (done3)))", "causal", "",
-                            /*warm_start=*/false);
+                            /*search_first=*/false);
   ASSERT_EQ(s->result.outcome, solve::Outcome::kPlan) << s->result.reason;
   EXPECT_EQ(s->result.stats.horizon, 2U);  // one copy of turn-on is not enough
   EXPECT_EQ(solve::units_text(s->result.plan.makespan), "6.005") << s->text;
@@ -267,29 +269,15 @@ TEST(Planner, RandomSchedulingInstancesAgreeAcrossEncodings) {
     }
     const std::string problem = "(define (problem r) (:domain shop) (:objects" + objects + " - machine) (:init" + init +
                                 ") (:goal (and" + goal + ")))";
-    const auto parallel = solve_with(pddl::parse_domain_text(domain), problem, "parallel");
+    const auto parallel = solve_with(pddl::parse_domain_text(domain), problem, "parallel", "", /*search_first=*/false);
     ASSERT_EQ(parallel->result.outcome, solve::Outcome::kPlan) << problem << "\n" << parallel->result.reason;
     for (const char* other : {"sequential", "causal"}) {
-      const auto s = solve_with(pddl::parse_domain_text(domain), problem, other);
+      const auto s = solve_with(pddl::parse_domain_text(domain), problem, other, "", /*search_first=*/false);
       ASSERT_EQ(s->result.outcome, solve::Outcome::kPlan) << other << "\n" << problem << "\n" << s->result.reason;
       EXPECT_EQ(parallel->result.plan.makespan, s->result.plan.makespan)
           << problem << "\nparallel:\n" << parallel->text << other << ":\n" << s->text;
     }
   }
-}
-
-// Atoms that only a timed initial literal makes true are reachable from its time: the bound
-// must not call such a task unsolvable (IPC satellite with time windows once was).
-TEST(LowerBound, CountsTimedInitialLiteralsFromTheirTime) {
-  const std::string dir = source_dir() + "/tests/fixtures/grounding/";
-  const pddl::Domain domain = pddl::parse_domain_file(dir + "tils-domain.pddl");
-  const pddl::Problem problem = pddl::parse_problem_file(domain, dir + "tils-problem.pddl");
-  const ground::GroundTask task = ground::ground(domain, problem);
-  // (ship a) needs the window, open from 10, over all: its end an ε after 10 at the earliest.
-  EXPECT_EQ(solve::makespan_lower_bound(task, 1), std::optional<std::int64_t>(10001));
-  solve::SolveObserver quiet;
-  solve::Planner planner(task, {}, quiet, [](const solve::TimedPlan&) { return std::string(); });
-  EXPECT_THROW((void)planner.solve(), encodings::UnsupportedTask);
 }
 
 TEST(Decomposition, SplitsActionsThatShareNoAtomIntoParts) {

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "dartplan/ground/ground_task.hpp"
@@ -9,6 +10,13 @@
 namespace dartplan::solve {
 
 inline constexpr std::int64_t kNever = INT64_MAX;
+
+// The task for the bounds below, which read positive conditions only: each atom read negatively
+// gets a complement atom (after the task's own), true initially where the atom is not, added by
+// the effects that delete the atom and deleted by those that add it; negative conditions read
+// the complement instead. Happenings and actions keep their ids. nullopt when nothing is read
+// negatively (use the task itself).
+std::optional<ground::GroundTask> complement_negations(const ground::GroundTask& task);
 
 // The earliest time (units) each atom can be added and each happening can happen, by the
 // relaxation below; kNever if not at all.
@@ -26,5 +34,19 @@ EarliestTimes earliest_times(const ground::GroundTask& task, std::int64_t epsilo
 // best disjunct). nullopt if the goal is unreachable.
 std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task, std::int64_t epsilon_units);
 std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task, const EarliestTimes& times);
+
+// Temporal h²: as above, but over pairs of atoms, so that two atoms one happening cannot leave
+// together (it deletes one, or the other only ever comes with a third it deletes) are seen to
+// need more. Deletes count; conditional effects add unconditionally and never delete; numeric
+// conditions and negative literals are ignored. nullopt where the task has timed literals or
+// the work would exceed `budget` (about atoms² × happenings × conditions inner steps).
+struct PairBound {
+  std::optional<std::int64_t> makespan;  // nullopt: no state holds the goal
+  std::vector<std::int64_t> happenings;  // earliest time of each happening; kNever if never
+  // Two goal atoms no state can hold together (of the first disjunct), when makespan is nullopt.
+  std::optional<std::pair<ground::AtomId, ground::AtomId>> never_together;
+};
+std::optional<PairBound> pair_lower_bound(const ground::GroundTask& task, std::int64_t epsilon_units,
+                                          std::uint64_t budget = 50'000'000);
 
 }  // namespace dartplan::solve

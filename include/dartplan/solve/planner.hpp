@@ -29,8 +29,10 @@ struct SolveOptions {
   std::optional<std::size_t> horizon;          // solve this number of steps only
   std::size_t max_horizon = 100000;
   bool anytime = false;  // after optimal-for-horizon, try longer horizons while time remains
-  // Where the encoding can start from a plan (causal), find one by sequential search first.
-  bool warm_start = true;
+  // Run a quick sequential search before the solver (not with `horizon`): its plan is the answer
+  // when it meets the lower bound, a fallback otherwise, and where the encoding can start from
+  // a plan (causal) the solver's first model.
+  bool search_first = true;
   std::string dump_smt2;  // if set: write the formula of the last check there, assumptions asserted
   std::size_t threads = 0;  // for independent parts: 0 = one per core
 };
@@ -102,6 +104,10 @@ class Planner {
   // A check under the time limit, and under `at_most_seconds` if that is sooner.
   z3::check_result check(z3::solver& solver, const z3::expr_vector& assumptions, double at_most_seconds = 1e9);
   void dump(z3::solver& solver, const z3::expr_vector& assumptions) const;
+  // A validated plan below the lower bound means the bound is wrong: throws std::logic_error.
+  void check_against_bound(const TimedPlan& plan) const;
+  // The sequential search's plan replaces the result where the solver has none or a longer one.
+  void prefer_searched_plan();
 
   const ground::GroundTask& task_;
   SolveOptions options_;
@@ -113,6 +119,7 @@ class Planner {
   SolveResult result_;
   std::string last_unknown_;  // Z3's reason for the last `unknown`
   unsigned timeout_ms_ = 0;   // the per-check timeout the solver has
+  std::optional<TimedPlan> searched_;  // the sequential search's plan, validated
 };
 
 }  // namespace dartplan::solve

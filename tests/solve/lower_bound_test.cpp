@@ -1,0 +1,150 @@
+// The admissible makespan bounds: temporal h-max over atoms and temporal h² over pairs.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "dartplan/ground/grounder.hpp"
+#include "dartplan/ground/simplifier.hpp"
+#include "dartplan/solve/lower_bound.hpp"
+#include "dartplan/solve/plan_validation.hpp"
+#include "dartplan/solve/planner.hpp"
+#include "support/pddl_fixtures.hpp"
+
+namespace dartplan::testing {
+namespace {
+
+// `finish` adds q but takes p away with it; only `restore`, 5 long, brings p back.
+const char* kTradeDomain = R"((define (domain trade) (:requirements :durative-actions)
+  (:predicates (p) (q))
+  (:durative-action finish :parameters () :duration (= ?duration 2)
+    :condition (at start (p)) :effect (and (at end (q)) (at end (not (p)))))
+  (:durative-action restore :parameters () :duration (= ?duration 5) :condition () :effect (at end (p)))))";
+
+struct Grounded {
+  pddl::Domain domain;
+  pddl::Problem problem;
+  ground::GroundTask task;
+};
+
+Grounded ground_text(const char* domain, const std::string& problem) {
+  Grounded g;
+  g.domain = pddl::parse_domain_text(domain);
+  g.problem = pddl::parse_problem_text(g.domain, problem);
+  g.task = ground::simplify(ground::ground(g.domain, g.problem));
+  return g;
+}
+
+solve::SolveResult solve_task(const Grounded& g) {
+  solve::SolveOptions options;
+  options.time_limit_seconds = 30;
+  solve::SolveObserver quiet;
+  solve::Planner planner(g.task, options, quiet, solve::validating_checker(g.domain, g.problem, g.task, options.epsilon));
+  return planner.solve();
+}
+
+TEST(LowerBound, PairsSeeThatTheHappeningAddingOneGoalAtomDeletesTheOther) {
+  const Grounded g = ground_text(kTradeDomain, "(define (problem t) (:domain trade) (:init (p)) (:goal (and (p) (q))))");
+  // Atom by atom: q at 2, p from the start.
+  EXPECT_EQ(solve::makespan_lower_bound(g.task, 1), std::optional<std::int64_t>(2000));
+  // Together: p must come back after finish's end, and restore's end is 5 at the earliest.
+  const auto pairs = solve::pair_lower_bound(g.task, 1);
+  ASSERT_TRUE(pairs.has_value());
+  EXPECT_EQ(pairs->makespan, std::optional<std::int64_t>(5000));
+  const solve::SolveResult r = solve_task(g);
+  ASSERT_EQ(r.outcome, solve::Outcome::kPlan) << r.reason;
+  EXPECT_EQ(solve::units_text(r.plan.makespan), "5.000");
+  EXPECT_EQ(r.status, solve::MakespanStatus::kOptimal) << r.reason;
+}
+
+TEST(LowerBound, PairsProveGoalAtomsThatNeverHoldTogetherUnsolvable) {
+  const Grounded g = ground_text(
+      R"((define (domain trade) (:requirements :durative-actions) (:predicates (p) (q))
+  (:durative-action finish :parameters () :duration (= ?duration 2)
+    :condition (at start (p)) :effect (and (at end (q)) (at end (not (p)))))))",
+      "(define (problem t) (:domain trade) (:init (p)) (:goal (and (p) (q))))");
+  ASSERT_EQ(solve::makespan_lower_bound(g.task, 1), std::optional<std::int64_t>(2000));  // each alone: fine
+  const auto pairs = solve::pair_lower_bound(g.task, 1);
+  ASSERT_TRUE(pairs.has_value());
+  EXPECT_FALSE(pairs->makespan.has_value());
+  ASSERT_TRUE(pairs->never_together.has_value());
+  const solve::SolveResult r = solve_task(g);
+  EXPECT_EQ(r.outcome, solve::Outcome::kUnsolvable);
+  EXPECT_NE(r.reason.find("(p) and (q) can never hold together"), std::string::npos) << r.reason;
+}
+
+// Within one happening's conditions, pairs are read an ε after the state that made them; a
+// start and its end are the duration apart, however the conditions line up.
+TEST(LowerBound, PairsAreNeverLooserThanSingleAtoms) {
+  const char* chain = R"((define (domain chain) (:requirements :durative-actions)
+  (:predicates (a) (b) (c))
+  (:durative-action do-a :parameters () :duration (= ?duration 2) :condition () :effect (at end (a)))
+  (:durative-action do-b :parameters () :duration (= ?duration 3) :condition (at start (a)) :effect (at end (b)))
+  (:durative-action do-c :parameters () :duration (= ?duration 4) :condition (and (at start (b)) (at start (a)))
+    :effect (at end (c)))))";
+  const Grounded g = ground_text(chain, "(define (problem p) (:domain chain) (:init) (:goal (and (a) (c))))");
+  const auto pairs = solve::pair_lower_bound(g.task, 1);
+  ASSERT_TRUE(pairs.has_value());
+  EXPECT_EQ(solve::makespan_lower_bound(g.task, 1), std::optional<std::int64_t>(9002));
+  EXPECT_EQ(pairs->makespan, std::optional<std::int64_t>(9002));
+}
+
+TEST(LowerBound, PairsGiveUpBeyondTheirBudget) {
+  const Grounded g = ground_text(kTradeDomain, "(define (problem t) (:domain trade) (:init (p)) (:goal (and (p) (q))))");
+  EXPECT_FALSE(solve::pair_lower_bound(g.task, 1, /*budget=*/3).has_value());
+}
+
+// A negative condition waits for a happening that deletes its atom.
+TEST(LowerBound, NegativeConditionsWaitForTheirAtomsDeletion) {
+  const Grounded g = ground_text(R"((define (domain gate) (:requirements :durative-actions :negative-preconditions)
+  (:predicates (busy) (done))
+  (:durative-action unlock :parameters () :duration (= ?duration 4) :condition (at start (busy))
+    :effect (at end (not (busy))))
+  (:durative-action go :parameters () :duration (= ?duration 3) :condition (at start (not (busy)))
+    :effect (at end (done)))))",
+                                 "(define (problem g) (:domain gate) (:init (busy)) (:goal (done)))");
+  EXPECT_EQ(solve::makespan_lower_bound(g.task, 1), std::optional<std::int64_t>(3000));  // (not (busy)) unseen
+  const std::optional<ground::GroundTask> complemented = solve::complement_negations(g.task);
+  ASSERT_TRUE(complemented.has_value());
+  EXPECT_EQ(complemented->atoms.size(), g.task.atoms.size() + 1);
+  EXPECT_EQ(solve::makespan_lower_bound(*complemented, 1), std::optional<std::int64_t>(7001));  // 4 + ε + 3
+  const solve::SolveResult r = solve_task(g);
+  ASSERT_EQ(r.outcome, solve::Outcome::kPlan) << r.reason;
+  EXPECT_EQ(solve::units_text(r.plan.makespan), "7.001");
+  EXPECT_EQ(r.status, solve::MakespanStatus::kOptimal) << r.reason;
+  EXPECT_FALSE(solve::complement_negations(ground_text(kTradeDomain, "(define (problem t) (:domain trade) (:init (p))"
+                                                                     " (:goal (q)))").task).has_value());
+}
+
+// The published disrupted instances where a rescued train could, atom by atom, also drive
+// itself (drive-assisted-train gives it engine-not-damaged at its start point as it leaves):
+// with pairs the bound is the rescue's own length, and the plans are proven optimal.
+TEST(LowerBound, ProvesThePublishedRescuesOptimal) {
+  const std::string shared = shared_dir();
+  if (shared.empty()) GTEST_SKIP() << "../shared is absent";
+  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  for (const char* instance : {"p101", "p116", "p150"}) {
+    const pddl::Problem problem = pddl::parse_problem_file(domain, shared + "/benchmarks/railway/disrupted/" + instance + ".pddl");
+    Grounded g{domain, problem, ground::simplify(ground::ground(domain, problem))};
+    const solve::SolveResult r = solve_task(g);
+    ASSERT_EQ(r.outcome, solve::Outcome::kPlan) << instance << ": " << r.reason;
+    EXPECT_EQ(r.status, solve::MakespanStatus::kOptimal) << instance << ": " << r.reason;
+  }
+}
+
+// Atoms that only a timed initial literal makes true are reachable from its time: the bound
+// must not call such a task unsolvable (IPC satellite with time windows once was).
+TEST(LowerBound, CountsTimedInitialLiteralsFromTheirTime) {
+  const std::string dir = source_dir() + "/tests/fixtures/grounding/";
+  const pddl::Domain domain = pddl::parse_domain_file(dir + "tils-domain.pddl");
+  const pddl::Problem problem = pddl::parse_problem_file(domain, dir + "tils-problem.pddl");
+  const ground::GroundTask task = ground::ground(domain, problem);
+  // (ship a) needs the window, open from 10, over all: its end an ε after 10 at the earliest.
+  EXPECT_EQ(solve::makespan_lower_bound(task, 1), std::optional<std::int64_t>(10001));
+  solve::SolveObserver quiet;
+  solve::Planner planner(task, {}, quiet, [](const solve::TimedPlan&) { return std::string(); });
+  EXPECT_THROW((void)planner.solve(), encodings::UnsupportedTask);
+}
+
+}  // namespace
+}  // namespace dartplan::testing
