@@ -85,15 +85,26 @@ find_package(Threads REQUIRED)
 target_link_libraries(dartplan_solve PUBLIC dartplan_encodings dartplan_validate dartplan_ground PRIVATE Threads::Threads)
 add_library(dartplan::solve ALIAS dartplan_solve)
 
+# The railway benchmark generator: networks, rolling stock and disruptions, written as PDDL.
+add_library(dartplan_railway
+  railway/disruptions.cpp
+  railway/generator.cpp
+  railway/network.cpp
+  railway/pddl_writer.cpp
+)
+target_link_libraries(dartplan_railway PUBLIC dartplan_options PRIVATE fmt::fmt)
+add_library(dartplan::railway ALIAS dartplan_railway)
+
 add_executable(dartplan
   cli/main.cpp
   cli/arguments.cpp
   cli/check_command.cpp
+  cli/generate_command.cpp
   cli/ground_command.cpp
   cli/solve_command.cpp
   cli/validate_command.cpp
 )
-target_link_libraries(dartplan PRIVATE Threads::Threads dartplan_solve dartplan_io dartplan_ground dartplan_validate dartplan_pddl
+target_link_libraries(dartplan PRIVATE Threads::Threads dartplan_solve dartplan_railway dartplan_io dartplan_ground dartplan_validate dartplan_pddl
   Boost::program_options fmt::fmt nlohmann_json::nlohmann_json)
 # The executable sits at build/dartplan, where the README and scripts expect it.
 set_target_properties(dartplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

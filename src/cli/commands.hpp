@@ -22,6 +22,7 @@ struct Command {
 };
 
 ExitCode run_check(const std::vector<std::string>& args);
+ExitCode run_generate(const std::vector<std::string>& args);
 ExitCode run_ground(const std::vector<std::string>& args);
 ExitCode run_solve(const std::vector<std::string>& args);
 ExitCode run_validate(const std::vector<std::string>& args);

@@ -216,6 +216,27 @@ TEST(Cli, SolveStopsCleanlyAtTheMemoryLimit) {
   EXPECT_NE(searched.out.find("(board-passengers t1"), std::string::npos) << searched.out;
 }
 
+TEST(Cli, GenerateWritesAnInstanceTheDomainAccepts) {
+  const std::string out = write_temp("generated.pddl", "");
+  const CommandResult r = run("generate --seed 4 --trains 2 --stations 3 --points 20 --blocked-tracks 1 --stats --out " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("blocked tracks 1"), std::string::npos) << r.err;
+  EXPECT_EQ(run("check " + kDomain + " " + out).exit_code, 0);
+  // Deliberately infeasible: proven so by the planner.
+  const std::string infeasible = write_temp("infeasible.pddl", "");
+  EXPECT_EQ(run("generate --infeasible cut-route --out " + infeasible).exit_code, 0);
+  EXPECT_EQ(run("solve " + kDomain + " " + infeasible).exit_code, 3);
+}
+
+TEST(Cli, GenerateRejectsBadOptions) {
+  EXPECT_EQ(run("generate --mode magic").exit_code, 2);
+  EXPECT_EQ(run("generate --suite paper").exit_code, 2);  // needs --out
+  EXPECT_EQ(run("generate --suite other --out /tmp").exit_code, 2);
+  EXPECT_EQ(run("generate --trains 30 --stations 4 --points 20").exit_code, 2);  // does not fit
+  EXPECT_EQ(run("generate --infeasible maybe").exit_code, 2);
+  EXPECT_EQ(run("generate --out /nonexistent-dir/x.pddl").exit_code, 1);
+}
+
 TEST(Cli, SolveRejectsBadOptions) {
   EXPECT_EQ(run("solve " + kDomain + " " + kExample + " --encoding magic").exit_code, 2);
   EXPECT_EQ(run("solve " + kDomain + " " + kExample + " --epsilon -1").exit_code, 2);
