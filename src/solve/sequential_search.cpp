@@ -76,6 +76,46 @@ bool searchable(const ground::GroundTask& task) {
   return true;
 }
 
+// The macros whose start conditions hold in a state, found through one positive condition
+// atom each instead of testing every macro.
+class Applicable {
+ public:
+  void index(const std::vector<std::pair<std::uint32_t, MacroAction>>& macros, std::size_t atoms) {
+    by_atom_.assign(atoms, {});
+    always_.clear();
+    for (std::uint32_t m = 0; m < macros.size(); ++m) {
+      const auto& before = macros[m].second.before;
+      const auto key = std::find_if(before.begin(), before.end(), [](const Literal& l) { return l.positive; });
+      if (key == before.end()) {
+        always_.push_back(m);
+      } else {
+        by_atom_[key->atom.index()].push_back(m);
+      }
+    }
+  }
+  std::vector<std::uint32_t> of(const State& s, const std::vector<std::pair<std::uint32_t, MacroAction>>& macros) const {
+    std::vector<std::uint32_t> out;
+    auto consider = [&](std::uint32_t m) {
+      if (holds(s, macros[m].second.before)) out.push_back(m);
+    };
+    for (const std::uint32_t m : always_) consider(m);
+    for (std::size_t w = 0; w < s.size(); ++w) {
+      for (std::uint64_t bits = s[w]; bits != 0; bits &= bits - 1) {
+        const std::size_t atom = w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
+        if (atom < by_atom_.size()) {
+          for (const std::uint32_t m : by_atom_[atom]) consider(m);
+        }
+      }
+    }
+    std::sort(out.begin(), out.end());  // the same order as testing every macro
+    return out;
+  }
+
+ private:
+  std::vector<std::vector<std::uint32_t>> by_atom_;
+  std::vector<std::uint32_t> always_;
+};
+
 class Search {
  public:
   Search(const ground::GroundTask& task, const SequentialSearchLimits& limits) : task_(task), limits_(limits) {
@@ -108,6 +148,7 @@ class Search {
       m.relaxed_adds.insert(m.relaxed_adds.end(), m.end_adds.begin(), m.end_adds.end());
       macros_.emplace_back(static_cast<std::uint32_t>(i), std::move(m));
     }
+    applicable_.index(macros_, task.atoms.size());
     needed_by_.resize(task.atoms.size());
     for (std::uint32_t m = 0; m < macros_.size(); ++m) {
       for (const std::uint32_t a : macros_[m].second.relaxed_needs) needed_by_[a].push_back(m);
@@ -146,9 +187,65 @@ class Search {
     return initial;
   }
 
+  // All goals at once for half the time; then, where the goal is one conjunction, its atoms
+  // grouped by their first argument (a train's, a package's goals) and reached group after
+  // group, each search starting where the last ended with the earlier groups still required.
+  // Routes need this: with every train's goals at once the search runs trains head-on into
+  // each other and wanders; one train after another always gets through a network where each
+  // has its own depot.
   std::optional<std::vector<ground::ActionId>> run() {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits_.seconds);
+    const auto start = std::chrono::steady_clock::now();
+    const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(limits_.seconds));
+    goals_ = task_.goal;
     const State initial = initial_state();
+    if (auto plan = search(initial, start + (deadline - start) / 2, false)) return without_useless_actions(*plan);
+    if (task_.goal.size() != 1) return std::nullopt;
+    const std::vector<std::vector<Literal>> groups = goal_groups(task_.goal.front());
+    if (groups.size() < 2) return std::nullopt;
+    State at = initial;
+    std::vector<std::uint32_t> whole;
+    ground::Conjunction required;
+    for (const std::vector<Literal>& group : groups) {
+      required.literals.insert(required.literals.end(), group.begin(), group.end());
+      goals_ = {required};
+      const auto part = search(at, deadline, true);
+      if (!part) return std::nullopt;
+      for (const std::uint32_t m : *part) {
+        const MacroAction& macro = macros_[m].second;
+        apply(at, macro.start_deletes, macro.start_adds);
+        apply(at, macro.end_deletes, macro.end_adds);
+      }
+      whole.insert(whole.end(), part->begin(), part->end());
+    }
+    goals_ = task_.goal;
+    if (!reaches_goal(whole)) return std::nullopt;
+    return without_useless_actions(whole);
+  }
+
+ private:
+  // The goal's literals by the first argument of their atom, in order of first appearance.
+  std::vector<std::vector<Literal>> goal_groups(const ground::Conjunction& goal) const {
+    std::vector<std::vector<Literal>> groups;
+    std::unordered_map<std::uint32_t, std::size_t> group_of;
+    for (const Literal& l : goal.literals) {
+      const ground::GroundAtom& atom = task_.atom(l.atom);
+      const std::uint32_t key = atom.args.empty() ? UINT32_MAX : atom.args.front().value;
+      const auto [it, fresh] = group_of.emplace(key, groups.size());
+      if (fresh) groups.emplace_back();
+      groups[it->second].push_back(l);
+    }
+    return groups;
+  }
+
+  // Greedy best-first search on h_add; the macros from `initial` to a state meeting goals_, or
+  // nullopt by the deadline. With `helpful_only` it is FF's search instead: the relaxed plan's
+  // length as h, and a state's successors those by its helpful actions where it has any. The
+  // goal groups' searches need that, where every other vehicle's moves leave h_add unchanged;
+  // the first search does not use it: on routes it finds plans with detours (makespans 1.5 to 2
+  // times longer after rescheduling).
+  std::optional<std::vector<std::uint32_t>> search(const State& initial, std::chrono::steady_clock::time_point deadline,
+                                                   bool helpful_only) {
     struct Node {
       std::uint32_t parent;
       std::uint32_t macro;
@@ -158,7 +255,6 @@ class Search {
     std::unordered_map<State, std::uint32_t, StateHash> seen{{initial, 0}};
     using Entry = std::tuple<std::uint64_t, std::uint32_t, std::uint32_t>;  // h, depth, node
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    std::vector<std::uint32_t> depth{0};
     const auto h0 = heuristic(initial);
     if (!h0) return std::nullopt;
     open.emplace(*h0, 0, 0);
@@ -166,37 +262,44 @@ class Search {
     while (!open.empty()) {
       const auto [h, d, n] = open.top();
       open.pop();
-      if (is_goal(states[n])) return without_useless_actions(path(nodes, n));
+      if (is_goal(states[n])) return path(nodes, n);
       if ((++expanded & 63U) == 0 && (std::chrono::steady_clock::now() > deadline ||
                                       (limits_.interrupted != nullptr && limits_.interrupted->load()))) {
         return std::nullopt;
       }
-      for (std::uint32_t m = 0; m < macros_.size(); ++m) {
+      std::vector<std::uint32_t> successors = applicable_.of(states[n], macros_);
+      if (helpful_only) {
+        (void)heuristic(states[n]);
+        mark_relaxed_plan();
+        std::vector<std::uint32_t> helpful;
+        for (const std::uint32_t m : successors) {
+          if (helpful_[m]) helpful.push_back(m);
+        }
+        if (!helpful.empty()) successors = std::move(helpful);
+      }
+      for (const std::uint32_t m : successors) {
         const MacroAction& macro = macros_[m].second;
-        const State& s = states[n];
-        if (!holds(s, macro.before)) continue;
-        State next = s;
+        State next = states[n];
         apply(next, macro.start_deletes, macro.start_adds);
         if (!holds(next, macro.during)) continue;
         apply(next, macro.end_deletes, macro.end_adds);
         if (seen.count(next) != 0U) continue;
-        const auto hn = heuristic(next);
+        auto hn = heuristic(next);
         if (!hn) continue;
+        if (helpful_only) hn = mark_relaxed_plan();
         if (states.size() >= limits_.max_states) return std::nullopt;
         const auto id = static_cast<std::uint32_t>(states.size());
         seen.emplace(next, id);
         states.push_back(std::move(next));
         nodes.push_back({n, m});
-        depth.push_back(d + 1);
         open.emplace(*hn, d + 1, id);
       }
     }
     return std::nullopt;
   }
 
- private:
   bool is_goal(const State& s) const {
-    for (const ground::Conjunction& g : task_.goal) {
+    for (const ground::Conjunction& g : goals_) {
       if (holds(s, g.literals)) return true;
     }
     return false;
@@ -215,6 +318,7 @@ class Search {
   std::optional<std::uint64_t> heuristic(const State& s) {
     constexpr std::uint64_t kInf = UINT64_MAX / 4;
     cost_.assign(task_.atoms.size(), kInf);
+    supporter_.assign(task_.atoms.size(), UINT32_MAX);
     missing_.resize(macros_.size());
     accumulated_.assign(macros_.size(), 0);
     using Item = std::pair<std::uint64_t, std::uint32_t>;
@@ -230,6 +334,7 @@ class Search {
       for (const std::uint32_t a : macros_[m].second.relaxed_adds) {
         if (c < cost_[a]) {
           cost_[a] = c;
+          supporter_[a] = m;
           queue.emplace(c, a);
         }
       }
@@ -249,22 +354,58 @@ class Search {
         if (--missing_[m] == 0) fire(m);
       }
     }
-    std::optional<std::uint64_t> best;
-    for (const ground::Conjunction& g : task_.goal) {
+    const ground::Conjunction* best = nullptr;
+    std::uint64_t best_sum = kInf;
+    for (const ground::Conjunction& g : goals_) {
       std::uint64_t sum = 0;
       for (const Literal& l : g.literals) {
         if (!l.positive) continue;
         sum = cost_[l.atom.index()] >= kInf || sum >= kInf ? kInf : sum + cost_[l.atom.index()];
       }
-      if (sum < kInf && (!best || sum < *best)) best = sum;
+      if (sum < best_sum) {
+        best_sum = sum;
+        best = &g;
+      }
     }
-    return best;
+    if (best == nullptr) return std::nullopt;
+    best_goal_ = best;
+    return best_sum;
+  }
+
+  // After heuristic(s): the macros of the relaxed plan read off h_add's best supporters, marked
+  // in helpful_ (FF's helpful actions are those of them that apply in s); returns their number
+  // (the FF heuristic).
+  std::uint64_t mark_relaxed_plan() {
+    std::uint64_t size = 0;
+    helpful_.assign(macros_.size(), false);
+    std::vector<bool> visited(task_.atoms.size(), false);
+    std::vector<std::uint32_t> stack;
+    for (const Literal& l : best_goal_->literals) {
+      if (l.positive) stack.push_back(l.atom.value);
+    }
+    while (!stack.empty()) {
+      const std::uint32_t a = stack.back();
+      stack.pop_back();
+      if (visited[a]) continue;
+      visited[a] = true;
+      const std::uint32_t m = supporter_[a];
+      if (cost_[a] == 0 || m == UINT32_MAX || helpful_[m]) continue;
+      helpful_[m] = true;
+      ++size;
+      for (const std::uint32_t need : macros_[m].second.relaxed_needs) stack.push_back(need);
+    }
+    return size;
   }
 
   const ground::GroundTask& task_;
   SequentialSearchLimits limits_;
   std::vector<std::pair<std::uint32_t, MacroAction>> macros_;  // (action, macro)
   std::vector<std::vector<std::uint32_t>> needed_by_;          // by atom: macros needing it
+  Applicable applicable_;
+  std::vector<ground::Conjunction> goals_;  // what the current search must reach
+  const ground::Conjunction* best_goal_ = nullptr;  // the disjunct of goals_ heuristic() chose
+  std::vector<std::uint32_t> supporter_;  // by atom: the macro that gave it its h_add cost
+  std::vector<bool> helpful_;             // by macro: in the last relaxed plan
   std::vector<std::uint64_t> cost_;
   std::vector<std::uint32_t> missing_;
   std::vector<std::uint64_t> accumulated_;
