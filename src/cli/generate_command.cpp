@@ -1,6 +1,7 @@
 #include <boost/program_options.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -49,11 +50,43 @@ void require_feasible(const railway::Instance& instance) {
   if (!problem.empty()) throw std::logic_error("generated instance " + instance.name + " is infeasible: " + problem);
 }
 
+// Per kind and scale group, the range (min-max) of each column: the paper's two tables.
+std::string suite_table(const std::vector<railway::SuiteEntry>& suite, const std::vector<railway::InstanceStats>& stats) {
+  std::string out =
+      "| kind | group | instances | trains | stations | points | junctions | blocked trains | blocked tracks | "
+      "engine failures | slowdowns | aux. engines |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t first = 0; first < suite.size(); first += 10) {
+    auto range = [&](auto field) {
+      std::size_t lo = SIZE_MAX, hi = 0;
+      for (std::size_t i = first; i < first + 10 && i < suite.size(); ++i) {
+        lo = std::min(lo, field(stats[i]));
+        hi = std::max(hi, field(stats[i]));
+      }
+      return fmt::format("{}-{}", lo, hi);
+    };
+    const railway::SuiteEntry& e = suite[first];
+    out += fmt::format("| {} | {} | {}-{} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                       e.disrupted ? "disrupted" : "nominal", e.group, e.name, suite[std::min(first + 9, suite.size() - 1)].name,
+                       range([](const railway::InstanceStats& s) { return s.trains; }),
+                       range([](const railway::InstanceStats& s) { return s.stations; }),
+                       range([](const railway::InstanceStats& s) { return s.points; }),
+                       range([](const railway::InstanceStats& s) { return s.junctions; }),
+                       range([](const railway::InstanceStats& s) { return s.blocked_trains; }),
+                       range([](const railway::InstanceStats& s) { return s.blocked_tracks; }),
+                       range([](const railway::InstanceStats& s) { return s.engine_failures; }),
+                       range([](const railway::InstanceStats& s) { return s.slowdowns; }),
+                       range([](const railway::InstanceStats& s) { return s.engines; }));
+  }
+  return out;
+}
+
 ExitCode write_suite(const std::string& dir, std::uint64_t seed) {
   std::filesystem::create_directories(dir + "/nominal");
   std::filesystem::create_directories(dir + "/disrupted");
   std::string csv = stats_csv_header();
-  for (const railway::SuiteEntry& entry : railway::paper_suite(seed)) {
+  const std::vector<railway::SuiteEntry> suite = railway::paper_suite(seed);
+  std::vector<railway::InstanceStats> stats;
+  for (const railway::SuiteEntry& entry : suite) {
     railway::Instance instance;
     try {
       instance = railway::generate_nominal(entry.nominal);
@@ -65,9 +98,11 @@ ExitCode write_suite(const std::string& dir, std::uint64_t seed) {
     require_feasible(instance);
     const std::string kind = entry.disrupted ? "disrupted" : "nominal";
     write_file(dir + "/" + kind + "/" + entry.name + ".pddl", railway::write_problem(instance));
-    csv += stats_csv_row(entry.name, entry.group, kind, railway::instance_stats(instance));
+    stats.push_back(railway::instance_stats(instance));
+    csv += stats_csv_row(entry.name, entry.group, kind, stats.back());
   }
   write_file(dir + "/suite.csv", csv);
+  std::cout << suite_table(suite, stats);
   std::cerr << "wrote 200 instances to " << dir << "/nominal and " << dir << "/disrupted, their characteristics to "
             << dir << "/suite.csv\n";
   return ExitCode::kOk;

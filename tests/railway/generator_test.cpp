@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
 #include <string>
 
 #include "dartplan/ground/grounder.hpp"
@@ -109,6 +113,63 @@ TEST(Generator, ThePaperSuiteHasItsTablesCounts) {
   }
 }
 
+// Every fact `(name a b ...)` of the written problem, as "name a b ...".
+std::set<std::string> facts(const std::string& text, const std::string& name) {
+  std::set<std::string> out;
+  const std::regex fact("\\((" + name + ") ([^()]*)\\)");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), fact); it != std::sregex_iterator(); ++it) {
+    out.insert((*it)[1].str() + " " + (*it)[2].str());
+  }
+  return out;
+}
+
+std::string swap_first_two(const std::string& fact) {
+  std::istringstream in(fact);
+  std::string name, a, b, rest;
+  in >> name >> a >> b;
+  std::getline(in, rest);
+  return name + " " + b + " " + a + rest;
+}
+
+std::string goal_of(const std::string& text) { return text.substr(text.find("(:goal")); }
+
+// Invariants over many seeds: the network is symmetric (routing, accessibility, gauges,
+// distances, slowdowns, blockages), every route and rescue exists, disruptions keep the goal.
+TEST(Generator, InvariantsHoldOnManySeeds) {
+  for (std::uint64_t seed = 1; seed <= 25; ++seed) {
+    railway::Instance nominal = railway::generate_nominal({4, 6, 45, 3, seed});
+    railway::Instance disrupted = nominal;
+    railway::add_disruptions(disrupted, {1, 2, 2, 1}, seed + 100);
+    railway::Instance route = railway::generate_route({3, 4, 2, 1, seed});
+    railway::add_disruptions(route, {1, 1, 1, 1}, seed + 200);
+    for (const railway::Instance* instance : {&nominal, &disrupted, &route}) {
+      EXPECT_EQ(railway::feasibility_problem(*instance), "") << instance->name;
+      const std::string text = railway::write_problem(*instance);
+      for (const char* name : {"connected", "not-connected", "track-accessible", "track-clear", "track-blocked"}) {
+        const std::set<std::string> all = facts(text, name);
+        for (const std::string& f : all) EXPECT_EQ(all.count(swap_first_two(f)), 1U) << instance->name << ": " << f;
+      }
+      EXPECT_GE(facts(text, "connected").size(), 2 * instance->segments.size() - 2 * instance->junctions.size());
+      const std::set<std::string> gauges = facts(text, "track-gauge");
+      for (const std::string& f : gauges) EXPECT_EQ(gauges.count(swap_first_two(f)), 1U) << instance->name << ": " << f;
+      for (const char* function : {"distance", "slowdown", "track-clear-time"}) {
+        const std::regex value("\\(= \\(" + std::string(function) + " ([^ ]+) ([^ )]+)\\) ([^)]+)\\)");
+        std::map<std::pair<std::string, std::string>, std::string> values;
+        for (auto it = std::sregex_iterator(text.begin(), text.end(), value); it != std::sregex_iterator(); ++it) {
+          values[{(*it)[1].str(), (*it)[2].str()}] = (*it)[3].str();
+        }
+        for (const auto& [ends, v] : values) {
+          const std::string reverse = values[std::make_pair(ends.second, ends.first)];
+          EXPECT_EQ(reverse, v) << instance->name << ": " << function << " " << ends.first;
+        }
+      }
+    }
+    EXPECT_EQ(goal_of(railway::write_problem(nominal)), goal_of(railway::write_problem(disrupted))) << seed;
+    const railway::InstanceStats s = railway::instance_stats(disrupted);
+    EXPECT_EQ(s.blocked_trains + s.blocked_tracks + s.slowdowns + s.engine_failures, 6U) << seed;
+  }
+}
+
 // Solvable by construction: small instances of every kind get plans (from the sequential
 // search, no time limit, so the test does not depend on the machine's speed), validated.
 TEST(Generator, SmallInstancesOfEveryKindSolve) {
@@ -125,6 +186,20 @@ TEST(Generator, SmallInstancesOfEveryKindSolve) {
     const solve::TimedPlan plan = solve::earliest_schedule(task, *actions, 1);
     EXPECT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(plan), "") << instance->name;
   }
+}
+
+// Twenty trains from both ends of a line of six passing loops: greedy search on all goals at
+// once gets lost among the trains (here: beyond its state limit), train after train it gets
+// through. Limited by states, not seconds, so the outcome does not depend on the machine.
+TEST(Generator, ManyTrainsOnARouteGetAPlanTrainAfterTrain) {
+  const railway::Instance route = railway::generate_route({6, 20, 2, 1, 1});
+  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, railway::write_problem(route));
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  const auto actions = solve::find_sequential_plan(task, {1e9, 20'000, nullptr});
+  ASSERT_TRUE(actions.has_value());
+  const solve::TimedPlan plan = solve::earliest_schedule(task, *actions, 1);
+  EXPECT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(plan), "");
 }
 
 TEST(Generator, InfeasibleInstancesAreProvenUnsolvable) {
