@@ -85,18 +85,21 @@ find_package(Threads REQUIRED)
 target_link_libraries(dartplan_solve PUBLIC dartplan_encodings dartplan_validate dartplan_ground PRIVATE Threads::Threads)
 add_library(dartplan::solve ALIAS dartplan_solve)
 
-# The railway benchmark generator: networks, rolling stock and disruptions, written as PDDL.
+# Railway: the benchmark generator (networks, rolling stock, disruptions, written as PDDL) and
+# the paper's plan metrics.
 add_library(dartplan_railway
+  railway/analysis.cpp
   railway/disruptions.cpp
   railway/generator.cpp
   railway/network.cpp
   railway/pddl_writer.cpp
 )
-target_link_libraries(dartplan_railway PUBLIC dartplan_options PRIVATE fmt::fmt)
+target_link_libraries(dartplan_railway PUBLIC dartplan_options dartplan_validate PRIVATE fmt::fmt)
 add_library(dartplan::railway ALIAS dartplan_railway)
 
 add_executable(dartplan
   cli/main.cpp
+  cli/analyze_command.cpp
   cli/arguments.cpp
   cli/check_command.cpp
   cli/generate_command.cpp

@@ -21,6 +21,7 @@ struct Command {
   ExitCode (*run)(const std::vector<std::string>& args);
 };
 
+ExitCode run_analyze(const std::vector<std::string>& args);
 ExitCode run_check(const std::vector<std::string>& args);
 ExitCode run_generate(const std::vector<std::string>& args);
 ExitCode run_ground(const std::vector<std::string>& args);

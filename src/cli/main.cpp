@@ -19,6 +19,7 @@ const std::vector<Command>& commands() {
       {"solve", "find a validated temporal plan with the shortest makespan it can prove", run_solve},
       {"ground", "ground a task into happenings by relaxed reachability", run_ground},
       {"validate", "check a temporal plan against a domain and problem", run_validate},
+      {"analyze", "the paper's railway metrics of a plan: makespan, delays, recovery overhead", run_analyze},
       {"generate", "write railway instances: the paper's generator, route mode, its 200-instance suite", run_generate},
   };
   return kCommands;

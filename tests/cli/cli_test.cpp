@@ -1,6 +1,7 @@
 // End-to-end: run the dartplan executable and check its exit code and output.
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <cstdio>
@@ -273,6 +274,21 @@ TEST(Cli, ValidateThePapersPlanForTheSixPointExample) {
   const CommandResult r = run("validate " + kDomain + " " + kExample + " " + plan);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_EQ(r.out, "VALID (makespan 134.640, 13 actions, metric 134.640)\n");
+}
+
+TEST(Cli, AnalyzeReportsTheRailwayMetricsOfAValidPlanOnly) {
+  const std::string plan = write_temp("solved.plan", run("solve " + kDomain + " " + kExample + " -q").out);
+  const CommandResult r = run("analyze " + kDomain + " " + kExample + " " + plan + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_DOUBLE_EQ(j["makespan"].get<double>(), 134.64);
+  EXPECT_EQ(j["plan_length"].get<int>(), 13);
+  EXPECT_EQ(j["trains"].size(), 2U);
+  EXPECT_DOUBLE_EQ(j["blockage_delay"].get<double>(), 0.0);
+  const CommandResult with_twin = run("analyze " + kDomain + " " + kExample + " " + plan + " --nominal " + kExample + " " + plan);
+  EXPECT_NE(with_twin.out.find("recovery overhead     0.0%"), std::string::npos) << with_twin.out;
+  const std::string bad = write_temp("bad.plan", "0.000: (drive-train t1 b d broad) [10.000]\n");
+  EXPECT_EQ(run("analyze " + kDomain + " " + kExample + " " + bad).exit_code, 6);
 }
 
 TEST(Cli, ValidateReportsPlanFileErrorsWithTheirPosition) {
