@@ -190,48 +190,36 @@ std::vector<SuiteEntry> paper_suite(std::uint64_t seed) {
     Range trains, stations, points, junctions;
     Range blocked_trains, blocked_tracks, engine_failures, slowdowns;
   };
-  // The paper's two benchmark tables (nominal; disrupted, whose points include the depots of
-  // its auxiliary engines, one per engine failure).
+  // The paper's two benchmark tables. A disrupted instance is its nominal twin (p101 of p1, ...)
+  // with disruptions: the disrupted table's track points are the nominal ones plus one depot per
+  // auxiliary engine, its other network counts the same.
   static const Group nominal[] = {
-      {"S1", {3, 12}, {5, 17}, {50, 127}, {2, 7}, {}, {}, {}, {}},
-      {"S2", {14, 23}, {18, 31}, {136, 213}, {8, 13}, {}, {}, {}, {}},
-      {"M1", {25, 35}, {32, 45}, {222, 300}, {14, 20}, {}, {}, {}, {}},
-      {"M2", {35, 45}, {45, 57}, {300, 392}, {20, 29}, {}, {}, {}, {}},
-      {"L1", {46, 56}, {59, 71}, {402, 494}, {30, 39}, {}, {}, {}, {}},
-      {"L2", {58, 68}, {73, 85}, {505, 597}, {40, 49}, {}, {}, {}, {}},
-      {"L3", {69, 80}, {87, 100}, {607, 700}, {50, 60}, {}, {}, {}, {}},
-      {"VL1", {80, 92}, {100, 115}, {700, 793}, {60, 72}, {}, {}, {}, {}},
-      {"VL2", {93, 106}, {117, 132}, {803, 896}, {73, 86}, {}, {}, {}, {}},
-      {"VL3", {107, 120}, {134, 150}, {906, 1000}, {87, 100}, {}, {}, {}, {}},
-  };
-  static const Group disrupted[] = {
-      {"S1", {3, 12}, {5, 17}, {51, 128}, {2, 7}, {1, 1}, {1, 3}, {1, 1}, {1, 3}},
-      {"S2", {14, 23}, {18, 31}, {137, 214}, {8, 13}, {1, 1}, {3, 4}, {1, 1}, {3, 5}},
-      {"M1", {25, 35}, {32, 45}, {223, 301}, {14, 20}, {1, 2}, {5, 6}, {1, 1}, {6, 8}},
-      {"M2", {35, 45}, {45, 57}, {302, 395}, {20, 29}, {2, 3}, {10, 13}, {2, 3}, {13, 17}},
-      {"L1", {46, 56}, {59, 71}, {405, 497}, {30, 39}, {3, 4}, {13, 16}, {3, 3}, {17, 21}},
-      {"L2", {58, 68}, {73, 85}, {508, 601}, {40, 49}, {4, 5}, {16, 19}, {3, 4}, {22, 26}},
-      {"L3", {69, 80}, {87, 100}, {611, 705}, {50, 60}, {5, 6}, {20, 23}, {4, 5}, {26, 30}},
-      {"VL1", {80, 92}, {100, 115}, {706, 800}, {60, 72}, {8, 9}, {30, 34}, {6, 7}, {46, 51}},
-      {"VL2", {93, 106}, {117, 132}, {810, 904}, {73, 86}, {9, 10}, {34, 38}, {7, 8}, {52, 57}},
-      {"VL3", {107, 120}, {134, 150}, {914, 1008}, {87, 100}, {10, 10}, {38, 42}, {8, 8}, {57, 63}},
+      {"S1", {3, 12}, {5, 17}, {50, 127}, {2, 7}, {1, 1}, {1, 3}, {1, 1}, {1, 3}},
+      {"S2", {14, 23}, {18, 31}, {136, 213}, {8, 13}, {1, 1}, {3, 4}, {1, 1}, {3, 5}},
+      {"M1", {25, 35}, {32, 45}, {222, 300}, {14, 20}, {1, 2}, {5, 6}, {1, 1}, {6, 8}},
+      {"M2", {35, 45}, {45, 57}, {300, 392}, {20, 29}, {2, 3}, {10, 13}, {2, 3}, {13, 17}},
+      {"L1", {46, 56}, {59, 71}, {402, 494}, {30, 39}, {3, 4}, {13, 16}, {3, 3}, {17, 21}},
+      {"L2", {58, 68}, {73, 85}, {505, 597}, {40, 49}, {4, 5}, {16, 19}, {3, 4}, {22, 26}},
+      {"L3", {69, 80}, {87, 100}, {607, 700}, {50, 60}, {5, 6}, {20, 23}, {4, 5}, {26, 30}},
+      {"VL1", {80, 92}, {100, 115}, {700, 793}, {60, 72}, {8, 9}, {30, 34}, {6, 7}, {46, 51}},
+      {"VL2", {93, 106}, {117, 132}, {803, 896}, {73, 86}, {9, 10}, {34, 38}, {7, 8}, {52, 57}},
+      {"VL3", {107, 120}, {134, 150}, {906, 1000}, {87, 100}, {10, 10}, {38, 42}, {8, 8}, {57, 63}},
   };
   std::vector<SuiteEntry> out;
   for (int kind = 0; kind < 2; ++kind) {
-    const Group* groups = kind == 0 ? nominal : disrupted;
     for (std::size_t g = 0; g < 10; ++g) {
       for (std::size_t k = 0; k < 10; ++k) {
-        const Group& group = groups[g];
+        const Group& group = nominal[g];
+        const std::size_t twin = g * 10 + k + 1;  // the nominal instance's number
         SuiteEntry e;
         e.name = "p" + std::to_string(out.size() + 1);
         e.group = group.name;
         e.disrupted = kind == 1;
         e.nominal = {group.trains.at(k), group.stations.at(k), group.points.at(k), group.junctions.at(k),
-                     seed * 1000 + out.size() + 1};
+                     seed * 1000 + twin};
         if (e.disrupted) {
           e.disruptions = {group.blocked_trains.at(k), group.blocked_tracks.at(k), group.slowdowns.at(k),
                            group.engine_failures.at(k)};
-          e.nominal.points -= e.disruptions.engine_failures;  // the depots come on top
         }
         out.push_back(e);
       }

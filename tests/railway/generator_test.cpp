@@ -99,7 +99,8 @@ TEST(Generator, ThePaperSuiteHasItsTablesCounts) {
   EXPECT_EQ(suite[99].nominal.points, 1000U);
   EXPECT_EQ(suite[99].nominal.junctions, 100U);
   EXPECT_TRUE(suite[100].disrupted);
-  EXPECT_EQ(suite[100].nominal.points + suite[100].disruptions.engine_failures, 51U);
+  EXPECT_EQ(suite[100].nominal.seed, suite[0].nominal.seed);  // p101 is p1 disrupted
+  EXPECT_EQ(suite[100].nominal.points, 50U);  // 51 with the rescue engine's depot
   EXPECT_EQ(suite[199].disruptions.blocked_trains, 10U);
   EXPECT_EQ(suite[199].disruptions.blocked_tracks, 42U);
   EXPECT_EQ(suite[199].disruptions.engine_failures, 8U);

@@ -67,7 +67,8 @@ std::string feasibility_problem(const Instance& instance);
 // if the instance offers no place to do it.
 void make_infeasible(Instance& instance, Infeasibility how, std::uint64_t seed);
 
-// The paper's 200-instance suite: the counts of its two benchmark tables for instance pN.
+// The paper's 200-instance suite: the counts of its two benchmark tables for instance pN. The
+// disrupted p(100 + k) is the nominal pk (same counts and seed) with disruptions added.
 struct SuiteEntry {
   std::string name;   // "p1".."p200"
   std::string group;  // "S1".."VL3"
