@@ -26,7 +26,7 @@ configure_file(include/dartplan/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/dartplan/version.hpp @ONLY)
 
 add_subdirectory(src)
-add_subdirectory(tools/bench)
+add_subdirectory(tools/parse_bench)
 
 if(DARTPLAN_FUZZ)
   add_subdirectory(tests/fuzz)

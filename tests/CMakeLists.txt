@@ -59,3 +59,6 @@ set_tests_properties(bench.solve PROPERTIES LABELS bench)
 add_executable(railway_tests railway/railway_domain_test.cpp railway/generator_test.cpp railway/analysis_test.cpp)
 target_link_libraries(railway_tests PRIVATE dartplan_test_support dartplan_solve dartplan_railway dartplan_options)
 gtest_discover_tests(railway_tests DISCOVERY_TIMEOUT 60)
+
+# The benchmark runner and report scripts (tools/bench, tools/report) on a tiny generated suite.
+add_test(NAME tools.bench_and_report COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/bench_report_test.sh)

@@ -8,12 +8,12 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="${1:-$root/bench-results/parse.csv}"
 railway="$root/../shared/benchmarks/railway"
 [ -d "$railway" ] || { echo "bench-parse: $railway is absent; nothing to measure" >&2; exit 0; }
-[ -x "$root/build/tools/bench/parse_bench" ] || "$root/tools/setup.sh" >/dev/null
+[ -x "$root/build/tools/parse_bench/parse_bench" ] || "$root/tools/setup.sh" >/dev/null
 
 problems=()
 for n in $(seq 1 10 91) $(seq 10 10 100); do problems+=("$railway/nominal/p$n.pddl"); done
 for n in $(seq 101 10 191) $(seq 110 10 200) 199; do problems+=("$railway/disrupted/p$n.pddl"); done
 mkdir -p "$(dirname "$out")"
-"$root/build/tools/bench/parse_bench" "${RUNS:-15}" "$root/domains/railway/domain.pddl" "${problems[@]}" > "$out"
+"$root/build/tools/parse_bench/parse_bench" "${RUNS:-15}" "$root/domains/railway/domain.pddl" "${problems[@]}" > "$out"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)" >&2
 cat "$out"

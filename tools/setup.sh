@@ -5,7 +5,7 @@ set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 packages=(g++ cmake make pkg-config libz3-dev libboost-dev libboost-program-options-dev libfmt-dev
-          libgtest-dev nlohmann-json3-dev)
+          libgtest-dev nlohmann-json3-dev python3 python3-matplotlib)
 
 missing=()
 for package in "${packages[@]}"; do

@@ -86,7 +86,9 @@ PlanAnalysis analyze_plan(const pddl::Domain& domain, const pddl::Problem& probl
     TrainDelay& d = by_train[train];
     d.train = train;
     ++d.arrivals;
-    d.delay = d.delay + (s.end() - clock);
+    // Printed durations are rounded to the plan's decimals, so an arrival can be a hair before
+    // its exact ideal time: that is no delay, not a negative one.
+    d.delay = d.delay + std::max(Rational(0), s.end() - clock);
     // Slowdown delay: what the slowdown adds to this move at the speed it runs at.
     const Rational speed = own ? train_speed : values.get({"engine-speed", s.args[0]});
     out.slowdown_delay = out.slowdown_delay + (traversal(from, to, speed, true) - traversal(from, to, speed, false));
