@@ -90,6 +90,7 @@ add_library(dartplan::solve ALIAS dartplan_solve)
 add_library(dartplan_railway
   railway/analysis.cpp
   railway/disruptions.cpp
+  railway/gantt.cpp
   railway/generator.cpp
   railway/network.cpp
   railway/pddl_writer.cpp
@@ -102,6 +103,7 @@ add_executable(dartplan
   cli/analyze_command.cpp
   cli/arguments.cpp
   cli/check_command.cpp
+  cli/gantt_command.cpp
   cli/generate_command.cpp
   cli/ground_command.cpp
   cli/solve_command.cpp

@@ -20,6 +20,7 @@ const std::vector<Command>& commands() {
       {"ground", "ground a task into happenings by relaxed reachability", run_ground},
       {"validate", "check a temporal plan against a domain and problem", run_validate},
       {"analyze", "the paper's railway metrics of a plan: makespan, delays, recovery overhead", run_analyze},
+      {"gantt", "draw a plan as a Gantt chart (SVG): a row per train, engine, junction", run_gantt},
       {"generate", "write railway instances: the paper's generator, route mode, its 200-instance suite", run_generate},
   };
   return kCommands;

@@ -1,0 +1,53 @@
+// The Gantt chart: a row per vehicle and junction, a bar per action (two for a haul).
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "dartplan/railway/gantt.hpp"
+#include "dartplan/validate/plan.hpp"
+#include "support/pddl_fixtures.hpp"
+
+namespace dartplan::testing {
+namespace {
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(Gantt, DrawsTheSixPointPlanWithARowPerTrainAndJunction) {
+  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  const pddl::Problem problem = pddl::parse_problem_file(domain, source_dir() + "/problems/railway/example.pddl");
+  const validate::Plan plan = validate::parse_plan_text(domain, problem,
+                                                        "0.000: (drive-train t1 a b broad) [60.000]\n"
+                                                        "0.000: (turnout e d c) [1.000]\n"
+                                                        "1.001: (drive-train t2 f e meter) [36.364]\n"
+                                                        "70.002: (turnout b d c) [1.000]\n"
+                                                        "70.002: (board-passengers t1 s1 d) [2.000]\n");
+  const std::string svg = railway::gantt_svg(domain, problem, plan);
+  EXPECT_EQ(svg.rfind("<svg", 0), 0U);
+  EXPECT_EQ(count(svg, "<title>"), 5U);  // one bar per action
+  // Rows: trains first, then junctions, each labelled once.
+  const std::size_t t1 = svg.find(">t1</text>"), t2 = svg.find(">t2</text>"), b = svg.find(">b</text>");
+  ASSERT_NE(t1, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_LT(t1, t2);
+  EXPECT_LT(t2, b);
+  EXPECT_NE(svg.find("(board-passengers t1 s1 d)"), std::string::npos);  // the tooltip
+  EXPECT_NE(svg.find("makespan 72.002"), std::string::npos);
+}
+
+TEST(Gantt, AHaulShowsOnTheEngineAndTheTrain) {
+  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  const pddl::Problem problem = pddl::parse_problem_file(domain, source_dir() + "/tests/fixtures/railway/engine-leaves-train.pddl");
+  const validate::Plan plan = validate::parse_plan_text(domain, problem, "15.002: (drive-assisted-train e1 t1 p q broad) [10.000]\n");
+  const std::string svg = railway::gantt_svg(domain, problem, plan);
+  EXPECT_EQ(count(svg, "<title>"), 2U);
+  EXPECT_NE(svg.find(">e1</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">t1</text>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dartplan::testing
