@@ -256,21 +256,7 @@ TEST(Cli, SolveDumpsTheLastFormulaAsSmtLib) {
 }
 
 TEST(Cli, ValidateThePapersPlanForTheSixPointExample) {
-  // Table 1 of the paper with exact times: epsilon after each event it depends on.
-  const std::string plan = write_temp("table1.plan",
-      "0.000: (drive-train t1 a b broad) [60.000]\n"
-      "0.000: (turnout e d c) [1.000]\n"
-      "1.001: (drive-train t2 f e meter) [36.364]\n"
-      "37.366: (drive-train t2 e c meter) [13.636]\n"
-      "51.003: (turnout e c d) [1.000]\n"
-      "51.003: (board-passengers t2 s1 c) [3.000]\n"
-      "60.001: (drive-train t1 b d broad) [10.000]\n"
-      "70.002: (turnout b d c) [1.000]\n"
-      "70.002: (board-passengers t1 s1 d) [2.000]\n"
-      "71.003: (drive-train t2 c b meter) [9.091]\n"
-      "72.003: (drive-train t1 d e broad) [15.000]\n"
-      "80.095: (drive-train t2 b a meter) [54.545]\n"
-      "87.004: (drive-train t1 e f broad) [40.000]\n");
+  const std::string plan = testing::source_dir() + "/tests/fixtures/railway/example-table1.plan";
   const CommandResult r = run("validate " + kDomain + " " + kExample + " " + plan);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_EQ(r.out, "VALID (makespan 134.640, 13 actions, metric 134.640)\n");

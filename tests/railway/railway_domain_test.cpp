@@ -13,33 +13,18 @@
 #include "dartplan/validate/plan.hpp"
 #include "dartplan/validate/validator.hpp"
 #include "support/pddl_fixtures.hpp"
+#include "support/solving.hpp"
 
 namespace dartplan::testing {
 namespace {
-
-struct Solved {
-  pddl::Domain domain;
-  pddl::Problem problem;
-  ground::GroundTask task;
-  solve::SolveResult result;
-  std::string text;
-};
 
 std::string domain_path(const std::string& name) { return source_dir() + "/domains/railway/" + name + ".pddl"; }
 std::string fixture_path(const std::string& name) { return source_dir() + "/tests/fixtures/railway/" + name + ".pddl"; }
 
 std::unique_ptr<Solved> solve_file(const std::string& domain, const std::string& problem_path) {
-  auto s = std::make_unique<Solved>();
-  s->domain = pddl::parse_domain_file(domain_path(domain));
-  s->problem = pddl::parse_problem_file(s->domain, problem_path);
-  s->task = ground::simplify(ground::ground(s->domain, s->problem));
   solve::SolveOptions options;
   options.time_limit_seconds = 60;
-  solve::SolveObserver quiet;
-  solve::Planner planner(s->task, options, quiet, solve::validating_checker(s->domain, s->problem, s->task, options.epsilon));
-  s->result = planner.solve();
-  s->text = solve::plan_text(s->task, s->result.plan);
-  return s;
+  return solve_problem(pddl::parse_domain_file(domain_path(domain)), "", problem_path, options);
 }
 
 TEST(RailwayDomain, OnlyTheFixedDomainLetsATrainDepartFromAPointWithoutItsFacts) {

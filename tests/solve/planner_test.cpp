@@ -15,34 +15,18 @@
 #include "dartplan/solve/plan_validation.hpp"
 #include "dartplan/solve/planner.hpp"
 #include "support/pddl_fixtures.hpp"
+#include "support/solving.hpp"
 
 namespace dartplan::testing {
 namespace {
 
-struct Solved {
-  pddl::Domain domain;
-  pddl::Problem problem;
-  ground::GroundTask task;
-  solve::SolveResult result;
-  std::string text;
-};
-
 std::unique_ptr<Solved> solve_with(pddl::Domain domain, const std::string& problem_text, const std::string& encoding,
                                    const std::string& problem_path = "", bool search_first = true) {
-  auto s = std::make_unique<Solved>();
-  s->domain = std::move(domain);
-  s->problem = problem_path.empty() ? pddl::parse_problem_text(s->domain, problem_text)
-                                    : pddl::parse_problem_file(s->domain, problem_path);
-  s->task = ground::simplify(ground::ground(s->domain, s->problem));
   solve::SolveOptions options;
   options.encoding = encoding;
   options.time_limit_seconds = 60;
   options.search_first = search_first;
-  solve::SolveObserver quiet;
-  solve::Planner planner(s->task, options, quiet, solve::validating_checker(s->domain, s->problem, s->task, options.epsilon));
-  s->result = planner.solve();
-  s->text = solve::plan_text(s->task, s->result.plan);
-  return s;
+  return solve_problem(std::move(domain), problem_text, problem_path, options);
 }
 
 struct Case {
