@@ -240,7 +240,11 @@ SolveResult Planner::search() {
   // formula is needed (the published railway instances' parts, mostly); otherwise it is the
   // answer if the solver finds nothing better, and the encodings that accept a plan start from it.
   if (options_.search_first && !options_.horizon) {
-    const SequentialSearchLimits limits{std::min(options_.time_limit_seconds / 10, 30.0), 2'000'000, &interrupted_};
+    // A tenth of the time, but at least a quarter of it up to 5 s: on routes the search's plan is
+    // often the answer, and its first phase (all goals at once) needs about 2.5 s for 8 x 8.
+    const double limit = options_.time_limit_seconds;
+    const double budget = std::min(30.0, std::max(limit / 10, std::min(limit / 4, 5.0)));
+    const SequentialSearchLimits limits{budget, 2'000'000, &interrupted_};
     if (const auto actions = find_sequential_plan(task_, limits)) {
       TimedPlan seed = earliest_schedule(task_, *actions, epsilon_units);
       const std::string problem = checker_(seed);
