@@ -116,6 +116,12 @@ class Applicable {
   std::vector<std::uint32_t> always_;
 };
 
+// Goal literals about one object (the first argument of their atoms).
+struct ObjectGroup {
+  std::uint32_t object = UINT32_MAX;  // ObjectId value; UINT32_MAX for atoms without arguments
+  std::vector<Literal> goals;
+};
+
 class Search {
  public:
   Search(const ground::GroundTask& task, const SequentialSearchLimits& limits) : task_(task), limits_(limits) {
@@ -201,13 +207,33 @@ class Search {
     const State initial = initial_state();
     if (auto plan = search(initial, start + (deadline - start) / 2, false)) return without_useless_actions(*plan);
     if (task_.goal.size() != 1) return std::nullopt;
-    const std::vector<std::vector<Literal>> groups = goal_groups(task_.goal.front());
+    std::vector<ObjectGroup> groups = goal_groups(task_.goal.front());
     if (groups.size() < 2) return std::nullopt;
-    State at = initial;
+    // Groups that get in each other's way least go one after another (trains heading the same
+    // way follow each other, once rescheduled) — where each group's plan on its own moves only
+    // its own object (vehicles with depots of their own). Where they stand in each other's way
+    // from the start (trains queued on one track), the goal's own order, which is usually the
+    // order they stand in, is kept. The solo plans get at most half of the time left.
+    const auto now = std::chrono::steady_clock::now();
+    if (const auto solo = separable_solo_plans(groups, initial, now + (deadline - now) / 2)) {
+      std::vector<ObjectGroup> reordered;
+      for (const std::size_t g : least_interfering_order(*solo)) reordered.push_back(groups[g]);
+      groups = std::move(reordered);
+    }
+    auto whole = group_after_group(groups, initial, deadline);
+    goals_ = task_.goal;
+    if (!whole || !reaches_goal(*whole)) return std::nullopt;
+    return without_useless_actions(*whole);
+  }
+
+  // Reaches the groups' goals one group after another, each search from where the last ended
+  // with the earlier groups still required.
+  std::optional<std::vector<std::uint32_t>> group_after_group(const std::vector<ObjectGroup>& groups, State at,
+                                                              std::chrono::steady_clock::time_point deadline) {
     std::vector<std::uint32_t> whole;
     ground::Conjunction required;
-    for (const std::vector<Literal>& group : groups) {
-      required.literals.insert(required.literals.end(), group.begin(), group.end());
+    for (const ObjectGroup& group : groups) {
+      required.literals.insert(required.literals.end(), group.goals.begin(), group.goals.end());
       goals_ = {required};
       const auto part = search(at, deadline, true);
       if (!part) return std::nullopt;
@@ -218,22 +244,79 @@ class Search {
       }
       whole.insert(whole.end(), part->begin(), part->end());
     }
-    goals_ = task_.goal;
-    if (!reaches_goal(whole)) return std::nullopt;
-    return without_useless_actions(whole);
+    return whole;
+  }
+
+  // Each group's plan on its own from the initial state, if every one moves only its own
+  // object: nullopt as soon as one has an action about (first argument) another group's
+  // object, or is not found in time.
+  std::optional<std::vector<std::vector<std::uint32_t>>> separable_solo_plans(
+      const std::vector<ObjectGroup>& groups, const State& initial, std::chrono::steady_clock::time_point deadline) {
+    std::unordered_map<std::uint32_t, std::size_t> group_of;
+    for (std::size_t g = 0; g < groups.size(); ++g) group_of.emplace(groups[g].object, g);
+    std::vector<std::vector<std::uint32_t>> out;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      goals_ = {ground::Conjunction{groups[g].goals, {}}};
+      auto plan = search(initial, deadline, true);
+      if (!plan) return std::nullopt;
+      for (const std::uint32_t m : *plan) {
+        const GroundAction& action = task_.actions[macros_[m].first];
+        if (action.args.empty()) continue;
+        const auto other = group_of.find(action.args.front().value);
+        if (other != group_of.end() && other->second != g) return std::nullopt;
+      }
+      out.push_back(std::move(*plan));
+    }
+    return out;
+  }
+
+  // Starting with the first group, next the one whose solo plan, scheduled after the last one's,
+  // lengthens the pair's makespan least.
+  std::vector<std::size_t> least_interfering_order(const std::vector<std::vector<std::uint32_t>>& solo) const {
+    auto actions = [&](const std::vector<std::uint32_t>& plan) {
+      std::vector<ground::ActionId> out;
+      for (const std::uint32_t m : plan) out.push_back(ground::ActionId{macros_[m].first});
+      return out;
+    };
+    std::vector<std::int64_t> alone;
+    for (const auto& plan : solo) alone.push_back(earliest_schedule(task_, actions(plan), 1).makespan);
+    auto extra = [&](std::size_t a, std::size_t b) {
+      std::vector<ground::ActionId> both = actions(solo[a]);
+      const std::vector<ground::ActionId> second = actions(solo[b]);
+      both.insert(both.end(), second.begin(), second.end());
+      return earliest_schedule(task_, both, 1).makespan - std::max(alone[a], alone[b]);
+    };
+    std::vector<std::size_t> order{0};
+    std::vector<bool> placed(solo.size(), false);
+    placed[0] = true;
+    while (order.size() < solo.size()) {
+      std::size_t best = SIZE_MAX;
+      std::int64_t best_extra = INT64_MAX;
+      for (std::size_t g = 0; g < solo.size(); ++g) {
+        if (placed[g]) continue;
+        const std::int64_t e = extra(order.back(), g);
+        if (e < best_extra) {
+          best_extra = e;
+          best = g;
+        }
+      }
+      placed[best] = true;
+      order.push_back(best);
+    }
+    return order;
   }
 
  private:
   // The goal's literals by the first argument of their atom, in order of first appearance.
-  std::vector<std::vector<Literal>> goal_groups(const ground::Conjunction& goal) const {
-    std::vector<std::vector<Literal>> groups;
+  std::vector<ObjectGroup> goal_groups(const ground::Conjunction& goal) const {
+    std::vector<ObjectGroup> groups;
     std::unordered_map<std::uint32_t, std::size_t> group_of;
     for (const Literal& l : goal.literals) {
       const ground::GroundAtom& atom = task_.atom(l.atom);
       const std::uint32_t key = atom.args.empty() ? UINT32_MAX : atom.args.front().value;
       const auto [it, fresh] = group_of.emplace(key, groups.size());
-      if (fresh) groups.emplace_back();
-      groups[it->second].push_back(l);
+      if (fresh) groups.push_back({key, {}});
+      groups[it->second].goals.push_back(l);
     }
     return groups;
   }

@@ -191,7 +191,8 @@ TEST(Generator, SmallInstancesOfEveryKindSolve) {
 
 // Twenty trains from both ends of a line of six passing loops: greedy search on all goals at
 // once gets lost among the trains (here: beyond its state limit), train after train it gets
-// through. Limited by states, not seconds, so the outcome does not depend on the machine.
+// through, in an order that lets trains follow each other. Limited by states, not seconds, so
+// the outcome does not depend on the machine.
 TEST(Generator, ManyTrainsOnARouteGetAPlanTrainAfterTrain) {
   const railway::Instance route = railway::generate_route({6, 20, 2, 1, 1});
   const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
@@ -201,6 +202,9 @@ TEST(Generator, ManyTrainsOnARouteGetAPlanTrainAfterTrain) {
   ASSERT_TRUE(actions.has_value());
   const solve::TimedPlan plan = solve::earliest_schedule(task, *actions, 1);
   EXPECT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(plan), "");
+  // Trains heading the same way follow each other: far shorter than one train after another
+  // in the goal's order (7148 min).
+  EXPECT_LT(plan.makespan, 2'000'000) << solve::units_text(plan.makespan);
 }
 
 TEST(Generator, InfeasibleInstancesAreProvenUnsolvable) {
