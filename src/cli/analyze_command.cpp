@@ -20,6 +20,13 @@ namespace {
 
 double minutes(const Rational& r) { return r.to_double(); }
 
+// Extra actions against the nominal twin, as a fraction of its plan length.
+double recovery_overhead(const railway::PlanAnalysis& a, const railway::PlanAnalysis& nominal) {
+  if (nominal.plan_length == 0) return 0.0;
+  return (static_cast<double>(a.plan_length) - static_cast<double>(nominal.plan_length)) /
+         static_cast<double>(nominal.plan_length);
+}
+
 nlohmann::json to_json(const railway::PlanAnalysis& a, const std::optional<railway::PlanAnalysis>& nominal) {
   nlohmann::json j{{"makespan", minutes(a.makespan)},
                    {"plan_length", a.plan_length},
@@ -36,9 +43,7 @@ nlohmann::json to_json(const railway::PlanAnalysis& a, const std::optional<railw
   if (nominal) {
     j["nominal_makespan"] = minutes(nominal->makespan);
     j["nominal_plan_length"] = nominal->plan_length;
-    j["recovery_overhead"] = nominal->plan_length == 0 ? 0.0
-                                                       : (static_cast<double>(a.plan_length) - static_cast<double>(nominal->plan_length)) /
-                                                             static_cast<double>(nominal->plan_length);
+    j["recovery_overhead"] = recovery_overhead(a, *nominal);
   }
   return j;
 }
@@ -99,7 +104,7 @@ ExitCode run_analyze(const std::vector<std::string>& args) {
       a.makespan.to_decimal(3), a.plan_length, a.total_delay.to_decimal(3), a.slowdown_delay.to_decimal(3),
       a.blockage_delay.to_decimal(3), a.engine_failure_delay.to_decimal(3));
   if (nominal) {
-    const double overhead = to_json(a, nominal)["recovery_overhead"].get<double>();
+    const double overhead = recovery_overhead(a, *nominal);
     std::cout << fmt::format("recovery overhead     {:.1f}% ({} actions, nominal {})\n", overhead * 100, a.plan_length,
                              nominal->plan_length);
   }

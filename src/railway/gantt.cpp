@@ -69,8 +69,11 @@ std::string gantt_svg(const pddl::Domain& domain, const pddl::Problem& problem, 
     } else {
       on.push_back(action.name);
     }
-    if (action.name.rfind("drive", 0) == 0 && action.name != "drive-assisted-train") {
-      label = "to " + args[action.name == "drive-train" || action.name == "drive-engine" ? 2 : 3];
+    // A drive's destination: the DART domain's third argument, or fourth where an engine
+    // drives to a train; any other domain's "drive..." actions may have fewer.
+    const std::size_t destination = action.name == "drive-train" || action.name == "drive-engine" ? 2 : 3;
+    if (action.name.rfind("drive", 0) == 0 && action.name != "drive-assisted-train" && destination < args.size()) {
+      label = "to " + args[destination];
     } else if (action.name == "board-passengers" && args.size() >= 3) {
       label = "board at " + args[2];
     } else if (action.name == "turnout" && args.size() >= 3) {

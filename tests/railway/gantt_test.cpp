@@ -49,5 +49,19 @@ TEST(Gantt, AHaulShowsOnTheEngineAndTheTrain) {
   EXPECT_NE(svg.find(">t1</text>"), std::string::npos);
 }
 
+// Any domain can be drawn: its own "drive" with one argument is a bar, not an index past the end.
+TEST(Gantt, DrawsOtherDomainsWhateverTheirActionsArguments) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain d) (:requirements :durative-actions :typing)
+  (:types c) (:predicates (at ?x - c) (done ?x - c))
+  (:durative-action drive :parameters (?x - c) :duration (= ?duration 2) :condition (at start (at ?x))
+    :effect (at end (done ?x)))))");
+  const pddl::Problem problem =
+      pddl::parse_problem_text(domain, "(define (problem p) (:domain d) (:objects a - c) (:init (at a)) (:goal (done a)))");
+  const std::string svg =
+      railway::gantt_svg(domain, problem, validate::parse_plan_text(domain, problem, "0.000: (drive a) [2.000]\n"));
+  EXPECT_EQ(count(svg, "<title>"), 1U);
+  EXPECT_NE(svg.find(">a</text>"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace dartplan::testing
