@@ -3,6 +3,7 @@
 add_library(dartplan_core
   core/rational.cpp
   core/resource_usage.cpp
+  core/time_units.cpp
 )
 target_link_libraries(dartplan_core PUBLIC dartplan_options Boost::headers)
 add_library(dartplan::core ALIAS dartplan_core)
@@ -28,29 +29,23 @@ add_library(dartplan_ground
   ground/expression_grounder.cpp
   ground/ground_task.cpp
   ground/grounder.cpp
+  ground/interference.cpp
   ground/normalizer.cpp
   ground/reachability.cpp
   ground/relation_index.cpp
   ground/static_info.cpp
+  ground/task_features.cpp
   ground/simplifier.cpp
   ground/task_builder.cpp
   ground/task_assembly.cpp
   ground/tuple_table.cpp
+  ground/unit_durations.cpp
 )
 target_link_libraries(dartplan_ground PUBLIC dartplan_pddl dartplan_core dartplan_options)
 add_library(dartplan::ground ALIAS dartplan_ground)
 
-# The SMT encodings, one folder each under encodings/, behind include/dartplan/encodings/encoding.hpp.
-add_library(dartplan_encodings
-  ${PROJECT_SOURCE_DIR}/encodings/common/encoding_factory.cpp
-  ${PROJECT_SOURCE_DIR}/encodings/common/step_encoding.cpp
-  ${PROJECT_SOURCE_DIR}/encodings/common/touches.cpp
-  ${PROJECT_SOURCE_DIR}/encodings/causal/causal_encoding.cpp
-  ${PROJECT_SOURCE_DIR}/encodings/parallel/parallel_encoding.cpp
-  ${PROJECT_SOURCE_DIR}/encodings/sequential/sequential_encoding.cpp
-)
-target_link_libraries(dartplan_encodings PUBLIC dartplan_ground PkgConfig::Z3 dartplan_options)
-add_library(dartplan::encodings ALIAS dartplan_encodings)
+# The SMT encodings, one folder each under encodings/, registered by their own CMakeLists.txt.
+add_subdirectory(${PROJECT_SOURCE_DIR}/encodings ${PROJECT_BINARY_DIR}/encodings)
 
 add_library(dartplan_io
   io/diagnostics.cpp
@@ -73,12 +68,25 @@ add_library(dartplan::validate ALIAS dartplan_validate)
 
 # The solve loop; it validates every plan it finds, so it links the validator.
 add_library(dartplan_solve
+  solve/bounds/bound_prover.cpp
+  solve/bounds/lower_bound.cpp
+  solve/bounds/pair_lower_bound.cpp
   solve/decomposed_planner.cpp
-  solve/lower_bound.cpp
-  solve/pair_lower_bound.cpp
+  solve/incumbent.cpp
   solve/plan_validation.cpp
   solve/planner.cpp
-  solve/sequential_search.cpp
+  solve/search/earliest_schedule.cpp
+  solve/search/goal_groups.cpp
+  solve/search/greedy_search.cpp
+  solve/search/macro_task.cpp
+  solve/search/relaxed_heuristic.cpp
+  solve/search/sequential_search.cpp
+  solve/search_seed.cpp
+  solve/smt/horizon_loop.cpp
+  solve/smt/makespan_bisection.cpp
+  solve/smt/plan_extraction.cpp
+  solve/smt/solver_session.cpp
+  solve/solve_result.cpp
   solve/timed_plan.cpp
 )
 find_package(Threads REQUIRED)
@@ -106,8 +114,12 @@ add_executable(dartplan
   cli/gantt_command.cpp
   cli/generate_command.cpp
   cli/ground_command.cpp
+  cli/plan_output.cpp
+  cli/progress_log.cpp
+  cli/signal_guard.cpp
   cli/solve_command.cpp
   cli/validate_command.cpp
+  cli/watched_solve.cpp
 )
 target_link_libraries(dartplan PRIVATE Threads::Threads dartplan_solve dartplan_railway dartplan_io dartplan_ground dartplan_validate dartplan_pddl
   Boost::program_options fmt::fmt nlohmann_json::nlohmann_json)

@@ -16,103 +16,120 @@
 #include <vector>
 
 #include "../common/counted_encoding.hpp"
-#include "../common/touches.hpp"
 #include "dartplan/encodings/encoding.hpp"
+#include "dartplan/ground/interference.hpp"
+#include "dartplan/ground/unit_durations.hpp"
 
 namespace dartplan::encodings {
 
 class CausalEncoding : public CountedEncoding {
  public:
+  static constexpr const char* kName = "causal";
+  static constexpr const char* kSummary =
+      "copies of actions with supports and windows, no steps (long chains: routes through passing loops)";
+  // Plain STRIPS with negative conditions and duration bounds; it takes a plan as a warm start.
+  static Capabilities capabilities() { return {{}, true}; }
+
   CausalEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver, const EncodingOptions& options);
 
-  std::string name() const override { return "causal"; }
   // Adds one more copy of every action (the first call adds the first copy).
   void add_step() override;
   std::size_t steps() const override { return copies_; }
   std::size_t first_horizon(std::size_t /*relaxed_layers*/) const override { return 1; }
   z3::expr horizon_literal() override;
   // Adds copies where the plan uses an action more often than there are copies.
-  std::optional<z3::expr_vector> plan_literals(const std::vector<PlannedAction>& plan) override;
+  z3::expr_vector plan_literals(const std::vector<PlannedAction>& plan) override;
   const z3::expr& makespan() const override { return makespan_; }
   std::vector<ScheduledHappening> schedule(const z3::model& model) const override;
   z3::expr at_most_actions(std::size_t n) const override;
 
  private:
-  static constexpr std::int32_t kInitially = -1;  // the initial state, as a producer
+  using OccurrenceId = StrongId<struct CausalOccurrenceTag>;
+  using EventId = StrongId<struct CausalEventTag>;
+  // A literal as an id: 2 × atom for the atom, 2 × atom + 1 for its negation.
+  using LiteralId = StrongId<struct CausalLiteralTag>;
+  // What establishes a literal: an event, or nullopt for the initial state.
+  using Producer = std::optional<EventId>;
 
   struct Occurrence {
-    std::uint32_t action;
-    std::uint32_t copy;
+    ground::ActionId action;
+    std::size_t copy;
     z3::expr used;
     z3::expr start;
     z3::expr end;  // == start for an instantaneous action
   };
   struct Event {
-    std::uint32_t occurrence;
+    OccurrenceId occurrence;
     bool is_end;
   };
   // A literal's condition on one action, merged over at start / over all / at end.
   struct ConditionTemplate {
-    std::uint32_t literal;
+    LiteralId literal;
     bool from_end;        // first read at the end (at-end conditions only)
     bool until_end;       // last read at the end
     bool own_start_may_support;  // the action's own start may establish it (not read at start)
   };
-  // After `producer` (an event, or kInitially) the literal holds at least until `until`, and no
-  // other producer comes before `last_from`: the conditions it supports read it first by then,
-  // so each is supported by the latest producer before it (one support per plan, not many).
+  // After `producer` the literal holds at least until `until`, and no other producer comes
+  // before `last_from`: the conditions it supports read it first by then, so each is supported
+  // by the latest producer before it (one support per plan, not many).
   struct Window {
-    std::int32_t producer;
+    Producer producer;
     z3::expr until;
     z3::expr last_from;
   };
   struct LiteralUse {
-    std::vector<std::uint32_t> producers;  // events making it true
-    std::vector<std::uint32_t> opposers;   // events making it false
+    std::vector<EventId> producers;  // events making it true
+    std::vector<EventId> opposers;   // events making it false
     std::vector<Window> windows;
-    std::map<std::int32_t, std::size_t> window_of;  // producer -> index into windows
+    std::map<Producer, std::size_t> window_of;  // index into windows
   };
-  // A condition of one occurrence, or one literal of a goal disjunct, to be supported.
+  // A condition of one occurrence (nullopt: a literal of a goal disjunct), to be supported.
   struct Need {
-    std::uint32_t literal;
-    std::int32_t occurrence;  // -1 for a goal literal
+    LiteralId literal;
+    std::optional<OccurrenceId> occurrence;
     const ConditionTemplate* condition;  // nullptr for a goal literal
     z3::expr guard;   // the occurrence is used, or the goal disjunct is chosen
     z3::expr open;    // the support is a producer not encoded yet
     std::size_t producers_seen = 0;
     bool initial_seen = false;
-    std::vector<std::pair<std::int32_t, z3::expr>> choices;  // (producer, its `by` literal)
+    std::vector<std::pair<Producer, z3::expr>> choices;  // (producer, its `by` literal)
   };
 
-  static std::uint32_t literal_of(const ground::Literal& l) { return 2 * l.atom.value + (l.positive ? 0 : 1); }
-  const z3::expr& time(std::uint32_t event) const;
+  static LiteralId literal_of(ground::AtomId atom, bool positive) {
+    return LiteralId{2 * atom.index() + (positive ? 0 : 1)};
+  }
+  static LiteralId literal_of(const ground::Literal& l) { return literal_of(l.atom, l.positive); }
+  const z3::expr& time(EventId event) const;
+  const Occurrence& occurrence_of(EventId event) const { return occurrences_[events_[event].occurrence]; }
 
-  void prepare();
-  void add_copies(const std::vector<std::uint32_t>& actions);
-  void add_occurrence(std::uint32_t action);
-  void register_event(std::uint32_t event);
-  void separate(std::uint32_t event, std::uint32_t other, std::uint8_t roles, std::uint8_t other_roles);
-  const Window& window(std::uint32_t literal, std::int32_t producer);
-  void keep_out(const Window& w, const z3::expr& bound, std::uint32_t event);
-  bool may_support(const Need& need, std::uint32_t producer) const;
+  void prepare_conditions();
+  void add_copies(const std::vector<ground::ActionId>& actions);
+  void add_occurrence(ground::ActionId action);
+  void register_event(EventId event);
+  void separate(EventId event, EventId other, std::uint8_t roles, std::uint8_t other_roles);
+  const Window& window(LiteralId literal, Producer producer);
+  void keep_out(const Window& w, const z3::expr& bound, EventId event);
+  bool may_support(const Need& need, EventId producer) const;
   void extend_support(Need& need);
+  std::optional<std::int64_t> read_time(const Need& need,
+                                        const IdVector<OccurrenceId, std::optional<std::pair<std::int64_t, std::int64_t>>>& when) const;
 
   z3::expr eps_;
   z3::expr makespan_;
 
-  std::vector<UnitDuration> durations_;
-  std::vector<std::vector<AtomTouch>> touches_by_happening_;
-  std::vector<std::vector<ConditionTemplate>> conditions_;  // by action
-  std::vector<bool> initially_;                            // by literal
-  std::vector<std::vector<std::uint32_t>> copies_of_;       // by action: its occurrences, in copy order
+  IdVector<ground::ActionId, ground::UnitDuration> durations_;
+  IdVector<ground::HappeningId, std::vector<ground::AtomTouch>> touches_by_happening_;
+  IdVector<ground::ActionId, std::vector<ConditionTemplate>> conditions_;
+  IdVector<LiteralId, bool> initially_;
+  IdVector<ground::ActionId, std::vector<OccurrenceId>> copies_of_;  // in copy order
 
   std::size_t copies_ = 0;  // every action has at least this many copies
   bool goal_encoded_ = false;
   std::size_t extensions_ = 0;  // numbers the literals that chain supports across extensions
-  std::vector<Occurrence> occurrences_;
-  std::vector<Event> events_;
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint8_t>>> touchers_;  // by atom: (event, roles)
-  std::vector<LiteralUse> literals_;  // by literal
+  IdVector<OccurrenceId, Occurrence> occurrences_;
+  IdVector<EventId, Event> events_;
+  IdVector<ground::AtomId, std::vector<std::pair<EventId, std::uint8_t>>> touchers_;  // (event, roles)
+  IdVector<LiteralId, LiteralUse> literals_;
   std::vector<Need> needs_;
   std::vector<z3::expr> goal_choices_;  // by goal disjunct
 };

@@ -9,19 +9,24 @@
 #include <z3++.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "counted_encoding.hpp"
 #include "dartplan/encodings/encoding.hpp"
 #include "dartplan/ground/ground_task.hpp"
-#include "counted_encoding.hpp"
-#include "touches.hpp"
+#include "dartplan/ground/interference.hpp"
+#include "dartplan/ground/unit_durations.hpp"
 
 namespace dartplan::encodings {
 
 class StepEncoding : public CountedEncoding {
  public:
   StepEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver, const EncodingOptions& options);
+
+  // Conditional effects at start and at end; no timed literals, no numeric fluents.
+  static Capabilities capabilities() { return {{ground::TaskFeature::kConditionalEffects}, false}; }
 
   void add_step() override;
   std::size_t steps() const override { return steps_; }
@@ -36,45 +41,59 @@ class StepEncoding : public CountedEncoding {
     z3::expr x;  // it happens at this step
     z3::expr t;  // when (units)
   };
+  // One occurrence's touch of an atom at the step being built.
   struct Touch {
-    std::uint32_t occurrence;  // index into the step's occurrences
+    std::size_t occurrence;  // index into the step's occurrences
     std::uint8_t roles;
+  };
+  // Who touches which atom at one step: `touched` lists the atoms, `by_atom` who and how.
+  struct StepTouches {
+    std::vector<ground::AtomId> touched;
+    IdVector<ground::AtomId, std::vector<Touch>> by_atom;
   };
 
   // The time variable of happening `h` at step `k`.
   virtual z3::expr occurrence_time(std::size_t k, ground::HappeningId h) = 0;
-  // Constrains which occurrences of step `k` may happen together; `touches[a]` lists, for each
-  // atom touched at this step (`touched`), who touches it and how.
+  // Constrains which occurrences of step `k` may happen together.
   virtual void exclude_within_step(std::size_t k, const std::vector<Occurrence>& occurrences,
-                                   const std::vector<std::uint32_t>& touched,
-                                   const std::vector<std::vector<Touch>>& touches) = 0;
-
-
+                                   const StepTouches& touches) = 0;
 
  private:
-  void prepare();
-  z3::expr holds(const ground::Conjunction& c, const std::vector<z3::expr>& state) const;
+  using State = IdVector<ground::AtomId, z3::expr>;
+  // An effect list and the literal with which it fires at the step being built.
+  struct Firing {
+    z3::expr when;
+    const ground::EffectList* effects;
+  };
+
+  z3::expr holds(const ground::Conjunction& c, const State& state) const;
   z3::expr any_of(const std::vector<z3::expr>& literals) const;
-  void separate(std::uint32_t atom, const std::vector<Touch>& touches, const std::vector<Occurrence>& occurrences,
+  std::vector<Occurrence> make_occurrences(std::size_t k);
+  std::vector<Firing> constrain_occurrences(const std::vector<Occurrence>& occurrences, const State& before);
+  StepTouches collect_touches(const std::vector<Occurrence>& occurrences) const;
+  State next_state(const std::vector<Firing>& firings, const StepTouches& touches, const State& before,
+                   const std::string& suffix);
+  void carry_executions(const std::vector<Occurrence>& occurrences, const State& before, const std::string& suffix);
+  void separate(ground::AtomId atom, const std::vector<Touch>& touches, const std::vector<Occurrence>& occurrences,
                 std::size_t k);
 
-  std::vector<UnitDuration> durations_;
-  std::vector<std::vector<AtomTouch>> touches_by_happening_;
-  std::vector<std::uint32_t> happening_layer_;
+  IdVector<ground::ActionId, ground::UnitDuration> durations_;
+  IdVector<ground::HappeningId, std::vector<ground::AtomTouch>> touches_by_happening_;
 
   std::size_t steps_ = 0;
-  std::vector<std::vector<z3::expr>> states_;       // by step, by atom
+  std::vector<State> states_;                         // by step
   std::vector<std::vector<Occurrence>> occurrences_;  // by step (from 1; index 0 empty)
-  std::vector<z3::expr> running_;                   // by action: executing after the last step
-  std::vector<z3::expr> started_at_;                // by action: start time of that execution
-  std::vector<z3::expr> ended_at_;                  // by action: end time of the last execution
+  IdVector<ground::ActionId, z3::expr> running_;      // executing after the last step
+  IdVector<ground::ActionId, z3::expr> started_at_;   // start time of that execution
+  IdVector<ground::ActionId, z3::expr> ended_at_;     // end time of the last execution
   // By action, by conditional effect of its end: whether its at-start condition held at the
   // start of the current execution.
-  std::vector<std::vector<z3::expr>> start_condition_held_;
-  std::vector<z3::expr> last_read_, last_add_, last_delete_;  // by atom: latest touch so far
+  IdVector<ground::ActionId, std::vector<z3::expr>> start_condition_held_;
+  IdVector<ground::AtomId, z3::expr> last_read_, last_add_, last_delete_;  // latest touch so far
   z3::expr makespan_;
   z3::expr no_touch_;  // the "latest touch" before any: -ε, so anything at time >= 0 is after it
-  std::vector<std::int32_t> occurrence_index_;  // by happening, for the step being built
+  // By happening, for the step being built: its index among the step's occurrences.
+  IdVector<ground::HappeningId, std::optional<std::size_t>> occurrence_index_;
 };
 
 }  // namespace dartplan::encodings

@@ -8,14 +8,13 @@ namespace dartplan::encodings {
 // step are pairwise non-interfering. See README.md beside this file.
 class ParallelEncoding : public StepEncoding {
  public:
+  static constexpr const char* kName = "parallel";
+  static constexpr const char* kSummary = "steps of pairwise non-interfering happenings, each with its own time";
   using StepEncoding::StepEncoding;
-  std::string name() const override { return "parallel"; }
 
  protected:
   z3::expr occurrence_time(std::size_t k, ground::HappeningId h) override;
-  void exclude_within_step(std::size_t k, const std::vector<Occurrence>& occurrences,
-                           const std::vector<std::uint32_t>& touched,
-                           const std::vector<std::vector<Touch>>& touches) override;
+  void exclude_within_step(std::size_t k, const std::vector<Occurrence>& occurrences, const StepTouches& touches) override;
 };
 
 }  // namespace dartplan::encodings

@@ -12,8 +12,7 @@ z3::expr SequentialEncoding::occurrence_time(std::size_t k, ground::HappeningId 
 }
 
 void SequentialEncoding::exclude_within_step(std::size_t /*k*/, const std::vector<Occurrence>& occurrences,
-                                             const std::vector<std::uint32_t>& /*touched*/,
-                                             const std::vector<std::vector<Touch>>& /*touches*/) {
+                                             const StepTouches& /*touches*/) {
   if (occurrences.size() < 2) return;
   z3::expr_vector all(context_);
   for (const Occurrence& o : occurrences) all.push_back(o.x);

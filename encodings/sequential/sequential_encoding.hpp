@@ -9,14 +9,13 @@ namespace dartplan::encodings {
 // One happening per step, one time per step, times non-decreasing: the simple baseline.
 class SequentialEncoding : public StepEncoding {
  public:
+  static constexpr const char* kName = "sequential";
+  static constexpr const char* kSummary = "one happening per step, one time per step (a baseline)";
   using StepEncoding::StepEncoding;
-  std::string name() const override { return "sequential"; }
 
  protected:
   z3::expr occurrence_time(std::size_t k, ground::HappeningId h) override;
-  void exclude_within_step(std::size_t k, const std::vector<Occurrence>& occurrences,
-                           const std::vector<std::uint32_t>& touched,
-                           const std::vector<std::vector<Touch>>& touches) override;
+  void exclude_within_step(std::size_t k, const std::vector<Occurrence>& occurrences, const StepTouches& touches) override;
 
  private:
   std::vector<z3::expr> step_times_;  // by step - 1

@@ -15,6 +15,13 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Thrown by a command that is done but leaves a thread running (a solver that ignored its
+// interrupt): main() leaves the process at once with this code, without destructors that the
+// running thread might still need.
+struct LeaveNow {
+  ExitCode code;
+};
+
 struct Command {
   const char* name;
   const char* summary;

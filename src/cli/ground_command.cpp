@@ -10,7 +10,7 @@
 #include "dartplan/io/diagnostics.hpp"
 #include "dartplan/io/ground_printer.hpp"
 #include "dartplan/pddl/parser.hpp"
-#include "dartplan/resource_usage.hpp"
+#include "dartplan/core/resource_usage.hpp"
 
 namespace po = boost::program_options;
 

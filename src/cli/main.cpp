@@ -1,6 +1,7 @@
 // dartplan: argument dispatch to the subcommands, and the one place errors become exit codes.
 
 #include <boost/program_options/errors.hpp>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -66,6 +67,10 @@ int main(int argc, char** argv) {
   using dartplan::to_int;
   try {
     return to_int(dartplan::cli::dispatch(std::vector<std::string>(argv + 1, argv + argc)));
+  } catch (const dartplan::cli::LeaveNow& leave) {
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(to_int(leave.code));
   } catch (const dartplan::pddl::InputError& error) {
     std::cerr << dartplan::io::format_diagnostic(error);
     return to_int(ExitCode::kInputError);

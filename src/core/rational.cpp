@@ -1,4 +1,4 @@
-#include "dartplan/rational.hpp"
+#include "dartplan/core/rational.hpp"
 
 #include <limits>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "dartplan/resource_usage.hpp"
+#include "dartplan/core/resource_usage.hpp"
 
 #include <fstream>
 #include <string>

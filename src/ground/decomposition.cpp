@@ -1,6 +1,7 @@
 #include "dartplan/ground/decomposition.hpp"
 
 #include <numeric>
+#include <optional>
 
 #include "task_assembly.hpp"
 
@@ -26,7 +27,7 @@ class UnionFind {
 std::vector<TaskPart> split_independent(const GroundTask& task) {
   auto whole = [&] {
     TaskPart part{task, {}};
-    for (std::size_t a = 0; a < task.actions.size(); ++a) part.actions.emplace_back(a);
+    for (const ActionId a : task.actions.ids()) part.actions.push_back(a);
     return std::vector<TaskPart>{std::move(part)};
   };
   if (task.goal.size() != 1 || !task.timed_literals.empty() || !task.fluents.empty() || task.actions.empty()) {
@@ -34,28 +35,31 @@ std::vector<TaskPart> split_independent(const GroundTask& task) {
   }
   // Atoms and actions in one union-find: an action joins every atom it touches (the task's
   // indexes list every read, add and delete).
+  // Atoms and actions in one union-find (atoms first, then actions): an action joins every atom
+  // it touches (the task's indexes list every read, add and delete).
   const auto atoms = static_cast<std::uint32_t>(task.atoms.size());
+  auto node = [&](ActionId a) { return static_cast<std::uint32_t>(atoms + a.index()); };
   UnionFind groups(atoms + task.actions.size());
-  for (std::uint32_t atom = 0; atom < atoms; ++atom) {
-    for (const UsageIndex<HappeningId>* index : {&task.atom_readers, &task.atom_adders, &task.atom_deleters}) {
-      for (const HappeningId h : (*index)[atom]) groups.unite(atom, atoms + task.happening(h).action.value);
+  for (const AtomId atom : task.atoms.ids()) {
+    for (const auto* index : {&task.atom_readers, &task.atom_adders, &task.atom_deleters}) {
+      for (const HappeningId h : (*index)[atom]) groups.unite(static_cast<std::uint32_t>(atom.index()), node(task.happening(h).action));
     }
   }
-  std::vector<std::int32_t> part_of_root(atoms + task.actions.size(), -1);
-  std::vector<std::uint32_t> action_part(task.actions.size());
+  std::vector<std::optional<std::size_t>> part_of_root(atoms + task.actions.size());
+  IdVector<ActionId, std::size_t> action_part(task.actions.size());
   std::size_t parts = 0;
-  for (std::uint32_t a = 0; a < task.actions.size(); ++a) {
-    std::int32_t& part = part_of_root[groups.find(atoms + a)];
-    if (part < 0) part = static_cast<std::int32_t>(parts++);
-    action_part[a] = static_cast<std::uint32_t>(part);
+  for (const ActionId a : task.actions.ids()) {
+    std::optional<std::size_t>& part = part_of_root[groups.find(node(a))];
+    if (!part) part = parts++;
+    action_part[a] = *part;
   }
   if (parts < 2) return whole();
   // Every goal literal must belong to one part: its atom is touched by that part's actions.
   std::vector<std::vector<Literal>> goals(parts);
   for (const Literal& l : task.goal.front().literals) {
-    const std::int32_t part = part_of_root[groups.find(l.atom.value)];
-    if (part < 0) return whole();  // an atom no action touches: the relaxation would have said
-    goals[static_cast<std::size_t>(part)].push_back(l);
+    const std::optional<std::size_t> part = part_of_root[groups.find(static_cast<std::uint32_t>(l.atom.index()))];
+    if (!part) return whole();  // an atom no action touches: the relaxation would have said
+    goals[*part].push_back(l);
   }
 
   std::vector<TaskPart> out(parts);
@@ -64,10 +68,10 @@ std::vector<TaskPart> split_independent(const GroundTask& task) {
     out[p].task.problem = task.problem;
     out[p].task.goal.emplace_back().literals = goals[p];
   }
-  for (std::uint32_t a = 0; a < task.actions.size(); ++a) {
-    out[action_part[a]].actions.emplace_back(a);
+  for (const ActionId a : task.actions.ids()) {
+    out[action_part[a]].actions.push_back(a);
     GroundTask& part = out[action_part[a]].task;
-    const GroundAction& action = task.actions[a];
+    const GroundAction& action = task.action(a);
     append_action(part, action, task.happening(action.start), task.happening(action.end));
   }
   for (TaskPart& piece : out) finish_with_atoms_of(piece.task, task);

@@ -3,7 +3,7 @@
 #include <chrono>
 
 #include "dartplan/ground/normalizer.hpp"
-#include "dartplan/resource_usage.hpp"
+#include "dartplan/core/resource_usage.hpp"
 #include "reachability.hpp"
 #include "static_info.hpp"
 #include "task_builder.hpp"

@@ -69,7 +69,7 @@ std::uint32_t ReachabilityGrounder::intern(std::uint32_t predicate, std::span<co
 }
 
 AtomId ReachabilityGrounder::atom(pddl::PredicateId predicate, std::span<const std::uint32_t> args) {
-  return AtomId{intern(predicate.value, args)};
+  return AtomId{intern(predicate.index(), args)};
 }
 
 const RelationIndex& ReachabilityGrounder::relation_of(Source source) const {
@@ -191,7 +191,7 @@ void ReachabilityGrounder::plan_variants() {
     for (JoinStage* stage : {&plan.start, plan.end ? &*plan.end : nullptr}) {
       if (stage == nullptr) continue;
       for (std::uint32_t j = 0; j < stage->patterns.size(); ++j) {
-        const std::uint32_t head = stage->patterns[j].predicate.value;
+        const std::uint32_t head = stage->patterns[j].predicate.index();
         if (stage->sources[j] != Source::kReached) continue;
         triggers_[head].push_back({v, stage->second, static_cast<std::uint32_t>(stage->triggers.size())});
         stage->triggers.push_back(j);
@@ -205,14 +205,14 @@ void ReachabilityGrounder::run() {
   for (const pddl::Atom& fact : problem_.init_facts) {
     if (statics_.is_static(fact.predicate)) continue;
     const std::vector<std::uint32_t> args = bind_terms(fact.args, {});
-    const std::uint32_t id = intern(fact.predicate.value, args);
+    const std::uint32_t id = intern(fact.predicate.index(), args);
     // Atoms no effect touches are folded wherever they occur; the task's state leaves them out.
     if (level_[id] == kUndiscovered && statics_.may_change(fact.predicate, args)) initial_atoms_.emplace_back(id);
     initial_.add(id);
     discover(AtomId{id}, 0);
   }
   for (const pddl::TimedLiteral& til : problem_.timed_literals) {
-    const std::uint32_t id = intern(til.atom.predicate.value, bind_terms(til.atom.args, {}));
+    const std::uint32_t id = intern(til.atom.predicate.index(), bind_terms(til.atom.args, {}));
     if (til.positive) discover(AtomId{id}, 0);
   }
   std::vector<std::uint32_t> binding;
@@ -239,7 +239,7 @@ void ReachabilityGrounder::run() {
 void ReachabilityGrounder::discover(AtomId atom, std::uint32_t layer) {
   if (level_[atom.index()] != kUndiscovered) return;
   level_[atom.index()] = layer;
-  queue_.push_back({atom.value, false, layer});
+  queue_.push_back({atom.index(), false, layer});
 }
 
 void ReachabilityGrounder::discover_all(const EffectList& effects, std::uint32_t layer) {
@@ -247,7 +247,7 @@ void ReachabilityGrounder::discover_all(const EffectList& effects, std::uint32_t
 }
 
 void ReachabilityGrounder::on_reached(AtomId atom, std::uint32_t layer) {
-  const std::uint32_t a = atom.value;
+  const std::uint32_t a = atom.index();
   popped_[a] = true;
   reached_.add(a);
   const std::vector<std::uint32_t> rules = std::move(waiting_[a]);
@@ -301,7 +301,7 @@ void ReachabilityGrounder::join(const Plan& plan, const JoinStage& stage, std::v
   std::span<const std::uint32_t> best_list;
   for (std::size_t i = k; i < order.size(); ++i) {
     const pddl::Atom& pattern = stage.patterns[order[i]];
-    const std::uint32_t head = pattern.predicate.value;
+    const std::uint32_t head = pattern.predicate.index();
     const Source source = stage.sources[order[i]];
     const bool is_static = source == Source::kStatic;
     const RelationIndex& relation = relation_of(source);
@@ -379,10 +379,10 @@ bool ReachabilityGrounder::fold(const NormalLiteral& literal, std::span<const st
         return statics_.holds(literal.atom.predicate, args) == literal.positive;
       }
       if (!statics_.may_change(literal.atom.predicate, args)) {
-        const auto id = atoms_.find(literal.atom.predicate.value, args);
+        const auto id = atoms_.find(literal.atom.predicate.index(), args);
         return (id && initial_.contains(*id)) == literal.positive;
       }
-      out.literals.push_back({AtomId{intern(literal.atom.predicate.value, args)}, literal.positive});
+      out.literals.push_back({AtomId{intern(literal.atom.predicate.index(), args)}, literal.positive});
       return true;
     }
     case NormalLiteral::Kind::kCompare: {
@@ -550,7 +550,7 @@ bool ReachabilityGrounder::ground_effects(const Plan& plan, std::span<const std:
         const FluentId fluent = expressions_.fluent(effect.fluent.function, bind_terms(effect.fluent.args, binding));
         list.numeric.push_back({effect.op, fluent, std::move(*value.expr)});
       } else {
-        const AtomId atom{intern(effect.atom.predicate.value, bind_terms(effect.atom.args, binding))};
+        const AtomId atom{intern(effect.atom.predicate.index(), bind_terms(effect.atom.args, binding))};
         (effect.kind == NormalEffect::Kind::kAdd ? list.adds : list.deletes).push_back(atom);
       }
     }
@@ -585,7 +585,7 @@ void ReachabilityGrounder::fire_start(const Plan& plan, std::uint32_t d, std::ui
   if (!draft.action.durative) return;
   if (draft.partial) {
     std::vector<std::uint32_t> start_args;
-    for (const std::uint32_t i : plan.start_params) start_args.push_back(draft.action.args[i].value);
+    for (const std::uint32_t i : plan.start_params) start_args.push_back(draft.action.args[i].index());
     discover(AtomId{intern(plan.started_head, start_args)}, start_layer + 1);
     return;
   }
@@ -599,7 +599,7 @@ void ReachabilityGrounder::add_rule(Rule rule, const std::vector<const Conjuncti
   rule.missing = needs_start ? 1 : 0;
   for (const Conjunction* conjunction : requirements) {
     for (const Literal& literal : conjunction->literals) {
-      const std::uint32_t a = literal.atom.value;
+      const std::uint32_t a = literal.atom.index();
       if (!literal.positive || popped_[a]) continue;
       std::vector<std::uint32_t>& waiting = waiting_[a];
       if (!waiting.empty() && waiting.back() == id) continue;  // listed twice

@@ -9,13 +9,16 @@ namespace dartplan::ground {
 
 namespace {
 
+using AtomFlags = IdVector<AtomId, bool>;
+using ActionFlags = IdVector<ActionId, bool>;
+
 // Folds the literals of `c` on atoms nothing changes: false if one of them is false for ever.
-bool fold(Conjunction& c, const std::vector<bool>& changed, const std::vector<bool>& initial) {
+bool fold(Conjunction& c, const AtomFlags& changed, const AtomFlags& initial) {
   std::vector<Literal> kept;
   for (const Literal& l : c.literals) {
-    if (changed[l.atom.index()]) {
+    if (changed[l.atom]) {
       kept.push_back(l);
-    } else if (initial[l.atom.index()] != l.positive) {
+    } else if (initial[l.atom] != l.positive) {
       return false;
     }
   }
@@ -29,115 +32,114 @@ void for_each_happening(const GroundTask& task, const GroundAction& action, Visi
   if (action.durative) visit(task.happening(action.end));
 }
 
-}  // namespace
+// The atoms some live action's effect or a timed literal changes.
+AtomFlags changing_atoms(const GroundTask& task, const ActionFlags& alive) {
+  AtomFlags changed(task.atoms.size(), false);
+  auto mark = [&](const EffectList& e) {
+    for (const AtomId a : e.adds) changed[a] = true;
+    for (const AtomId a : e.deletes) changed[a] = true;
+  };
+  for (const ActionId a : task.actions.ids()) {
+    if (!alive[a]) continue;
+    for_each_happening(task, task.action(a), [&](const Happening& h) {
+      mark(h.effects);
+      for (const ConditionalEffect& c : h.conditional) mark(c.effects);
+    });
+  }
+  for (const TimedInitialLiteral& til : task.timed_literals) changed[til.literal.atom] = true;
+  return changed;
+}
 
-GroundTask simplify(const GroundTask& input, SimplifyStats* stats_out) {
-  SimplifyStats stats;
-  GroundTask task = input;
-  std::vector<bool> initial(task.atoms.size(), false);
-  for (const AtomId a : task.initial_atoms) initial[a.index()] = true;
-  std::vector<bool> alive(task.actions.size(), true);
-
-  for (bool again = true; again;) {
-    again = false;
-    std::vector<bool> changed(task.atoms.size(), false);
-    auto mark = [&](const EffectList& e) {
-      for (const AtomId a : e.adds) changed[a.index()] = true;
-      for (const AtomId a : e.deletes) changed[a.index()] = true;
-    };
-    for (std::size_t i = 0; i < task.actions.size(); ++i) {
-      if (!alive[i]) continue;
-      for_each_happening(task, task.actions[i], [&](const Happening& h) {
-        mark(h.effects);
-        for (const ConditionalEffect& c : h.conditional) mark(c.effects);
-      });
-    }
-    for (const TimedInitialLiteral& til : task.timed_literals) changed[til.literal.atom.index()] = true;
-
-    // Fold what never changes; an action with a condition that is false for ever goes.
-    for (std::size_t i = 0; i < task.actions.size(); ++i) {
-      if (!alive[i]) continue;
-      GroundAction& action = task.actions[i];
-      bool possible = fold(action.invariant, changed, initial);
-      for (const HappeningId id : {action.start, action.end}) {
-        Happening& h = task.happenings[id.index()];
-        possible = possible && fold(h.condition, changed, initial);
-        std::vector<ConditionalEffect> kept;
-        for (ConditionalEffect& c : h.conditional) {
-          if (fold(c.at_start, changed, initial) && fold(c.over_all, changed, initial) && fold(c.at_end, changed, initial)) {
-            kept.push_back(std::move(c));
-          }
+// Folds what never changes into the live actions; one with a condition false for ever dies.
+// Returns how many died.
+std::size_t fold_actions(GroundTask& task, ActionFlags& alive, const AtomFlags& changed, const AtomFlags& initial) {
+  std::size_t died = 0;
+  for (const ActionId a : task.actions.ids()) {
+    if (!alive[a]) continue;
+    GroundAction& action = task.actions[a];
+    bool possible = fold(action.invariant, changed, initial);
+    for (const HappeningId id : {action.start, action.end}) {
+      Happening& h = task.happenings[id];
+      possible = possible && fold(h.condition, changed, initial);
+      std::vector<ConditionalEffect> kept;
+      for (ConditionalEffect& c : h.conditional) {
+        if (fold(c.at_start, changed, initial) && fold(c.over_all, changed, initial) && fold(c.at_end, changed, initial)) {
+          kept.push_back(std::move(c));
         }
-        h.conditional = std::move(kept);
-        if (!action.durative) break;
       }
-      if (!possible) {
-        alive[i] = false;
-        ++stats.actions_impossible;
-        again = true;
-      }
+      h.conditional = std::move(kept);
+      if (!action.durative) break;
     }
-    std::vector<Conjunction> goal;
-    for (Conjunction& disjunct : task.goal) {
-      const Conjunction before = disjunct;
-      if (fold(disjunct, changed, initial)) {
-        goal.push_back(std::move(disjunct));
-        continue;
-      }
-      for (const Literal& l : before.literals) {
-        if (!changed[l.atom.index()] && initial[l.atom.index()] != l.positive) task.unreachable_goal_atoms.push_back(task.atom(l.atom));
-      }
-    }
-    task.goal = std::move(goal);
-
-    // Relevance, backwards from the goal.
-    std::vector<bool> need_true(task.atoms.size(), false);
-    std::vector<bool> need_false(task.atoms.size(), false);
-    std::vector<bool> relevant(task.actions.size(), false);
-    std::vector<std::uint32_t> work;
-    auto need = [&](const Conjunction& c) {
-      for (const Literal& l : c.literals) {
-        std::vector<bool>& set = l.positive ? need_true : need_false;
-        if (set[l.atom.index()]) continue;
-        set[l.atom.index()] = true;
-        work.push_back(l.atom.value);
-      }
-    };
-    for (const Conjunction& disjunct : task.goal) need(disjunct);
-    auto make_relevant = [&](HappeningId h) {
-      const std::size_t a = task.happening(h).action.index();
-      if (!alive[a] || relevant[a]) return;
-      relevant[a] = true;
-      const GroundAction& action = task.actions[a];
-      need(action.invariant);
-      for_each_happening(task, action, [&](const Happening& happening) {
-        need(happening.condition);
-        for (const ConditionalEffect& c : happening.conditional) {
-          need(c.at_start);
-          need(c.at_end);
-        }
-      });
-    };
-    while (!work.empty()) {
-      const std::uint32_t atom = work.back();
-      work.pop_back();
-      if (need_true[atom]) {
-        for (const HappeningId h : task.atom_adders[atom]) make_relevant(h);
-      }
-      if (need_false[atom]) {
-        for (const HappeningId h : task.atom_deleters[atom]) make_relevant(h);
-      }
-    }
-    for (std::size_t i = 0; i < task.actions.size(); ++i) {
-      if (alive[i] && !relevant[i]) {
-        alive[i] = false;
-        ++stats.actions_irrelevant;
-        again = true;
-      }
+    if (!possible) {
+      alive[a] = false;
+      ++died;
     }
   }
+  return died;
+}
 
-  // Rebuild: the live actions, their happenings, the atoms still mentioned.
+// Drops the goal's disjuncts that need an atom false for ever, naming those atoms.
+void fold_goal(GroundTask& task, const AtomFlags& changed, const AtomFlags& initial) {
+  std::vector<Conjunction> goal;
+  for (Conjunction& disjunct : task.goal) {
+    const Conjunction before = disjunct;
+    if (fold(disjunct, changed, initial)) {
+      goal.push_back(std::move(disjunct));
+      continue;
+    }
+    for (const Literal& l : before.literals) {
+      if (!changed[l.atom] && initial[l.atom] != l.positive) task.unreachable_goal_atoms.push_back(task.atom(l.atom));
+    }
+  }
+  task.goal = std::move(goal);
+}
+
+// The live actions that can matter to the goal: backwards from it, those that add an atom needed
+// true or delete one needed false, and what their conditions need in turn.
+ActionFlags relevant_actions(const GroundTask& task, const ActionFlags& alive) {
+  AtomFlags need_true(task.atoms.size(), false);
+  AtomFlags need_false(task.atoms.size(), false);
+  ActionFlags relevant(task.actions.size(), false);
+  std::vector<AtomId> work;
+  auto need = [&](const Conjunction& c) {
+    for (const Literal& l : c.literals) {
+      AtomFlags& set = l.positive ? need_true : need_false;
+      if (set[l.atom]) continue;
+      set[l.atom] = true;
+      work.push_back(l.atom);
+    }
+  };
+  for (const Conjunction& disjunct : task.goal) need(disjunct);
+  auto make_relevant = [&](HappeningId h) {
+    const ActionId a = task.happening(h).action;
+    if (!alive[a] || relevant[a]) return;
+    relevant[a] = true;
+    const GroundAction& action = task.action(a);
+    need(action.invariant);
+    for_each_happening(task, action, [&](const Happening& happening) {
+      need(happening.condition);
+      for (const ConditionalEffect& c : happening.conditional) {
+        need(c.at_start);
+        need(c.over_all);
+        need(c.at_end);
+      }
+    });
+  };
+  while (!work.empty()) {
+    const AtomId atom = work.back();
+    work.pop_back();
+    if (need_true[atom]) {
+      for (const HappeningId h : task.atom_adders[atom]) make_relevant(h);
+    }
+    if (need_false[atom]) {
+      for (const HappeningId h : task.atom_deleters[atom]) make_relevant(h);
+    }
+  }
+  return relevant;
+}
+
+// The live actions, their happenings and the atoms still mentioned, as a task of their own.
+GroundTask rebuild(const GroundTask& task, const ActionFlags& alive) {
   GroundTask out;
   out.domain = task.domain;
   out.problem = task.problem;
@@ -146,12 +148,44 @@ GroundTask simplify(const GroundTask& input, SimplifyStats* stats_out) {
   out.goal = task.goal;
   out.unreachable_goal_atoms = task.unreachable_goal_atoms;
   out.metric = task.metric;
-  for (std::size_t i = 0; i < task.actions.size(); ++i) {
-    if (!alive[i]) continue;
-    const GroundAction& action = task.actions[i];
+  for (const ActionId a : task.actions.ids()) {
+    if (!alive[a]) continue;
+    const GroundAction& action = task.action(a);
     append_action(out, action, task.happening(action.start), task.happening(action.end));
   }
   finish_with_atoms_of(out, task);
+  return out;
+}
+
+}  // namespace
+
+GroundTask simplify(const GroundTask& input, SimplifyStats* stats_out) {
+  SimplifyStats stats;
+  GroundTask task = input;
+  AtomFlags initial(task.atoms.size(), false);
+  for (const AtomId a : task.initial_atoms) initial[a] = true;
+  ActionFlags alive(task.actions.size(), true);
+
+  // Folding kills actions, which makes more atoms unchanging and fewer actions relevant: until
+  // nothing changes.
+  for (bool again = true; again;) {
+    const AtomFlags changed = changing_atoms(task, alive);
+    const std::size_t impossible = fold_actions(task, alive, changed, initial);
+    stats.actions_impossible += impossible;
+    fold_goal(task, changed, initial);
+    const ActionFlags relevant = relevant_actions(task, alive);
+    std::size_t irrelevant = 0;
+    for (const ActionId a : task.actions.ids()) {
+      if (alive[a] && !relevant[a]) {
+        alive[a] = false;
+        ++irrelevant;
+      }
+    }
+    stats.actions_irrelevant += irrelevant;
+    again = impossible + irrelevant > 0;
+  }
+
+  GroundTask out = rebuild(task, alive);
   stats.atoms_folded = task.atoms.size() - out.atoms.size();
   if (stats_out != nullptr) *stats_out = stats;
   return out;

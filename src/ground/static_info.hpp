@@ -8,7 +8,7 @@
 #include "dartplan/ground/normal_action.hpp"
 #include "dartplan/pddl/domain.hpp"
 #include "dartplan/pddl/problem.hpp"
-#include "dartplan/rational.hpp"
+#include "dartplan/core/rational.hpp"
 #include "relation_index.hpp"
 #include "tuple_table.hpp"
 
@@ -27,7 +27,7 @@ class StaticInfo {
   const TupleTable& facts() const { return facts_; }
   const RelationIndex& fact_index() const { return fact_index_; }
   bool holds(pddl::PredicateId p, std::span<const std::uint32_t> args) const {
-    return facts_.find(p.value, args).has_value();
+    return facts_.find(p.index(), args).has_value();
   }
   // The initial value of a function term, static or not; nullopt if :init gives none.
   std::optional<Rational> initial_value(pddl::FunctionId f, std::span<const std::uint32_t> args) const;

@@ -1,17 +1,19 @@
 #include "task_assembly.hpp"
 
+#include <optional>
+
 #include "id_visitor.hpp"
 
 namespace dartplan::ground {
 
 ActionId append_action(GroundTask& task, GroundAction action, Happening start, Happening end) {
-  const ActionId id{task.actions.size()};
+  const ActionId id = task.actions.next_id();
   start.action = id;
-  action.start = HappeningId{task.happenings.size()};
+  action.start = task.happenings.next_id();
   task.happenings.push_back(std::move(start));
   if (action.durative) {
     end.action = id;
-    action.end = HappeningId{task.happenings.size()};
+    action.end = task.happenings.next_id();
     task.happenings.push_back(std::move(end));
   } else {
     action.end = action.start;
@@ -21,43 +23,44 @@ ActionId append_action(GroundTask& task, GroundAction action, Happening start, H
 }
 
 void finish_with_atoms_of(GroundTask& task, const GroundTask& from) {
-  std::vector<std::uint32_t> map(from.atoms.size(), UINT32_MAX);
-  IdVisitor mark{[&](AtomId& a) { map[a.index()] = 0; }, [](FluentId&) {}};
+  // By atom of `from`: its id in `task`, once known to be used there.
+  IdVector<AtomId, std::optional<AtomId>> map(from.atoms.size());
+  IdVisitor mark{[&](AtomId& a) { map[a] = AtomId{}; }, [](FluentId&) {}};
   mark(task);
   task.atoms.clear();
   task.initial_atoms.clear();
-  for (std::uint32_t a = 0; a < from.atoms.size(); ++a) {
-    if (map[a] == UINT32_MAX) continue;
-    map[a] = static_cast<std::uint32_t>(task.atoms.size());
-    task.atoms.push_back(from.atoms[a]);
+  for (const AtomId a : from.atoms.ids()) {
+    if (!map[a]) continue;
+    map[a] = task.atoms.next_id();
+    task.atoms.push_back(from.atom(a));
   }
   for (const AtomId a : from.initial_atoms) {
-    if (map[a.index()] != UINT32_MAX) task.initial_atoms.push_back(a);
+    if (map[a]) task.initial_atoms.push_back(a);
   }
-  IdVisitor rename{[&](AtomId& a) { a = AtomId{map[a.index()]}; }, [](FluentId&) {}};
+  IdVisitor rename{[&](AtomId& a) { a = *map[a]; }, [](FluentId&) {}};
   rename(task);
   index_task(task);
 }
 
 void index_task(GroundTask& task) {
-  using Entries = std::vector<std::pair<std::uint32_t, HappeningId>>;
-  Entries readers, adders, deleters, fluent_readers, fluent_writers;
+  std::vector<std::pair<AtomId, HappeningId>> readers, adders, deleters;
+  std::vector<std::pair<FluentId, HappeningId>> fluent_readers, fluent_writers;
   auto read_expr = [&](auto& self, const GroundExpr& e, HappeningId h) -> void {
-    if (e.kind == GroundExpr::Kind::kFluent) fluent_readers.emplace_back(e.fluent.value, h);
+    if (e.kind == GroundExpr::Kind::kFluent) fluent_readers.emplace_back(e.fluent, h);
     for (const GroundExpr& arg : e.args) self(self, arg, h);
   };
   auto read = [&](const Conjunction& c, HappeningId h) {
-    for (const Literal& l : c.literals) readers.emplace_back(l.atom.value, h);
+    for (const Literal& l : c.literals) readers.emplace_back(l.atom, h);
     for (const NumericCondition& n : c.numeric) {
       read_expr(read_expr, n.lhs, h);
       read_expr(read_expr, n.rhs, h);
     }
   };
   auto change = [&](const EffectList& e, HappeningId h) {
-    for (const AtomId a : e.adds) adders.emplace_back(a.value, h);
-    for (const AtomId a : e.deletes) deleters.emplace_back(a.value, h);
+    for (const AtomId a : e.adds) adders.emplace_back(a, h);
+    for (const AtomId a : e.deletes) deleters.emplace_back(a, h);
     for (const NumericEffect& n : e.numeric) {
-      fluent_writers.emplace_back(n.fluent.value, h);
+      fluent_writers.emplace_back(n.fluent, h);
       read_expr(read_expr, n.value, h);
     }
   };
@@ -82,11 +85,13 @@ void index_task(GroundTask& task) {
       if (!action.durative) break;
     }
   }
-  task.atom_readers = UsageIndex<HappeningId>::build(task.atoms.size(), std::move(readers));
-  task.atom_adders = UsageIndex<HappeningId>::build(task.atoms.size(), std::move(adders));
-  task.atom_deleters = UsageIndex<HappeningId>::build(task.atoms.size(), std::move(deleters));
-  task.fluent_readers = UsageIndex<HappeningId>::build(task.fluents.size(), std::move(fluent_readers));
-  task.fluent_writers = UsageIndex<HappeningId>::build(task.fluents.size(), std::move(fluent_writers));
+  using AtomIndex = UsageIndex<AtomId, HappeningId>;
+  using FluentIndex = UsageIndex<FluentId, HappeningId>;
+  task.atom_readers = AtomIndex::build(task.atoms.size(), std::move(readers));
+  task.atom_adders = AtomIndex::build(task.atoms.size(), std::move(adders));
+  task.atom_deleters = AtomIndex::build(task.atoms.size(), std::move(deleters));
+  task.fluent_readers = FluentIndex::build(task.fluents.size(), std::move(fluent_readers));
+  task.fluent_writers = FluentIndex::build(task.fluents.size(), std::move(fluent_writers));
 }
 
 }  // namespace dartplan::ground

@@ -24,7 +24,7 @@ namespace {
 std::string expr_text(const GroundTask& task, const GroundExpr& e) {
   switch (e.kind) {
     case GroundExpr::Kind::kConstant: return exact_text(e.constant);
-    case GroundExpr::Kind::kFluent: return ground::fluent_name(task, task.fluents[e.fluent.index()]);
+    case GroundExpr::Kind::kFluent: return ground::fluent_name(task, task.fluent(e.fluent));
     case GroundExpr::Kind::kDuration: return "?duration";
     case GroundExpr::Kind::kTotalTime: return "total-time";
     default: break;
@@ -62,7 +62,7 @@ std::string effects_text(const GroundTask& task, const EffectList& e) {
   for (const ground::AtomId a : e.adds) add(ground::atom_name(task, task.atom(a)));
   for (const ground::AtomId a : e.deletes) add("(not " + ground::atom_name(task, task.atom(a)) + ")");
   for (const ground::NumericEffect& n : e.numeric) {
-    add(fmt::format("({} {} {})", pddl::to_string(n.op), ground::fluent_name(task, task.fluents[n.fluent.index()]),
+    add(fmt::format("({} {} {})", pddl::to_string(n.op), ground::fluent_name(task, task.fluent(n.fluent)),
                     expr_text(task, n.value)));
   }
   return text;
@@ -95,18 +95,18 @@ std::string format_ground_task(const GroundTask& task) {
   std::string out;
   out += fmt::format("; ground task {} of domain {}\n", task.problem->name, task.domain->name);
   out += fmt::format("atoms ({}):\n", task.atoms.size());
-  std::vector<bool> initial(task.atoms.size(), false);
-  for (const ground::AtomId a : task.initial_atoms) initial[a.index()] = true;
-  for (std::size_t i = 0; i < task.atoms.size(); ++i) {
-    const ground::GroundAtom& atom = task.atoms[i];
-    out += fmt::format("  {:>6}  {}  {}{}\n", i, ground::atom_name(task, atom),
+  IdVector<ground::AtomId, bool> initial(task.atoms.size(), false);
+  for (const ground::AtomId a : task.initial_atoms) initial[a] = true;
+  for (const ground::AtomId a : task.atoms.ids()) {
+    const ground::GroundAtom& atom = task.atom(a);
+    out += fmt::format("  {:>6}  {}  {}{}\n", a.index(), ground::atom_name(task, atom),
                        atom.reachable() ? "layer " + std::to_string(atom.layer) : std::string("unreachable"),
-                       initial[i] ? ", initial" : "");
+                       initial[a] ? ", initial" : "");
   }
   out += fmt::format("fluents ({}):\n", task.fluents.size());
-  for (std::size_t i = 0; i < task.fluents.size(); ++i) {
-    const ground::GroundFluent& f = task.fluents[i];
-    out += fmt::format("  {:>6}  {} = {}\n", i, ground::fluent_name(task, f),
+  for (const ground::FluentId id : task.fluents.ids()) {
+    const ground::GroundFluent& f = task.fluent(id);
+    out += fmt::format("  {:>6}  {} = {}\n", id.index(), ground::fluent_name(task, f),
                        f.initial ? exact_text(*f.initial) : std::string("undefined"));
   }
   out += fmt::format("actions ({}):\n", task.actions.size());

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "dartplan/resource_usage.hpp"
+#include "dartplan/core/resource_usage.hpp"
 
 namespace dartplan::io {
 

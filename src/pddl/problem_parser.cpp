@@ -15,7 +15,7 @@ namespace {
 
 // A key naming one ground fluent, to find a second assignment to it.
 std::string fluent_key(const FunctionTerm& fluent) {
-  std::string key = std::to_string(fluent.function.value);
+  std::string key = std::to_string(fluent.function.index());
   for (const Term& arg : fluent.args) key += "," + std::to_string(arg.id);
   return key;
 }

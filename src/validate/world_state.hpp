@@ -8,7 +8,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "dartplan/rational.hpp"
+#include "dartplan/core/rational.hpp"
 
 namespace dartplan::validate {
 

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "dartplan/ground/grounder.hpp"
+#include "dartplan/ground/simplifier.hpp"
 #include "support/pddl_fixtures.hpp"
 
 namespace dartplan::testing {
@@ -165,8 +166,8 @@ TEST(Grounder, FoldsStaticNumbersAndKeepsChangingFluents) {
   const ground::NumericCondition& fuel = start.condition.numeric[0];
   EXPECT_EQ(fuel.comparison, pddl::Comparison::kGreaterEqual);
   ASSERT_EQ(fuel.lhs.kind, ground::GroundExpr::Kind::kFluent);
-  EXPECT_EQ(ground::fluent_name(g->task, g->task.fluents[fuel.lhs.fluent.index()]), "(fuel big)");
-  EXPECT_EQ(*g->task.fluents[fuel.lhs.fluent.index()].initial, Rational(30));
+  EXPECT_EQ(ground::fluent_name(g->task, g->task.fluent(fuel.lhs.fluent)), "(fuel big)");
+  EXPECT_EQ(*g->task.fluent(fuel.lhs.fluent).initial, Rational(30));
   ASSERT_TRUE(fuel.rhs.is_constant());
   EXPECT_EQ(fuel.rhs.constant, Rational(12));
   // (increase (driven) ?duration): the duration is fixed, so the update is the number 8.
@@ -279,18 +280,18 @@ TEST(Grounder, IndexesAgreeWithTheHappenings) {
   for (const char* name : {"conditional", "numeric", "negative", "concurrency", "overall"}) {
     const auto g = ground_fixture(name);
     const GroundTask& task = g->task;
-    std::set<std::pair<std::uint32_t, std::uint32_t>> readers, adders, deleters, fluent_writers;
+    std::set<std::pair<std::size_t, std::size_t>> readers, adders, deleters, fluent_writers;
     auto read = [&](const ground::Conjunction& c, ground::HappeningId h) {
-      for (const ground::Literal& l : c.literals) readers.emplace(l.atom.value, h.value);
+      for (const ground::Literal& l : c.literals) readers.emplace(l.atom.index(), h.index());
     };
     for (const GroundAction& action : task.actions) {
       for (const ground::HappeningId h : {action.start, action.end}) {
         const ground::Happening& happening = task.happening(h);
         read(happening.condition, h);
         read(action.invariant, h);
-        for (const ground::AtomId a : happening.effects.adds) adders.emplace(a.value, h.value);
-        for (const ground::AtomId a : happening.effects.deletes) deleters.emplace(a.value, h.value);
-        for (const auto& n : happening.effects.numeric) fluent_writers.emplace(n.fluent.value, h.value);
+        for (const ground::AtomId a : happening.effects.adds) adders.emplace(a.index(), h.index());
+        for (const ground::AtomId a : happening.effects.deletes) deleters.emplace(a.index(), h.index());
+        for (const auto& n : happening.effects.numeric) fluent_writers.emplace(n.fluent.index(), h.index());
         for (const ground::ConditionalEffect& c : happening.conditional) {
           read(c.at_start, h);
           read(c.over_all, h);
@@ -299,24 +300,24 @@ TEST(Grounder, IndexesAgreeWithTheHappenings) {
             read(c.at_start, action.start);
             read(c.over_all, action.start);
           }
-          for (const ground::AtomId a : c.effects.adds) adders.emplace(a.value, h.value);
-          for (const ground::AtomId a : c.effects.deletes) deleters.emplace(a.value, h.value);
+          for (const ground::AtomId a : c.effects.adds) adders.emplace(a.index(), h.index());
+          for (const ground::AtomId a : c.effects.deletes) deleters.emplace(a.index(), h.index());
         }
       }
     }
-    auto flatten = [](const ground::UsageIndex<ground::HappeningId>& index, std::size_t keys) {
-      std::set<std::pair<std::uint32_t, std::uint32_t>> out;
-      for (std::uint32_t k = 0; k < keys; ++k) {
+    auto flatten = [](const auto& index, const auto& keys) {
+      std::set<std::pair<std::size_t, std::size_t>> out;
+      for (const auto k : keys.ids()) {
         const auto values = index[k];
         EXPECT_TRUE(std::is_sorted(values.begin(), values.end()));
-        for (const ground::HappeningId h : values) EXPECT_TRUE(out.emplace(k, h.value).second) << "duplicate entry";
+        for (const ground::HappeningId h : values) EXPECT_TRUE(out.emplace(k.index(), h.index()).second) << "duplicate entry";
       }
       return out;
     };
-    EXPECT_EQ(flatten(task.atom_readers, task.atoms.size()), readers) << name;
-    EXPECT_EQ(flatten(task.atom_adders, task.atoms.size()), adders) << name;
-    EXPECT_EQ(flatten(task.atom_deleters, task.atoms.size()), deleters) << name;
-    EXPECT_EQ(flatten(task.fluent_writers, task.fluents.size()), fluent_writers) << name;
+    EXPECT_EQ(flatten(task.atom_readers, task.atoms), readers) << name;
+    EXPECT_EQ(flatten(task.atom_adders, task.atoms), adders) << name;
+    EXPECT_EQ(flatten(task.atom_deleters, task.atoms), deleters) << name;
+    EXPECT_EQ(flatten(task.fluent_writers, task.fluents), fluent_writers) << name;
   }
 }
 
@@ -330,6 +331,31 @@ TEST(Grounder, SplitsDisjunctionsIntoVariantsAndDropsSubsumedOnes) {
   }
   EXPECT_EQ(variants, (std::vector<std::set<std::string>>{{"(lit s1)"}, {"(powered)"}}));
   EXPECT_EQ(g->stats.dropped_subsumed, 4U);
+}
+
+}  // namespace
+}  // namespace dartplan::testing
+
+namespace dartplan::testing {
+namespace {
+
+// A conditional effect's `over all` condition is a need like its others: simplifying must keep
+// the action that makes it true (it once dropped `switch` as irrelevant, then the condition as
+// false for ever, then the goal as unreachable — calling a solvable task unsolvable).
+TEST(Simplifier, KeepsWhatAConditionalEffectNeedsOverAll) {
+  const auto g = ground_text(R"((define (domain lamp) (:requirements :durative-actions :conditional-effects)
+  (:predicates (power) (lit))
+  (:durative-action glow :parameters () :duration (= ?duration 4) :condition ()
+    :effect (when (over all (power)) (at end (lit))))
+  (:durative-action switch :parameters () :duration (= ?duration 1) :condition () :effect (at end (power)))))",
+                             "(define (problem p) (:domain lamp) (:init) (:goal (lit)))");
+  const GroundTask simplified = ground::simplify(g->task);
+  ASSERT_EQ(simplified.actions.size(), 2U);
+  ASSERT_TRUE(simplified.solvable_in_relaxation());
+  const GroundAction* glow = find_action(simplified, "(glow)");
+  ASSERT_NE(glow, nullptr);
+  ASSERT_EQ(simplified.happening(glow->end).conditional.size(), 1U);
+  EXPECT_EQ(simplified.happening(glow->end).conditional[0].over_all.literals.size(), 1U);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 #include "dartplan/ground/normalizer.hpp"
 #include "dartplan/pddl/domain.hpp"
 #include "dartplan/pddl/problem.hpp"
-#include "dartplan/rational.hpp"
+#include "dartplan/core/rational.hpp"
 
 namespace dartplan::testing {
 

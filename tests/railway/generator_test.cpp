@@ -204,7 +204,7 @@ TEST(Generator, ManyTrainsOnARouteGetAPlanTrainAfterTrain) {
   EXPECT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(plan), "");
   // Trains heading the same way follow each other: far shorter than one train after another
   // in the goal's order (7148 min).
-  EXPECT_LT(plan.makespan, 2'000'000) << solve::units_text(plan.makespan);
+  EXPECT_LT(plan.makespan, 2'000'000) << units_text(plan.makespan);
 }
 
 TEST(Generator, InfeasibleInstancesAreProvenUnsolvable) {

@@ -32,14 +32,14 @@ TEST(RailwayDomain, OnlyTheFixedDomainLetsATrainDepartFromAPointWithoutItsFacts)
   EXPECT_EQ(faithful->result.outcome, solve::Outcome::kUnsolvable) << faithful->text;
   const auto fixed = solve_file("domain-fixed", fixture_path("departs-midway"));
   ASSERT_EQ(fixed->result.outcome, solve::Outcome::kPlan) << fixed->result.reason;
-  EXPECT_EQ(solve::units_text(fixed->result.plan.makespan), "21.002") << fixed->text;  // 10 + ε + 10 + ε + 1
+  EXPECT_EQ(units_text(fixed->result.plan.makespan), "21.002") << fixed->text;  // 10 + ε + 10 + ε + 1
   EXPECT_EQ(fixed->result.status, solve::MakespanStatus::kOptimal);
 }
 
 TEST(RailwayDomain, OnlyTheFaithfulDomainLetsAnEngineFreeThePointUnderADamagedTrain) {
   const auto faithful = solve_file("domain", fixture_path("engine-leaves-train"));
   ASSERT_EQ(faithful->result.outcome, solve::Outcome::kPlan) << faithful->result.reason;
-  EXPECT_EQ(solve::units_text(faithful->result.plan.makespan), "21.003") << faithful->text;
+  EXPECT_EQ(units_text(faithful->result.plan.makespan), "21.003") << faithful->text;
   EXPECT_EQ(faithful->text.find("attach-engine"), std::string::npos) << faithful->text;
 
   // The same plan under the corrected domain: the engine may not leave while t1 stands at p.
@@ -53,7 +53,7 @@ TEST(RailwayDomain, OnlyTheFaithfulDomainLetsAnEngineFreeThePointUnderADamagedTr
   const auto fixed = solve_file("domain-fixed", fixture_path("engine-leaves-train"));
   ASSERT_EQ(fixed->result.outcome, solve::Outcome::kPlan) << fixed->result.reason;
   EXPECT_NE(fixed->text.find("(attach-engine e1 t1 p)"), std::string::npos) << fixed->text;
-  EXPECT_EQ(solve::units_text(fixed->result.plan.makespan), "26.004") << fixed->text;
+  EXPECT_EQ(units_text(fixed->result.plan.makespan), "26.004") << fixed->text;
 }
 
 TEST(RailwayDomain, BothDomainsAgreeWhereTheQuirksDoNotMatter) {

@@ -53,7 +53,7 @@ TEST(LowerBound, PairsSeeThatTheHappeningAddingOneGoalAtomDeletesTheOther) {
   EXPECT_EQ(pairs->makespan, std::optional<std::int64_t>(5000));
   const solve::SolveResult r = solve_task(g);
   ASSERT_EQ(r.outcome, solve::Outcome::kPlan) << r.reason;
-  EXPECT_EQ(solve::units_text(r.plan.makespan), "5.000");
+  EXPECT_EQ(units_text(r.plan.makespan), "5.000");
   EXPECT_EQ(r.status, solve::MakespanStatus::kOptimal) << r.reason;
 }
 
@@ -110,7 +110,7 @@ TEST(LowerBound, NegativeConditionsWaitForTheirAtomsDeletion) {
   EXPECT_EQ(solve::makespan_lower_bound(*complemented, 1), std::optional<std::int64_t>(7001));  // 4 + ε + 3
   const solve::SolveResult r = solve_task(g);
   ASSERT_EQ(r.outcome, solve::Outcome::kPlan) << r.reason;
-  EXPECT_EQ(solve::units_text(r.plan.makespan), "7.001");
+  EXPECT_EQ(units_text(r.plan.makespan), "7.001");
   EXPECT_EQ(r.status, solve::MakespanStatus::kOptimal) << r.reason;
   EXPECT_FALSE(solve::complement_negations(ground_text(kTradeDomain, "(define (problem t) (:domain trade) (:init (p))"
                                                                      " (:goal (q)))").task).has_value());

@@ -3,24 +3,25 @@
 // The interface every SMT encoding of a ground task implements. An encoding adds one step at a
 // time to a Z3 solver it is given, so the solve loop lengthens the horizon incrementally; the
 // goal of the current horizon is behind an assumption literal, so lengthening it keeps what the
-// solver learned. Times are integers in units of the printing resolution (0.001): the plan the
-// solver finds is exactly the plan that is printed, and every ε-separation survives printing.
+// solver learned. Times are integers in units of the printing resolution (core/time_units.hpp).
+// Encodings are found through the registry (registry.hpp); each lives in its own folder under
+// encodings/ with a README that states its formula.
 
 #include <z3++.h>
 
 #include <cstdint>
-#include <memory>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "dartplan/core/strong_id.hpp"
 #include "dartplan/ground/ground_task.hpp"
+#include "dartplan/ground/task_features.hpp"
 
 namespace dartplan::encodings {
 
-// A ground task with something the encodings cannot express yet (changing numeric fluents,
-// timed initial literals, `over all` conditions of conditional effects); the message names it.
+// A ground task with something an encoding cannot express; the message names the construct,
+// where it is, and which encodings take it.
 class UnsupportedTask : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -28,7 +29,14 @@ class UnsupportedTask : public std::runtime_error {
 struct EncodingOptions {
   std::int64_t epsilon_units = 1;  // ε in units of the resolution (at least 1)
   // By happening: no occurrence is earlier than this (units), INT64_MAX: none; empty: no bounds.
-  std::vector<std::int64_t> earliest;
+  IdVector<ground::HappeningId, std::int64_t> earliest;
+};
+
+// What an encoding can do beyond the interface's minimum, declared by each encoding class as
+// `static Capabilities capabilities()` and read by the solve loop and the conformance tests.
+struct Capabilities {
+  std::vector<ground::TaskFeature> features;  // the constructs of task_features.hpp it expresses
+  bool warm_start = false;                    // plan_literals() works
 };
 
 // One happening of the plan the model describes: which, when (in units), at which step.
@@ -49,6 +57,7 @@ struct EncodingSize {
   std::size_t int_vars = 0;
   std::size_t assertions = 0;
   std::size_t occurrences = 0;  // (happening, step) pairs encoded
+  EncodingSize& operator+=(const EncodingSize& other);
 };
 
 class Encoding {
@@ -58,7 +67,6 @@ class Encoding {
   Encoding(const Encoding&) = delete;
   Encoding& operator=(const Encoding&) = delete;
 
-  virtual std::string name() const = 0;
   // Adds the next step (the first call adds step 1).
   virtual void add_step() = 0;
   virtual std::size_t steps() const = 0;
@@ -68,12 +76,11 @@ class Encoding {
   // Assumed, this literal requires the goal to hold after the last step and every started
   // action to have ended by then.
   virtual z3::expr horizon_literal() = 0;
-  // Literals that, assumed, make the model this plan (each action started at its time, in the
-  // order given), so a plan found by other means can start the search; nullopt if the encoding
-  // cannot say that. Called before the horizon literal of the current horizon is taken.
-  virtual std::optional<z3::expr_vector> plan_literals(const std::vector<PlannedAction>& /*plan*/) {
-    return std::nullopt;
-  }
+  // Only where capabilities().warm_start: literals that, assumed, make the model this plan
+  // (each action started at its time, in the order given), so a plan found by other means can
+  // start the search. It may add steps or copies the plan needs; call it before taking the
+  // horizon literal of the current horizon. The base class throws std::logic_error.
+  virtual z3::expr_vector plan_literals(const std::vector<PlannedAction>& plan);
   // The makespan (in units): the time of the last happening.
   virtual const z3::expr& makespan() const = 0;
   virtual std::vector<ScheduledHappening> schedule(const z3::model& model) const = 0;
@@ -81,19 +88,5 @@ class Encoding {
   virtual z3::expr at_most_actions(std::size_t n) const = 0;
   virtual EncodingSize size() const = 0;
 };
-
-// The duration of each ground action in units: fixed ones rounded to the nearest unit, bounds
-// rounded inwards. Empty bounds (nothing printable fits) make the action unusable.
-struct UnitDuration {
-  std::int64_t lower = 1;
-  std::int64_t upper = 1;
-  bool usable = true;
-};
-std::vector<UnitDuration> unit_durations(const ground::GroundTask& task);
-
-// "parallel" (the default), "sequential" or "causal"; throws std::invalid_argument for another name.
-std::unique_ptr<Encoding> make_encoding(const std::string& name, const ground::GroundTask& task, z3::context& context,
-                                        z3::solver& solver, const EncodingOptions& options);
-std::vector<std::string> encoding_names();
 
 }  // namespace dartplan::encodings

@@ -13,7 +13,7 @@ namespace dartplan::ground {
 // numeric fluents.
 struct TaskPart {
   GroundTask task;
-  std::vector<ActionId> actions;  // by the part's ActionId: the whole task's
+  IdVector<ActionId, ActionId> actions;  // by the part's ActionId: the whole task's
 };
 std::vector<TaskPart> split_independent(const GroundTask& task);
 

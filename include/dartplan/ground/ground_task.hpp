@@ -13,7 +13,7 @@
 #include "dartplan/pddl/domain.hpp"
 #include "dartplan/pddl/ids.hpp"
 #include "dartplan/pddl/problem.hpp"
-#include "dartplan/rational.hpp"
+#include "dartplan/core/rational.hpp"
 
 namespace dartplan::ground {
 
@@ -134,10 +134,10 @@ struct GroundTask {
   const pddl::Domain* domain = nullptr;
   const pddl::Problem* problem = nullptr;
 
-  std::vector<GroundAtom> atoms;
-  std::vector<GroundFluent> fluents;
-  std::vector<GroundAction> actions;
-  std::vector<Happening> happenings;
+  IdVector<AtomId, GroundAtom> atoms;
+  IdVector<FluentId, GroundFluent> fluents;
+  IdVector<ActionId, GroundAction> actions;
+  IdVector<HappeningId, Happening> happenings;
 
   std::vector<AtomId> initial_atoms;  // true at time 0; every other atom is false
   std::vector<TimedInitialLiteral> timed_literals;
@@ -149,16 +149,17 @@ struct GroundTask {
 
   // By AtomId: happenings whose conditions read the atom (an action's invariant counts as read
   // by its start and its end), that add it, that delete it (conditional effects included).
-  UsageIndex<HappeningId> atom_readers;
-  UsageIndex<HappeningId> atom_adders;
-  UsageIndex<HappeningId> atom_deleters;
+  UsageIndex<AtomId, HappeningId> atom_readers;
+  UsageIndex<AtomId, HappeningId> atom_adders;
+  UsageIndex<AtomId, HappeningId> atom_deleters;
   // By FluentId: happenings that read the fluent (conditions, effect values) and write it.
-  UsageIndex<HappeningId> fluent_readers;
-  UsageIndex<HappeningId> fluent_writers;
+  UsageIndex<FluentId, HappeningId> fluent_readers;
+  UsageIndex<FluentId, HappeningId> fluent_writers;
 
-  const GroundAtom& atom(AtomId id) const { return atoms[id.index()]; }
-  const GroundAction& action(ActionId id) const { return actions[id.index()]; }
-  const Happening& happening(HappeningId id) const { return happenings[id.index()]; }
+  const GroundAtom& atom(AtomId id) const { return atoms[id]; }
+  const GroundFluent& fluent(FluentId id) const { return fluents[id]; }
+  const GroundAction& action(ActionId id) const { return actions[id]; }
+  const Happening& happening(HappeningId id) const { return happenings[id]; }
   bool solvable_in_relaxation() const { return !goal.empty(); }
 };
 

@@ -4,7 +4,7 @@
 
 #include "dartplan/ground/ground_task.hpp"
 #include "dartplan/ground/grounder.hpp"
-#include "dartplan/rational.hpp"
+#include "dartplan/core/rational.hpp"
 
 namespace dartplan::io {
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "dartplan/pddl/source.hpp"
-#include "dartplan/rational.hpp"
+#include "dartplan/core/rational.hpp"
 #include "dartplan/pddl/term.hpp"
 
 namespace dartplan::pddl {

@@ -11,7 +11,7 @@
 
 #include "dartplan/pddl/domain.hpp"
 #include "dartplan/pddl/problem.hpp"
-#include "dartplan/rational.hpp"
+#include "dartplan/core/rational.hpp"
 #include "dartplan/validate/plan.hpp"
 
 namespace dartplan::railway {

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <vector>
 
+#include "dartplan/ground/decomposition.hpp"
 #include "dartplan/ground/ground_task.hpp"
 #include "dartplan/solve/planner.hpp"
 
@@ -16,17 +17,23 @@ class DecomposedPlanner {
  public:
   DecomposedPlanner(const ground::GroundTask& task, SolveOptions options, SolveObserver& observer, PlanChecker checker);
   SolveResult solve();
-  // Stops the search at the next opportunity; safe to call from a signal handler.
+  // Stops the search at the next opportunity; safe to call from another thread.
   void interrupt();
 
  private:
+  SolveResult solve_whole();
+  // Each part's result, in part order; rethrows the first exception a worker met.
+  std::vector<SolveResult> solve_parts(const std::vector<ground::TaskPart>& parts, double started_at);
+  // The parts' plans as one plan of the task, validated; the first part without a plan otherwise.
+  SolveResult merge(const std::vector<ground::TaskPart>& parts, std::vector<SolveResult> results) const;
+
   const ground::GroundTask& task_;
   SolveOptions options_;
   SolveObserver& observer_;
   PlanChecker checker_;
   std::atomic<bool> interrupted_{false};
-  std::atomic<Planner*> whole_{nullptr};            // when the task does not split
-  std::vector<std::atomic<Planner*>> current_;      // by worker thread
+  std::atomic<Planner*> whole_{nullptr};        // when the task does not split
+  std::vector<std::atomic<Planner*>> current_;  // by worker thread
 };
 
 }  // namespace dartplan::solve

@@ -21,8 +21,8 @@ std::optional<ground::GroundTask> complement_negations(const ground::GroundTask&
 // The earliest time (units) each atom can be added and each happening can happen, by the
 // relaxation below; kNever if not at all.
 struct EarliestTimes {
-  std::vector<std::int64_t> atoms;
-  std::vector<std::int64_t> happenings;
+  IdVector<ground::AtomId, std::int64_t> atoms;
+  IdVector<ground::HappeningId, std::int64_t> happenings;
 };
 EarliestTimes earliest_times(const ground::GroundTask& task, std::int64_t epsilon_units);
 
@@ -42,7 +42,7 @@ std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task,
 // the work would exceed `budget` (about atoms² × happenings × conditions inner steps).
 struct PairBound {
   std::optional<std::int64_t> makespan;  // nullopt: no state holds the goal
-  std::vector<std::int64_t> happenings;  // earliest time of each happening; kNever if never
+  IdVector<ground::HappeningId, std::int64_t> happenings;  // earliest time of each happening; kNever if never
   // Two goal atoms no state can hold together (of the first disjunct), when makespan is nullopt.
   std::optional<std::pair<ground::AtomId, ground::AtomId>> never_together;
 };

@@ -3,7 +3,7 @@
 #include "dartplan/ground/ground_task.hpp"
 #include "dartplan/pddl/domain.hpp"
 #include "dartplan/pddl/problem.hpp"
-#include "dartplan/rational.hpp"
+#include "dartplan/core/rational.hpp"
 #include "dartplan/solve/planner.hpp"
 
 namespace dartplan::solve {

@@ -10,7 +10,6 @@
 #include <optional>
 #include <vector>
 
-#include "dartplan/encodings/encoding.hpp"
 #include "dartplan/ground/ground_task.hpp"
 #include "dartplan/solve/timed_plan.hpp"
 

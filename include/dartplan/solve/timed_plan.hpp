@@ -4,13 +4,12 @@
 #include <string>
 #include <vector>
 
+#include "dartplan/core/time_units.hpp"
 #include "dartplan/ground/ground_task.hpp"
 
 namespace dartplan::solve {
 
-// Times are integers in units of 0.001, the printing resolution.
-inline constexpr std::int64_t kUnitsPerSecond = 1000;
-
+// Times are integers in units of core/time_units.hpp.
 struct TimedStep {
   ground::ActionId action;
   std::int64_t start = 0;
@@ -23,8 +22,6 @@ struct TimedPlan {
   std::int64_t makespan = 0;
 };
 
-// "12.345"
-std::string units_text(std::int64_t units);
 // The plan in IPC format: `0.000: (drive-train t1 a b broad) [60.000]`, one step per line.
 std::string plan_text(const ground::GroundTask& task, const TimedPlan& plan);
 

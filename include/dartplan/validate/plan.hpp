@@ -7,7 +7,7 @@
 #include "dartplan/pddl/domain.hpp"
 #include "dartplan/pddl/problem.hpp"
 #include "dartplan/pddl/source.hpp"
-#include "dartplan/rational.hpp"
+#include "dartplan/core/rational.hpp"
 
 namespace dartplan::validate {
 

@@ -2,7 +2,7 @@
 #include <numeric>
 #include <vector>
 
-#include "dartplan/encodings/encoding.hpp"
+#include "dartplan/ground/unit_durations.hpp"
 #include "dartplan/solve/lower_bound.hpp"
 
 namespace dartplan::solve {
@@ -22,14 +22,14 @@ class PairTimes {
     for (const ground::AtomId a : task.initial_atoms) {
       for (const ground::AtomId b : task.initial_atoms) at(a.index(), b.index()) = 0;
     }
-    const std::vector<encodings::UnitDuration> durations = encodings::unit_durations(task);
+    const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
     for (const ground::Happening& h : task.happenings) {
       Reads reads;
       for (const ground::Literal& l : h.condition.literals) {
         if (l.positive) reads.atoms.push_back(l.atom.index());
       }
       const ground::GroundAction& action = task.action(h.action);
-      const auto& duration = durations[h.action.index()];
+      const ground::UnitDuration& duration = durations[h.action];
       reads.usable = duration.usable;
       if (h.kind == ground::Happening::Kind::kEnd) {
         // Over-all conditions hold in the state just before the end, as its own conditions do.
@@ -52,7 +52,7 @@ class PairTimes {
       std::sort(reads.deletes.begin(), reads.deletes.end());
       reads_.push_back(std::move(reads));
     }
-    happening_times_.assign(task.happenings.size(), kNever);
+    happening_times_.assign(task.happenings.size(), kNever);  // by happening index
   }
 
   // False if the work exceeded `budget` (inner steps) before the times settled.
@@ -101,7 +101,11 @@ class PairTimes {
   }
 
   std::int64_t together(std::size_t p, std::size_t q) const { return times_[p * n_ + q]; }
-  const std::vector<std::int64_t>& happening_times() const { return happening_times_; }
+  IdVector<ground::HappeningId, std::int64_t> happening_times() const {
+    IdVector<ground::HappeningId, std::int64_t> out(happening_times_.size(), kNever);
+    for (const ground::HappeningId h : out.ids()) out[h] = happening_times_[h.index()];
+    return out;
+  }
 
  private:
   struct Reads {

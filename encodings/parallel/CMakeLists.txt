@@ -1,0 +1,1 @@
+dartplan_add_encoding(CLASS ParallelEncoding HEADER parallel_encoding.hpp SOURCES parallel_encoding.cpp)

@@ -1,0 +1,1 @@
+dartplan_add_encoding(CLASS SequentialEncoding HEADER sequential_encoding.hpp SOURCES sequential_encoding.cpp)

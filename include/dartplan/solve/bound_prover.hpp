@@ -1,0 +1,45 @@
+#pragma once
+
+// The proofs that come before any search: the goal unreachable in the delete relaxation, or once
+// durations count (temporal h-max), or two goal atoms no state holds together (temporal h²);
+// otherwise an admissible lower bound on the makespan and the earliest time of each happening,
+// the best of those bounds. See lower_bound.hpp for the relaxations.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "dartplan/core/strong_id.hpp"
+#include "dartplan/ground/ground_task.hpp"
+
+namespace dartplan::solve {
+
+// Which relaxation proves that no plan exists.
+enum class UnsolvableBy {
+  kRelaxedReachability,  // a goal atom is unreachable even ignoring deletes (grounding says so)
+  kTemporalRelaxation,   // unreachable once durations and ε-separations count
+  kPairs,                // temporal h²: two goal atoms can never hold together
+};
+
+struct Unsolvable {
+  UnsolvableBy by;
+  std::string explanation;  // in the task's words: which atoms, and why
+};
+
+struct BoundVerdict {
+  std::optional<Unsolvable> unsolvable;
+  std::int64_t makespan = 0;                               // units; meaningful without a proof
+  IdVector<ground::HappeningId, std::int64_t> earliest;    // units; kNever where it never happens
+};
+
+class BoundProver {
+ public:
+  BoundProver(const ground::GroundTask& task, std::int64_t epsilon_units) : task_(task), epsilon_units_(epsilon_units) {}
+  BoundVerdict prove() const;
+
+ private:
+  const ground::GroundTask& task_;
+  std::int64_t epsilon_units_;
+};
+
+}  // namespace dartplan::solve

@@ -1,0 +1,32 @@
+#pragma once
+
+// What the planner reports as it goes (the CLI prints it on stderr), and how it checks plans.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "dartplan/encodings/encoding.hpp"
+#include "dartplan/solve/solve_result.hpp"
+#include "dartplan/solve/timed_plan.hpp"
+
+namespace dartplan::solve {
+
+class SolveObserver {
+ public:
+  virtual ~SolveObserver() = default;
+  virtual void on_start(std::optional<std::int64_t> /*lower_bound*/, std::size_t /*first_horizon*/) {}
+  virtual void on_encoded(std::size_t /*horizon*/, const encodings::EncodingSize& /*size*/, double /*seconds*/) {}
+  virtual void on_check(std::size_t /*horizon*/, std::optional<std::int64_t> /*bound*/, const std::string& /*result*/,
+                        const encodings::EncodingSize& /*size*/, double /*seconds*/) {}
+  // A validated plan, better than every one reported before (horizon 0: the sequential search's).
+  virtual void on_plan(const TimedPlan& /*plan*/, std::size_t /*horizon*/) {}
+  virtual void on_parts(std::size_t /*parts*/) {}
+  virtual void on_part(std::size_t /*index*/, std::size_t /*parts*/, const SolveResult& /*result*/) {}
+};
+
+// Checks a plan as printed; returns an empty string if valid, else what is wrong.
+using PlanChecker = std::function<std::string(const TimedPlan&)>;
+
+}  // namespace dartplan::solve

@@ -1,0 +1,63 @@
+#pragma once
+
+// What the planner answers: a plan with the status of its makespan, or why there is none, and
+// why it stopped.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "dartplan/encodings/encoding.hpp"
+#include "dartplan/solve/timed_plan.hpp"
+
+namespace dartplan::solve {
+
+enum class MakespanStatus {
+  kOptimal,            // equal to the admissible lower bound
+  kOptimalForHorizon,  // no shorter makespan within the horizon
+  kBestFound,          // the search stopped (time, memory, interrupt) before proving more
+};
+const char* to_string(MakespanStatus status);
+
+enum class Outcome {
+  kPlan,
+  kUnsolvable,    // proven: no plan exists
+  kNoPlan,        // none found within the limits
+  kRejectedPlan,  // a plan failed validation: a bug
+};
+
+// Why the planner stopped.
+enum class StopReason {
+  kGoalHoldsInitially,  // the empty plan is the answer
+  kMeetsLowerBound,     // the plan's makespan equals the admissible lower bound
+  kNoShorterAtHorizon,  // no shorter plan at the last horizon tried
+  kNoPlanAtHorizon,     // a fixed horizon (--horizon) has no plan
+  kHorizonLimit,        // SolveOptions::max_horizon reached
+  kTimeLimit,
+  kInterrupted,
+  kMemoryLimit,
+  kSolverGaveUp,      // Z3 answered `unknown` for another reason (the result's reason says which)
+  kProvenUnsolvable,  // a bound or relaxation proves no plan exists
+  kPlanRejected,      // a plan failed validation
+};
+const char* to_string(StopReason reason);
+
+struct SolveStats {
+  std::size_t horizon = 0;         // steps of the encoding that gave the best plan; 0: the sequential search did
+  std::size_t proven_horizon = 0;  // the largest horizon at which no shorter plan exists
+  encodings::EncodingSize size;
+  std::size_t checks = 0;
+  double seconds = 0;
+};
+
+struct SolveResult {
+  Outcome outcome = Outcome::kNoPlan;
+  TimedPlan plan;
+  MakespanStatus status = MakespanStatus::kBestFound;
+  std::optional<std::int64_t> lower_bound;  // units
+  StopReason stop = StopReason::kTimeLimit;
+  std::string reason;  // why it stopped, in words (with details: the proof, Z3's reason, the validator's)
+  SolveStats stats;
+};
+
+}  // namespace dartplan::solve

@@ -1,0 +1,58 @@
+#include "progress_log.hpp"
+
+#include <fmt/format.h>
+
+namespace dartplan::cli {
+
+std::string steps_text(std::size_t horizon) {
+  return horizon == 0 ? std::string("by sequential search") : fmt::format("{} steps", horizon);
+}
+
+std::optional<solve::SolveResult> ProgressLog::best() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<solve::SolveResult> out = best_;
+  if (out) out->lower_bound = lower_bound_;  // the search's plan comes before the bound is reported
+  return out;
+}
+
+void ProgressLog::on_start(std::optional<std::int64_t> lower_bound, std::size_t first_horizon) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    lower_bound_ = lower_bound;
+  }
+  log_.info(fmt::format("makespan lower bound {}, first horizon {}", lower_bound ? units_text(*lower_bound) : "none",
+                        first_horizon));
+}
+
+void ProgressLog::on_encoded(std::size_t horizon, const encodings::EncodingSize& size, double /*seconds*/) {
+  log_.info(fmt::format("horizon {} encoded: {} occurrences, {} bool + {} int variables, {} assertions", horizon,
+                        size.occurrences, size.bool_vars, size.int_vars, size.assertions));
+}
+
+void ProgressLog::on_check(std::size_t horizon, std::optional<std::int64_t> bound, const std::string& result,
+                           const encodings::EncodingSize& /*size*/, double /*seconds*/) {
+  log_.info(fmt::format("horizon {}{}: {}", horizon, bound ? ", makespan <= " + units_text(*bound) : "", result));
+}
+
+void ProgressLog::on_parts(std::size_t parts) { log_.info(fmt::format("the task splits into {} independent parts", parts)); }
+
+void ProgressLog::on_part(std::size_t index, std::size_t parts, const solve::SolveResult& result) {
+  log_.info(fmt::format("part {}/{}: makespan {} ({}), {} actions, {}, {} checks", index + 1, parts,
+                        units_text(result.plan.makespan), solve::to_string(result.status), result.plan.steps.size(),
+                        steps_text(result.stats.horizon), result.stats.checks));
+}
+
+void ProgressLog::on_plan(const solve::TimedPlan& plan, std::size_t horizon) {
+  log_.info(fmt::format("plan with makespan {} ({} actions, {}), validated", units_text(plan.makespan),
+                        plan.steps.size(), steps_text(horizon)));
+  const std::lock_guard<std::mutex> lock(mutex_);
+  // The sequential search's plan comes first and the solver's first one may be longer.
+  if (best_ && best_->plan.makespan <= plan.makespan) return;
+  best_ = solve::SolveResult{};
+  best_->outcome = solve::Outcome::kPlan;
+  best_->plan = plan;
+  best_->stats.horizon = horizon;
+  best_->reason = "the last plan reported";
+}
+
+}  // namespace dartplan::cli

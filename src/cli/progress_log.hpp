@@ -1,0 +1,38 @@
+#pragma once
+
+// The solve command's observer: progress lines on stderr, and the best validated plan reported
+// so far, which is the answer if the planner cannot give one itself (a hard stop, a failure).
+
+#include <mutex>
+#include <optional>
+
+#include "dartplan/io/logger.hpp"
+#include "dartplan/solve/solve_observer.hpp"
+
+namespace dartplan::cli {
+
+// Horizon 0: the plan came from the sequential search, not from an encoding's steps.
+std::string steps_text(std::size_t horizon);
+
+class ProgressLog : public solve::SolveObserver {
+ public:
+  explicit ProgressLog(io::Logger& log) : log_(log) {}
+  // The shortest plan reported (validated, of the whole task: parts report to a quiet observer).
+  std::optional<solve::SolveResult> best() const;
+
+  void on_start(std::optional<std::int64_t> lower_bound, std::size_t first_horizon) override;
+  void on_encoded(std::size_t horizon, const encodings::EncodingSize& size, double seconds) override;
+  void on_check(std::size_t horizon, std::optional<std::int64_t> bound, const std::string& result,
+                const encodings::EncodingSize& size, double seconds) override;
+  void on_parts(std::size_t parts) override;
+  void on_part(std::size_t index, std::size_t parts, const solve::SolveResult& result) override;
+  void on_plan(const solve::TimedPlan& plan, std::size_t horizon) override;
+
+ private:
+  io::Logger& log_;
+  mutable std::mutex mutex_;
+  std::optional<std::int64_t> lower_bound_;
+  std::optional<solve::SolveResult> best_;
+};
+
+}  // namespace dartplan::cli

@@ -1,0 +1,193 @@
+#include "dartplan/solve/lower_bound.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <queue>
+#include <tuple>
+#include <vector>
+
+#include "dartplan/core/time_units.hpp"
+#include "dartplan/ground/unit_durations.hpp"
+
+namespace dartplan::solve {
+
+EarliestTimes earliest_times(const ground::GroundTask& task, std::int64_t epsilon_units) {
+  using ground::AtomId;
+  using ground::HappeningId;
+  const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
+  EarliestTimes out;
+  out.atoms.assign(task.atoms.size(), kNever);
+  out.happenings.assign(task.happenings.size(), kNever);
+  IdVector<AtomId, bool> initial(task.atoms.size(), false);
+  IdVector<AtomId, bool> final_atom(task.atoms.size(), false);
+  for (const AtomId a : task.initial_atoms) initial[a] = true;
+
+  // Each happening waits for its positive condition atoms (an end also for its start); its time
+  // is the latest time they allow. A happening that can never happen misses one forever.
+  constexpr std::uint32_t kForever = UINT32_MAX;
+  IdVector<HappeningId, std::uint32_t> missing(task.happenings.size(), 0);
+  IdVector<HappeningId, std::int64_t> ready(task.happenings.size(), 0);
+  IdVector<HappeningId, bool> fired(task.happenings.size(), false);
+  IdVector<AtomId, std::vector<HappeningId>> waiting(task.atoms.size());
+  auto require = [&](HappeningId h, const ground::Conjunction& c) {
+    for (const ground::Literal& l : c.literals) {
+      if (!l.positive) continue;
+      waiting[l.atom].push_back(h);
+      ++missing[h];
+    }
+  };
+  for (const ground::ActionId a : task.actions.ids()) {
+    const ground::GroundAction& action = task.action(a);
+    if (!durations[a].usable) {
+      missing[action.start] = kForever;
+      continue;
+    }
+    require(action.start, task.happening(action.start).condition);
+    if (!action.durative) continue;
+    require(action.end, task.happening(action.end).condition);
+    require(action.end, action.invariant);
+    ++missing[action.end];  // its start
+  }
+
+  // (time, 0 = atom / 1 = happening, index): atoms settle before happenings at the same time.
+  using Event = std::tuple<std::int64_t, int, std::size_t>;
+  std::priority_queue<Event, std::vector<Event>, std::greater<>> queue;
+  for (const AtomId a : task.atoms.ids()) {
+    if (initial[a]) queue.emplace(0, 0, a.index());
+  }
+  // A timed initial literal makes its atom true at its time (rounded down: still a bound).
+  for (const ground::TimedInitialLiteral& til : task.timed_literals) {
+    if (!til.literal.positive) continue;
+    const std::int64_t at = to_units(til.time, Rounding::kDown).value_or(0);
+    queue.emplace(std::max<std::int64_t>(0, at), 0, til.literal.atom.index());
+  }
+  for (const HappeningId h : task.happenings.ids()) {
+    if (missing[h] == 0) queue.emplace(0, 1, h.index());
+  }
+  auto satisfy = [&](HappeningId h, std::int64_t at) {
+    ready[h] = std::max(ready[h], at);
+    if (missing[h] != kForever && --missing[h] == 0) queue.emplace(ready[h], 1, h.index());
+  };
+  while (!queue.empty()) {
+    const auto [time, kind, index] = queue.top();
+    queue.pop();
+    if (kind == 0) {
+      const AtomId a{index};
+      if (final_atom[a]) continue;
+      final_atom[a] = true;
+      out.atoms[a] = time;
+      const std::int64_t usable_at = initial[a] ? 0 : time + epsilon_units;
+      for (const HappeningId h : waiting[a]) satisfy(h, usable_at);
+      continue;
+    }
+    const HappeningId id{index};
+    if (fired[id]) continue;
+    fired[id] = true;
+    out.happenings[id] = time;
+    const ground::Happening& h = task.happening(id);
+    auto added = [&](const ground::EffectList& e) {
+      for (const AtomId a : e.adds) {
+        if (!final_atom[a]) queue.emplace(time, 0, a.index());
+      }
+    };
+    added(h.effects);
+    for (const ground::ConditionalEffect& c : h.conditional) added(c.effects);
+    if (h.kind == ground::Happening::Kind::kStart) satisfy(task.action(h.action).end, time + durations[h.action].lower);
+  }
+  return out;
+}
+
+std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task, std::int64_t epsilon_units) {
+  return makespan_lower_bound(task, earliest_times(task, epsilon_units));
+}
+
+std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task, const EarliestTimes& times) {
+  const IdVector<ground::AtomId, std::int64_t>& earliest = times.atoms;
+  std::optional<std::int64_t> best;
+  for (const ground::Conjunction& disjunct : task.goal) {
+    std::int64_t bound = 0;
+    for (const ground::Literal& l : disjunct.literals) {
+      if (!l.positive) continue;
+      if (earliest[l.atom] == kNever) {
+        bound = kNever;
+        break;
+      }
+      bound = std::max(bound, earliest[l.atom]);
+    }
+    if (bound != kNever && (!best || bound < *best)) best = bound;
+  }
+  return best;
+}
+
+}  // namespace dartplan::solve
+
+namespace dartplan::solve {
+
+std::optional<ground::GroundTask> complement_negations(const ground::GroundTask& task) {
+  using ground::AtomId;
+  // By atom read negatively: its complement atom (numbered after the task's own).
+  IdVector<AtomId, std::optional<AtomId>> complement(task.atoms.size());
+  std::vector<AtomId> complemented;  // the atoms read negatively, in complement order
+  auto note = [&](const ground::Conjunction& c) {
+    for (const ground::Literal& l : c.literals) {
+      if (l.positive || complement[l.atom]) continue;
+      complement[l.atom] = AtomId{task.atoms.size() + complemented.size()};
+      complemented.push_back(l.atom);
+    }
+  };
+  for (const ground::Happening& h : task.happenings) {
+    note(h.condition);
+    for (const ground::ConditionalEffect& c : h.conditional) {
+      note(c.at_start);
+      note(c.over_all);
+      note(c.at_end);
+    }
+  }
+  for (const ground::GroundAction& a : task.actions) note(a.invariant);
+  for (const ground::Conjunction& d : task.goal) note(d);
+  if (complemented.empty()) return std::nullopt;
+  ground::GroundTask out = task;
+  for (const AtomId a : complemented) out.atoms.push_back(task.atom(a));
+
+  auto flip = [&](ground::Conjunction& c) {
+    for (ground::Literal& l : c.literals) {
+      if (!l.positive) l = {*complement[l.atom], true};
+    }
+  };
+  // Deleting an atom adds its complement (unless the same effects add the atom back: adds win).
+  auto mirror = [&](ground::EffectList& e) {
+    std::vector<AtomId> adds, deletes;
+    for (const AtomId a : e.deletes) {
+      if (!complement[a]) continue;
+      if (std::find(e.adds.begin(), e.adds.end(), a) == e.adds.end()) adds.push_back(*complement[a]);
+    }
+    for (const AtomId a : e.adds) {
+      if (complement[a]) deletes.push_back(*complement[a]);
+    }
+    e.adds.insert(e.adds.end(), adds.begin(), adds.end());
+    e.deletes.insert(e.deletes.end(), deletes.begin(), deletes.end());
+  };
+  for (ground::Happening& h : out.happenings) {
+    flip(h.condition);
+    mirror(h.effects);
+    for (ground::ConditionalEffect& c : h.conditional) {
+      flip(c.at_start);
+      flip(c.over_all);
+      flip(c.at_end);
+      mirror(c.effects);
+    }
+  }
+  for (ground::GroundAction& a : out.actions) flip(a.invariant);
+  for (ground::Conjunction& d : out.goal) flip(d);
+  IdVector<AtomId, bool> initial(task.atoms.size(), false);
+  for (const AtomId a : task.initial_atoms) initial[a] = true;
+  for (const AtomId a : task.atoms.ids()) {
+    if (complement[a] && !initial[a]) out.initial_atoms.push_back(*complement[a]);
+  }
+  for (const ground::TimedInitialLiteral& til : task.timed_literals) {
+    if (const std::optional<AtomId> c = complement[til.literal.atom]) out.timed_literals.push_back({til.time, {*c, !til.literal.positive}});
+  }
+  return out;
+}
+
+}  // namespace dartplan::solve

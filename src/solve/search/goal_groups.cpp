@@ -1,0 +1,92 @@
+#include "goal_groups.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "dartplan/solve/sequential_search.hpp"
+
+namespace dartplan::solve::search {
+
+std::vector<ObjectGroup> goal_groups(const ground::GroundTask& task, const ground::Conjunction& goal) {
+  std::vector<ObjectGroup> groups;
+  std::map<std::optional<pddl::ObjectId>, std::size_t> group_of;
+  for (const ground::Literal& l : goal.literals) {
+    const ground::GroundAtom& atom = task.atom(l.atom);
+    const std::optional<pddl::ObjectId> key = atom.args.empty() ? std::nullopt : std::optional(atom.args.front());
+    const auto [it, fresh] = group_of.emplace(key, groups.size());
+    if (fresh) groups.push_back({key, {}});
+    groups[it->second].goals.push_back(l);
+  }
+  return groups;
+}
+
+std::optional<std::vector<std::vector<MacroId>>> separable_solo_plans(const MacroTask& task, RelaxedHeuristic& heuristic,
+                                                                       const std::vector<ObjectGroup>& groups,
+                                                                       const State& initial, const GreedyLimits& limits) {
+  std::map<pddl::ObjectId, std::size_t> group_of;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    if (groups[g].object) group_of.emplace(*groups[g].object, g);
+  }
+  std::vector<std::vector<MacroId>> out;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const std::vector<ground::Conjunction> goals{ground::Conjunction{groups[g].goals, {}}};
+    std::optional<std::vector<MacroId>> plan =
+        greedy_search(task, heuristic, initial, goals, Guidance::kHelpfulActions, limits);
+    if (!plan) return std::nullopt;
+    for (const MacroId m : *plan) {
+      const ground::GroundAction& action = task.task().action(task.macro(m).action);
+      if (action.args.empty()) continue;
+      const auto other = group_of.find(action.args.front());
+      if (other != group_of.end() && other->second != g) return std::nullopt;
+    }
+    out.push_back(std::move(*plan));
+  }
+  return out;
+}
+
+std::vector<std::size_t> least_interfering_order(const MacroTask& task, const std::vector<std::vector<MacroId>>& solo) {
+  std::vector<std::int64_t> alone;
+  for (const auto& plan : solo) alone.push_back(earliest_schedule(task.task(), task.actions(plan), 1).makespan);
+  auto extra = [&](std::size_t a, std::size_t b) {
+    std::vector<ground::ActionId> both = task.actions(solo[a]);
+    const std::vector<ground::ActionId> second = task.actions(solo[b]);
+    both.insert(both.end(), second.begin(), second.end());
+    return earliest_schedule(task.task(), both, 1).makespan - std::max(alone[a], alone[b]);
+  };
+  std::vector<std::size_t> order{0};
+  std::vector<bool> placed(solo.size(), false);
+  placed[0] = true;
+  while (order.size() < solo.size()) {
+    std::optional<std::size_t> best;
+    std::int64_t best_extra = INT64_MAX;
+    for (std::size_t g = 0; g < solo.size(); ++g) {
+      if (placed[g]) continue;
+      const std::int64_t e = extra(order.back(), g);
+      if (!best || e < best_extra) {
+        best_extra = e;
+        best = g;
+      }
+    }
+    placed[*best] = true;
+    order.push_back(*best);
+  }
+  return order;
+}
+
+std::optional<std::vector<MacroId>> group_after_group(const MacroTask& task, RelaxedHeuristic& heuristic,
+                                                      const std::vector<ObjectGroup>& groups, State at,
+                                                      const GreedyLimits& limits) {
+  std::vector<MacroId> whole;
+  ground::Conjunction required;
+  for (const ObjectGroup& group : groups) {
+    required.literals.insert(required.literals.end(), group.goals.begin(), group.goals.end());
+    const std::optional<std::vector<MacroId>> part =
+        greedy_search(task, heuristic, at, {required}, Guidance::kHelpfulActions, limits);
+    if (!part) return std::nullopt;
+    for (const MacroId m : *part) task.apply(at, m);
+    whole.insert(whole.end(), part->begin(), part->end());
+  }
+  return whole;
+}
+
+}  // namespace dartplan::solve::search

@@ -1,0 +1,76 @@
+#include "greedy_search.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <iterator>
+#include <queue>
+#include <tuple>
+#include <unordered_map>
+
+namespace dartplan::solve::search {
+
+namespace {
+
+struct Node {
+  std::optional<std::size_t> parent;
+  MacroId macro;
+};
+
+std::vector<MacroId> path_to(const std::vector<Node>& nodes, std::size_t n) {
+  std::vector<MacroId> out;
+  for (; nodes[n].parent; n = *nodes[n].parent) out.push_back(nodes[n].macro);
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+bool out_of_limits(const GreedyLimits& limits) {
+  return std::chrono::steady_clock::now() > limits.deadline ||
+         (limits.interrupted != nullptr && limits.interrupted->load());
+}
+
+}  // namespace
+
+std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, RelaxedHeuristic& heuristic, const State& initial,
+                                                  const std::vector<ground::Conjunction>& goals, Guidance guidance,
+                                                  const GreedyLimits& limits) {
+  const bool helpful_only = guidance == Guidance::kHelpfulActions;
+  std::vector<State> states{initial};
+  std::vector<Node> nodes{{std::nullopt, MacroId{}}};
+  std::unordered_map<State, std::size_t, StateHash> seen{{initial, 0}};
+  using Entry = std::tuple<std::uint64_t, std::size_t, std::size_t>;  // h, depth, node
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const auto h0 = heuristic.h_add(initial, goals);
+  if (!h0) return std::nullopt;
+  open.emplace(*h0, 0, 0);
+  std::size_t expanded = 0;
+  IdVector<MacroId, bool> helpful;
+  while (!open.empty()) {
+    const auto [h, depth, n] = open.top();
+    open.pop();
+    if (satisfies(states[n], goals)) return path_to(nodes, n);
+    if ((++expanded & 63U) == 0 && out_of_limits(limits)) return std::nullopt;
+    std::vector<MacroId> successors = task.applicable(states[n]);
+    if (helpful_only) {
+      if (!heuristic.relaxed_plan(states[n], goals, &helpful)) helpful.assign(task.macros().size(), false);
+      std::vector<MacroId> preferred;
+      std::copy_if(successors.begin(), successors.end(), std::back_inserter(preferred), [&](MacroId m) { return helpful[m]; });
+      if (!preferred.empty()) successors = std::move(preferred);
+    }
+    for (const MacroId m : successors) {
+      std::optional<State> next = task.successor(states[n], m);
+      if (!next || seen.count(*next) != 0U) continue;
+      const std::optional<std::uint64_t> hn =
+          helpful_only ? heuristic.relaxed_plan(*next, goals, nullptr) : heuristic.h_add(*next, goals);
+      if (!hn) continue;
+      if (states.size() >= limits.max_states) return std::nullopt;
+      const std::size_t id = states.size();
+      seen.emplace(*next, id);
+      states.push_back(std::move(*next));
+      nodes.push_back({n, m});
+      open.emplace(*hn, depth + 1, id);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace dartplan::solve::search

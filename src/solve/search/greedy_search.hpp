@@ -1,0 +1,36 @@
+#pragma once
+
+// Greedy best-first search over the macro task, with duplicate detection: from a state to one
+// meeting the goals, or nothing within the limits.
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "macro_task.hpp"
+#include "relaxed_heuristic.hpp"
+
+namespace dartplan::solve::search {
+
+struct GreedyLimits {
+  std::chrono::steady_clock::time_point deadline;
+  std::size_t max_states = 2'000'000;
+  const std::atomic<bool>* interrupted = nullptr;
+};
+
+enum class Guidance {
+  kAdditive,  // h_add over every successor
+  // FF's search: the relaxed plan's size as h, and a state's successors those by its helpful
+  // actions where it has any. Goal groups need it, where every other vehicle's moves leave
+  // h_add unchanged; on routes, all goals at once with it give plans with detours (makespans
+  // 1.5 to 2 times longer after rescheduling).
+  kHelpfulActions,
+};
+
+std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, RelaxedHeuristic& heuristic, const State& initial,
+                                                  const std::vector<ground::Conjunction>& goals, Guidance guidance,
+                                                  const GreedyLimits& limits);
+
+}  // namespace dartplan::solve::search

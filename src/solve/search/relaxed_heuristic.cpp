@@ -1,0 +1,101 @@
+#include "relaxed_heuristic.hpp"
+
+#include <functional>
+#include <queue>
+
+namespace dartplan::solve::search {
+
+using ground::AtomId;
+
+std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuristic::evaluate(
+    const State& s, const std::vector<ground::Conjunction>& goals) {
+  const ground::GroundTask& task = task_.task();
+  const IdVector<MacroId, MacroAction>& macros = task_.macros();
+  cost_.assign(task.atoms.size(), kInfinite);
+  supporter_.assign(task.atoms.size(), std::nullopt);
+  missing_.resize(macros.size());
+  accumulated_.assign(macros.size(), 0);
+  using Item = std::pair<std::uint64_t, std::size_t>;  // cost, atom index
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (const AtomId a : task.atoms.ids()) {
+    if (test(s, a)) {
+      cost_[a] = 0;
+      queue.emplace(0, a.index());
+    }
+  }
+  auto fire = [&](MacroId m) {
+    const std::uint64_t c = 1 + accumulated_[m];
+    for (const AtomId a : macros[m].relaxed_adds) {
+      if (c < cost_[a]) {
+        cost_[a] = c;
+        supporter_[a] = m;
+        queue.emplace(c, a.index());
+      }
+    }
+  };
+  for (const MacroId m : macros.ids()) {
+    missing_[m] = static_cast<std::uint32_t>(macros[m].relaxed_needs.size());
+    if (missing_[m] == 0) fire(m);
+  }
+  IdVector<AtomId, bool> done(task.atoms.size(), false);
+  while (!queue.empty()) {
+    const auto [c, index] = queue.top();
+    queue.pop();
+    const AtomId a{index};
+    if (done[a] || c != cost_[a]) continue;
+    done[a] = true;
+    for (const MacroId m : task_.needing(a)) {
+      accumulated_[m] += c;
+      if (--missing_[m] == 0) fire(m);
+    }
+  }
+  const ground::Conjunction* best = nullptr;
+  std::uint64_t best_sum = kInfinite;
+  for (const ground::Conjunction& g : goals) {
+    std::uint64_t sum = 0;
+    for (const ground::Literal& l : g.literals) {
+      if (!l.positive) continue;
+      sum = cost_[l.atom] >= kInfinite || sum >= kInfinite ? kInfinite : sum + cost_[l.atom];
+    }
+    if (sum < best_sum) {
+      best_sum = sum;
+      best = &g;
+    }
+  }
+  if (best == nullptr) return std::nullopt;
+  return std::make_pair(best, best_sum);
+}
+
+std::optional<std::uint64_t> RelaxedHeuristic::h_add(const State& s, const std::vector<ground::Conjunction>& goals) {
+  const auto estimate = evaluate(s, goals);
+  if (!estimate) return std::nullopt;
+  return estimate->second;
+}
+
+std::optional<std::uint64_t> RelaxedHeuristic::relaxed_plan(const State& s, const std::vector<ground::Conjunction>& goals,
+                                                            IdVector<MacroId, bool>* helpful) {
+  const auto estimate = evaluate(s, goals);
+  if (!estimate) return std::nullopt;
+  IdVector<MacroId, bool> in_plan(task_.macros().size(), false);
+  IdVector<AtomId, bool> visited(task_.task().atoms.size(), false);
+  std::uint64_t size = 0;
+  std::vector<AtomId> stack;
+  for (const ground::Literal& l : estimate->first->literals) {
+    if (l.positive) stack.push_back(l.atom);
+  }
+  while (!stack.empty()) {
+    const AtomId a = stack.back();
+    stack.pop_back();
+    if (visited[a]) continue;
+    visited[a] = true;
+    const std::optional<MacroId> m = supporter_[a];
+    if (cost_[a] == 0 || !m || in_plan[*m]) continue;
+    in_plan[*m] = true;
+    ++size;
+    for (const AtomId need : task_.macro(*m).relaxed_needs) stack.push_back(need);
+  }
+  if (helpful != nullptr) *helpful = std::move(in_plan);
+  return size;
+}
+
+}  // namespace dartplan::solve::search

@@ -1,0 +1,39 @@
+#pragma once
+
+// Delete-relaxation estimates over the macro task, with unit costs: h_add (the sum of the
+// relaxed costs of the goal's positive atoms, for its cheapest disjunct) and FF's relaxed plan
+// read off h_add's best supporters (its size, and which macros are in it: the helpful ones are
+// those of them that apply). Each call computes its own estimate from scratch.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "macro_task.hpp"
+
+namespace dartplan::solve::search {
+
+class RelaxedHeuristic {
+ public:
+  explicit RelaxedHeuristic(const MacroTask& task) : task_(task) {}
+
+  // nullopt if the relaxation cannot reach `goals` from `s`.
+  std::optional<std::uint64_t> h_add(const State& s, const std::vector<ground::Conjunction>& goals);
+  // The relaxed plan's size (FF's heuristic); `helpful`, if given, marks its macros.
+  std::optional<std::uint64_t> relaxed_plan(const State& s, const std::vector<ground::Conjunction>& goals,
+                                            IdVector<MacroId, bool>* helpful);
+
+ private:
+  static constexpr std::uint64_t kInfinite = UINT64_MAX / 4;
+  // Fills cost_ and supporter_ for `s`; returns the cheapest goal disjunct and its h_add.
+  std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> evaluate(
+      const State& s, const std::vector<ground::Conjunction>& goals);
+
+  const MacroTask& task_;
+  IdVector<ground::AtomId, std::uint64_t> cost_;
+  IdVector<ground::AtomId, std::optional<MacroId>> supporter_;  // the macro that gave the atom its cost
+  IdVector<MacroId, std::uint32_t> missing_;
+  IdVector<MacroId, std::uint64_t> accumulated_;
+};
+
+}  // namespace dartplan::solve::search

@@ -1,0 +1,144 @@
+#include "horizon_loop.hpp"
+
+#include <algorithm>
+
+namespace dartplan::solve {
+
+HorizonLoop::HorizonLoop(const ground::GroundTask& task, const SolveOptions& options, z3::context& context,
+                         const Deadline& deadline, Incumbent& incumbent, SolveObserver& observer,
+                         const encodings::EncodingOptions& encoding_options)
+    : task_(task), options_(options), deadline_(deadline), incumbent_(incumbent), observer_(observer),
+      session_(context, options, deadline, incumbent.stats().checks),
+      encoding_(encodings::make_encoding(options.encoding, task, context, session_.solver(), encoding_options)),
+      bisection_(task, session_, *encoding_, incumbent, observer, deadline) {}
+
+std::size_t HorizonLoop::goal_layer() const {
+  std::size_t first = SIZE_MAX;
+  for (const ground::Conjunction& disjunct : task_.goal) {
+    std::size_t layers = 1;
+    for (const ground::Literal& l : disjunct.literals) {
+      if (l.positive) layers = std::max<std::size_t>(layers, task_.atom(l.atom).layer);
+    }
+    first = std::min(first, layers);
+  }
+  return first;
+}
+
+Stop HorizonLoop::run() {
+  first_ = options_.horizon ? *options_.horizon : encoding_->first_horizon(goal_layer());
+  observer_.on_start(incumbent_.lower_bound(), first_);
+  while (encoding_->steps() < first_) {
+    if (deadline_.passed()) return stopped();
+    encoding_->add_step();
+  }
+  // Where the encoding can start from a given plan, the search's plan is the first answer, and
+  // (assumed once) a model from which the solver's search goes on.
+  const std::optional<TimedPlan>& seed = incumbent_.seed();
+  if (seed && encodings::find_encoding(options_.encoding)->capabilities.warm_start) {
+    incumbent_.adopt_seed();
+    std::vector<encodings::PlannedAction> planned;
+    for (const TimedStep& step : seed->steps) planned.push_back({step.action, step.start});
+    warm_start_ = encoding_->plan_literals(planned);
+  }
+  for (;;) {
+    if (deadline_.passed()) return stopped();
+    if (std::optional<Stop> stop = solve_horizon()) return *stop;
+    if (encoding_->steps() >= options_.max_horizon) {
+      horizon_limit_ = true;
+      return stopped();
+    }
+    encoding_->add_step();
+  }
+}
+
+std::optional<Stop> HorizonLoop::solve_horizon() {
+  const z3::expr horizon = encoding_->horizon_literal();
+  observer_.on_encoded(encoding_->steps(), encoding_->size(), deadline_.elapsed());
+  incumbent_.stats().size = encoding_->size();  // also when the plan is the sequential search's
+  bool warm = false;
+  if (std::optional<Stop> rejected = warm_start(horizon, warm)) return rejected;
+  std::int64_t proven_below = *incumbent_.lower_bound();  // at this horizon, no plan has a smaller makespan
+  if (encoding_->steps() == first_ && !probed_) {
+    if (std::optional<Stop> stop = probe_lower_bound(horizon, proven_below)) return stop;
+  }
+  z3::expr_vector assumptions(session_.context());
+  assumptions.push_back(horizon);
+  const std::optional<TimedPlan>& best = incumbent_.solved();
+  std::optional<std::int64_t> below;
+  if (best) below = best->makespan - 1;
+  if (below) assumptions.push_back(bisection_.at_most(*below));
+  // After a warm start the model is the given plan: asking for just below it first costs more
+  // than bisecting at once (measured on routes through passing loops).
+  const z3::check_result r = warm ? z3::sat : bisection_.check(assumptions, below);
+  if (r == z3::unknown) return stopped();
+  if (r == z3::sat) {
+    if (!warm) {
+      if (auto problem = bisection_.accept_model()) return Stop::rejected(*problem);
+    }
+    if (std::optional<Stop> stop = bisection_.tighten(horizon, proven_below)) return stop;
+    return optimal_for_horizon();
+  }
+  // No shorter plan at this horizon than the one found at a smaller one or by the search.
+  if (best) return optimal_for_horizon();
+  if (options_.horizon) {
+    return Stop::no_plan(StopReason::kNoPlanAtHorizon, "no plan with " + std::to_string(encoding_->steps()) + " steps");
+  }
+  return std::nullopt;
+}
+
+std::optional<Stop> HorizonLoop::warm_start(const z3::expr& horizon, bool& gave_plan) {
+  if (!warm_start_) return std::nullopt;
+  const std::optional<z3::expr_vector> literals = std::move(warm_start_);
+  warm_start_.reset();
+  if (encoding_->size().assertions > options_.warm_start_max_assertions) {
+    observer_.on_check(encoding_->steps(), std::nullopt, "warm start skipped (formula too large)", encoding_->size(),
+                       deadline_.elapsed());
+    return std::nullopt;
+  }
+  z3::expr_vector assumptions(session_.context());
+  assumptions.push_back(horizon);
+  for (const z3::expr& l : *literals) assumptions.push_back(l);
+  if (bisection_.check(assumptions, std::nullopt, 1e9, "warm start: ") != z3::sat) return std::nullopt;
+  if (auto problem = bisection_.accept_model()) return Stop::rejected(*problem);
+  gave_plan = true;
+  return std::nullopt;
+}
+
+std::optional<Stop> HorizonLoop::probe_lower_bound(const z3::expr& horizon, std::int64_t& proven_below) {
+  probed_ = true;
+  // Later horizons skip it: there an unsatisfiable bound only doubles the work.
+  const std::int64_t bound = *incumbent_.lower_bound();
+  z3::expr_vector assumptions(session_.context());
+  assumptions.push_back(horizon);
+  assumptions.push_back(bisection_.at_most(bound));
+  const z3::check_result o = bisection_.check(assumptions, bound, options_.time_limit_seconds * options_.bound_probe_share);
+  if (o == z3::unknown && deadline_.passed()) return stopped();
+  if (o == z3::unsat) proven_below = bound + 1;
+  if (o != z3::sat) return std::nullopt;
+  if (auto problem = bisection_.accept_model()) return Stop::rejected(*problem);
+  if (auto problem = bisection_.drop_useless_actions(horizon)) return Stop::rejected(*problem);
+  return Stop::plan(StopReason::kMeetsLowerBound, "the makespan equals the lower bound", MakespanStatus::kOptimal);
+}
+
+std::optional<Stop> HorizonLoop::optimal_for_horizon() {
+  incumbent_.stats().proven_horizon = encoding_->steps();
+  if (options_.anytime && !options_.horizon) return std::nullopt;
+  return Stop::plan(StopReason::kNoShorterAtHorizon, "no shorter plan with " + std::to_string(encoding_->steps()) + " steps",
+                    MakespanStatus::kOptimalForHorizon);
+}
+
+Stop HorizonLoop::stopped() const {
+  StopReason why = deadline_.passed() ? deadline_.reason() : session_.unknown_reason();
+  std::string text = deadline_.passed() ? deadline_.reason_text() : session_.unknown_text();
+  if (horizon_limit_) {
+    why = StopReason::kHorizonLimit;
+    text = "the horizon limit, " + std::to_string(options_.max_horizon) + " steps";
+  }
+  // Anytime: a plan proven optimal for an earlier horizon keeps that status.
+  const MakespanStatus status =
+      incumbent_.stats().proven_horizon > 0 ? MakespanStatus::kOptimalForHorizon : MakespanStatus::kBestFound;
+  if (incumbent_.solved()) return Stop::plan(why, "stopped: " + text, status);
+  return Stop::no_plan(why, "no plan found (" + std::to_string(encoding_->steps()) + " steps tried; " + text + ")");
+}
+
+}  // namespace dartplan::solve

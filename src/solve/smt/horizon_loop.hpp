@@ -1,0 +1,63 @@
+#pragma once
+
+// The incremental SMT loop: lengthen the horizon from the first one the encoding needs until
+// the goal is satisfiable, then tighten the makespan at that horizon (MakespanBisection), on one
+// solver whose horizon and bounds are assumption literals, so that what it learns survives.
+// Where the encoding can take a plan, the search's plan is its first model (a warm start); the
+// first check asks for the lower bound itself, which on tight bounds proves optimality at once.
+
+#include <z3++.h>
+
+#include <memory>
+#include <optional>
+
+#include "../deadline.hpp"
+#include "../incumbent.hpp"
+#include "../stop.hpp"
+#include "dartplan/encodings/registry.hpp"
+#include "dartplan/ground/ground_task.hpp"
+#include "dartplan/solve/solve_observer.hpp"
+#include "dartplan/solve/solve_options.hpp"
+#include "makespan_bisection.hpp"
+#include "solver_session.hpp"
+
+namespace dartplan::solve {
+
+class HorizonLoop {
+ public:
+  HorizonLoop(const ground::GroundTask& task, const SolveOptions& options, z3::context& context,
+              const Deadline& deadline, Incumbent& incumbent, SolveObserver& observer,
+              const encodings::EncodingOptions& encoding_options);
+  Stop run();
+
+ private:
+  // The relaxed layer of the goal: step encodings need at least that many steps.
+  std::size_t goal_layer() const;
+  // One horizon: the warm start, the lower-bound probe, a plan below the best one, bisection.
+  // nullopt: go on with the next horizon.
+  std::optional<Stop> solve_horizon();
+  // The warm start's check, once, if the formula is not too large; a Stop only for a plan that
+  // fails validation. True in `gave_plan` if its model is the horizon's first plan.
+  std::optional<Stop> warm_start(const z3::expr& horizon, bool& gave_plan);
+  // At the first horizon only: is there a plan at the lower bound? Raises `proven_below` when not.
+  std::optional<Stop> probe_lower_bound(const z3::expr& horizon, std::int64_t& proven_below);
+  // After the solver ended a horizon with the best plan it can have there.
+  std::optional<Stop> optimal_for_horizon();
+  // Why the loop ends without a proof: a limit, or the solver gave up.
+  Stop stopped() const;
+
+  const ground::GroundTask& task_;
+  const SolveOptions& options_;
+  const Deadline& deadline_;
+  Incumbent& incumbent_;
+  SolveObserver& observer_;
+  SolverSession session_;
+  std::unique_ptr<encodings::Encoding> encoding_;
+  MakespanBisection bisection_;
+  std::optional<z3::expr_vector> warm_start_;
+  std::size_t first_ = 1;
+  bool probed_ = false;
+  bool horizon_limit_ = false;
+};
+
+}  // namespace dartplan::solve

@@ -1,0 +1,208 @@
+// What every registered encoding must do, whatever it is: find the optimal makespan of small
+// temporal fixtures (validated as printed), agree with the others on random job shops, refuse by
+// name every construct it does not declare, solve the ones it declares, and, where it declares
+// warm starts, make a given plan its model. The suites iterate the registry, so a new encoding
+// (a folder under encodings/) is tested here without any edit.
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "dartplan/encodings/registry.hpp"
+#include "dartplan/ground/task_features.hpp"
+#include "dartplan/solve/sequential_search.hpp"
+#include "support/pddl_fixtures.hpp"
+#include "support/solving.hpp"
+#include "support/temporal_fixtures.hpp"
+
+namespace dartplan::testing {
+namespace {
+
+std::unique_ptr<Solved> solve_with(const std::string& domain, const std::string& problem, const std::string& encoding) {
+  solve::SolveOptions options;
+  options.encoding = encoding;
+  options.time_limit_seconds = 60;
+  options.search_first = false;  // the search would answer the easy ones before any formula
+  return solve_problem(pddl::parse_domain_text(domain), problem, "", options);
+}
+
+// A construct of task_features.hpp, in a fixture that needs it: each encoding either declares
+// it and solves the fixture, or refuses it by name.
+struct FeatureFixture {
+  ground::TaskFeature feature;
+  const char* domain;
+  const char* problem;
+};
+
+const std::vector<FeatureFixture>& feature_fixtures() {
+  static const std::vector<FeatureFixture> kFixtures{
+      {ground::TaskFeature::kTimedInitialLiterals, R"((define (domain window) (:requirements :durative-actions :timed-initial-literals)
+  (:predicates (open) (shipped))
+  (:durative-action ship :parameters () :duration (= ?duration 3) :condition (over all (open)) :effect (at end (shipped)))))",
+       "(define (problem p) (:domain window) (:init (at 10 (open)) (at 20 (not (open)))) (:goal (shipped)))"},
+      {ground::TaskFeature::kNumericFluents, R"((define (domain tank) (:requirements :durative-actions :numeric-fluents)
+  (:predicates (full))
+  (:functions (level))
+  (:durative-action fill :parameters () :duration (= ?duration 2) :condition (at start (< (level) 10))
+    :effect (at end (increase (level) 5)))
+  (:action seal :parameters () :precondition (>= (level) 10) :effect (full))))",
+       "(define (problem p) (:domain tank) (:init (= (level) 0)) (:goal (full)))"},
+      // Ringing twice gives `full`: the second ring's end finds `half` from the first.
+      {ground::TaskFeature::kConditionalEffects, R"((define (domain bell) (:requirements :durative-actions :conditional-effects)
+  (:predicates (half) (full))
+  (:durative-action ring :parameters () :duration (= ?duration 10) :condition ()
+    :effect (and (at end (half)) (when (at end (half)) (at end (full)))))))",
+       "(define (problem p) (:domain bell) (:init) (:goal (full)))"},
+      {ground::TaskFeature::kConditionalOverAll, R"((define (domain lamp) (:requirements :durative-actions :conditional-effects)
+  (:predicates (power) (lit) (flag))
+  (:durative-action glow :parameters () :duration (= ?duration 4) :condition ()
+    :effect (and (at end (flag)) (when (over all (power)) (at end (lit)))))
+  (:durative-action switch :parameters () :duration (= ?duration 1) :condition () :effect (at end (power)))))",
+       "(define (problem p) (:domain lamp) (:init) (:goal (lit)))"},
+  };
+  return kFixtures;
+}
+
+std::vector<std::string> names() { return encodings::encoding_names(); }
+
+std::string test_name(std::string name) {
+  for (char& c : name) c = (std::isalnum(static_cast<unsigned char>(c)) != 0) ? c : '_';
+  return name;
+}
+
+class EncodingFixtures : public ::testing::TestWithParam<std::tuple<std::string, Fixture>> {};
+
+TEST_P(EncodingFixtures, FindTheOptimalMakespan) {
+  const auto& [encoding, fixture] = GetParam();
+  const auto s = solve_with(fixture.domain, fixture.problem, encoding);
+  ASSERT_EQ(s->result.outcome, solve::Outcome::kPlan) << s->result.reason << "\n" << s->text;
+  EXPECT_LE(*s->result.lower_bound, s->result.plan.makespan);
+  EXPECT_EQ(units_text(s->result.plan.makespan), fixture.makespan) << s->text;
+  EXPECT_EQ(s->result.status,
+            fixture.optimal_by_bound ? solve::MakespanStatus::kOptimal : solve::MakespanStatus::kOptimalForHorizon)
+      << s->result.reason;
+}
+
+INSTANTIATE_TEST_SUITE_P(Conformance, EncodingFixtures, ::testing::Combine(::testing::ValuesIn(names()), ::testing::ValuesIn(temporal_fixtures())),
+                         [](const auto& param) {
+                           return test_name(std::get<0>(param.param) + "_" + std::get<1>(param.param).name);
+                         });
+
+class EncodingFeatures : public ::testing::TestWithParam<std::tuple<std::string, FeatureFixture>> {};
+
+TEST_P(EncodingFeatures, SolveWhatTheyDeclareAndRefuseTheRestByName) {
+  const auto& [encoding, fixture] = GetParam();
+  const encodings::EncodingInfo& info = *encodings::find_encoding(encoding);
+  // The fixture really has the construct (else the refusal below would test nothing).
+  const pddl::Domain domain = pddl::parse_domain_text(fixture.domain);
+  const pddl::Problem problem = pddl::parse_problem_text(domain, fixture.problem);
+  const std::vector<ground::FeatureUse> uses = ground::task_features(ground::simplify(ground::ground(domain, problem)));
+  ASSERT_TRUE(std::any_of(uses.begin(), uses.end(), [&](const ground::FeatureUse& u) { return u.feature == fixture.feature; }));
+  if (info.supports(fixture.feature)) {
+    const auto s = solve_with(fixture.domain, fixture.problem, encoding);
+    EXPECT_EQ(s->result.outcome, solve::Outcome::kPlan) << s->result.reason;  // validated as printed
+    return;
+  }
+  try {
+    (void)solve_with(fixture.domain, fixture.problem, encoding);
+    ADD_FAILURE() << encoding << " took " << ground::to_string(fixture.feature) << " without declaring it";
+  } catch (const encodings::UnsupportedTask& e) {
+    EXPECT_NE(std::string(e.what()).find(ground::to_string(fixture.feature)), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(encoding), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Conformance, EncodingFeatures,
+                         ::testing::Combine(::testing::ValuesIn(names()), ::testing::ValuesIn(feature_fixtures())),
+                         [](const auto& param) {
+                           return test_name(std::get<0>(param.param) + "_" + ground::to_string(std::get<1>(param.param).feature));
+                         });
+
+class EveryEncoding : public ::testing::TestWithParam<std::string> {};
+
+// Random job-shop-like instances: jobs of random durations on a few machines, some jobs needing
+// another job done first. Every encoding must find valid plans of the parallel encoding's
+// optimal makespan.
+TEST_P(EveryEncoding, AgreesWithTheParallelEncodingOnRandomJobShops) {
+  const char* domain = R"((define (domain shop) (:requirements :typing :durative-actions :numeric-fluents)
+  (:types job machine)
+  (:predicates (free ?m - machine) (todo ?j - job) (done ?j - job) (after ?j ?k - job) (ready ?j - job))
+  (:functions (length ?j - job))
+  (:durative-action run :parameters (?j - job ?m - machine) :duration (= ?duration (length ?j))
+    :condition (and (at start (free ?m)) (at start (todo ?j)) (at start (ready ?j)))
+    :effect (and (at start (not (free ?m))) (at start (not (todo ?j))) (at end (free ?m)) (at end (done ?j))))
+  (:durative-action release :parameters (?j ?k - job) :duration (= ?duration 1)
+    :condition (and (at start (after ?k ?j)) (at start (done ?j)))
+    :effect (at end (ready ?k)))))";
+  std::mt19937 rng(7);
+  for (int round = 0; round < 6; ++round) {
+    const int jobs = 2 + static_cast<int>(rng() % 3);
+    const int machines = 1 + static_cast<int>(rng() % 2);
+    std::string objects, init, goal;
+    for (int j = 0; j < jobs; ++j) {
+      const std::string name = "j" + std::to_string(j);
+      objects += " " + name;
+      init += " (todo " + name + ") (= (length " + name + ") " + std::to_string(1 + rng() % 5) + "." +
+              std::to_string(rng() % 10) + ")";
+      init += j > 0 && rng() % 2 == 0 ? " (after " + name + " j" + std::to_string(j - 1) + ")" : " (ready " + name + ")";
+      goal += " (done " + name + ")";
+    }
+    objects += " - job";
+    for (int m = 0; m < machines; ++m) {
+      objects += " m" + std::to_string(m);
+      init += " (free m" + std::to_string(m) + ")";
+    }
+    const std::string problem = "(define (problem r) (:domain shop) (:objects" + objects + " - machine) (:init" + init +
+                                ") (:goal (and" + goal + ")))";
+    const auto parallel = solve_with(domain, problem, "parallel");
+    const auto s = solve_with(domain, problem, GetParam());
+    ASSERT_EQ(parallel->result.outcome, solve::Outcome::kPlan) << problem << "\n" << parallel->result.reason;
+    ASSERT_EQ(s->result.outcome, solve::Outcome::kPlan) << problem << "\n" << s->result.reason;
+    EXPECT_EQ(parallel->result.plan.makespan, s->result.plan.makespan)
+        << problem << "\nparallel:\n" << parallel->text << GetParam() << ":\n" << s->text;
+  }
+}
+
+// A warm start makes the given plan the model: the plan the solver reports is the given one. An
+// encoding that declares none says so when asked.
+TEST_P(EveryEncoding, TakesAPlanAsItsModelWhereItDeclaresWarmStarts) {
+  const encodings::EncodingInfo& info = *encodings::find_encoding(GetParam());
+  const Fixture& chain = temporal_fixture("chain");
+  const pddl::Domain domain = pddl::parse_domain_text(chain.domain);
+  const pddl::Problem problem = pddl::parse_problem_text(domain, chain.problem);
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  const auto actions = solve::find_sequential_plan(task, {});
+  ASSERT_TRUE(actions);
+  // Later than the earliest schedule: the model must keep the given times, not the best ones.
+  solve::TimedPlan plan = solve::earliest_schedule(task, *actions, 1);
+  for (solve::TimedStep& step : plan.steps) step.start += 500;
+  z3::context context;
+  z3::solver solver(context);
+  const auto encoding = encodings::make_encoding(GetParam(), task, context, solver, {});
+  std::vector<encodings::PlannedAction> planned;
+  for (const solve::TimedStep& step : plan.steps) planned.push_back({step.action, step.start});
+  if (!info.capabilities.warm_start) {
+    EXPECT_THROW((void)encoding->plan_literals(planned), std::logic_error);
+    return;
+  }
+  const z3::expr_vector literals = encoding->plan_literals(planned);
+  z3::expr_vector assumptions = literals;
+  assumptions.push_back(encoding->horizon_literal());
+  ASSERT_EQ(solver.check(assumptions), z3::sat);
+  std::vector<std::int64_t> starts;
+  for (const encodings::ScheduledHappening& h : encoding->schedule(solver.get_model())) {
+    if (task.happening(h.happening).kind != ground::Happening::Kind::kEnd) starts.push_back(h.time);
+  }
+  std::vector<std::int64_t> expected;
+  for (const solve::TimedStep& step : plan.steps) expected.push_back(step.start);
+  std::sort(starts.begin(), starts.end());
+  EXPECT_EQ(starts, expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(Conformance, EveryEncoding, ::testing::ValuesIn(names()),
+                         [](const auto& param) { return test_name(param.param); });
+
+}  // namespace
+}  // namespace dartplan::testing
