@@ -29,7 +29,9 @@ add_library(dartplan_ground
   ground/expression_grounder.cpp
   ground/ground_task.cpp
   ground/grounder.cpp
+  ground/instantiator.cpp
   ground/interference.cpp
+  ground/join_plan.cpp
   ground/normalizer.cpp
   ground/reachability.cpp
   ground/relation_index.cpp

@@ -3,17 +3,17 @@
 // The relaxed (delete-free) reachability fixpoint that instantiates action schemas.
 //
 // Atoms become reached in layers: the initial state (and every timed literal's atom) is layer 0.
-// A fact popped from the queue triggers, for every schema pattern it matches, a join of that
-// schema's other patterns (its start atoms and its never-changing atoms) against the atoms
-// reached so far, taking at each step the pattern with the fewest candidates through indexes on
-// argument positions; so a ground action is made exactly once, when the last of its start
-// conditions is reached, and parameter tuples are never enumerated blindly. Parameters only the
-// invariant and end atoms bind are joined in a second stage, triggered by a virtual "started"
-// atom. A durative action's end becomes reachable once its start is (one layer later) and its
-// invariant and end conditions are reached; a conditional effect once its happening and its
-// condition are. Each firing at layer L makes the atoms it adds reachable at layer L + 1.
-// Negative literals and numeric conditions on changing fluents are ignored (the relaxation);
-// static ones are decided. src/ground/README.md states the relaxation precisely.
+// A fact popped from the queue triggers, for every join stage it matches (join_plan.hpp), a join
+// of that stage's other patterns against the atoms reached so far, taking at each step the
+// pattern with the fewest candidates through indexes on argument positions; so a ground action
+// is made exactly once (instantiator.hpp), when the last of its start conditions is reached,
+// and parameter tuples are never enumerated blindly. Parameters only the invariant and end atoms
+// bind are joined in a second stage, triggered by a virtual "started" atom. A durative action's
+// end becomes reachable once its start is (one layer later) and its invariant and end
+// conditions are reached; a conditional effect once its happening and its condition are. Each
+// firing at layer L makes the atoms it adds reachable at layer L + 1. Negative literals and
+// numeric conditions on changing fluents are ignored (the relaxation); static ones are decided.
+// src/ground/README.md states the relaxation precisely.
 
 #include <cstdint>
 #include <deque>
@@ -23,7 +23,8 @@
 #include "dartplan/ground/ground_task.hpp"
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/normal_action.hpp"
-#include "expression_grounder.hpp"
+#include "instantiator.hpp"
+#include "join_plan.hpp"
 #include "relation_index.hpp"
 #include "static_info.hpp"
 #include "tuple_table.hpp"
@@ -32,22 +33,8 @@ namespace dartplan::ground {
 
 class ReachabilityGrounder {
  public:
-  // A ground action as the fixpoint made it, with ids of this grounder's atom table.
-  struct Draft {
-    GroundAction action;
-    Happening start;  // the only happening of an instantaneous action
-    Happening end;
-    bool end_reached = false;
-    bool partial = false;     // only the start: of an action whose end stage binds more
-                              // parameters, or of one that can never end (incomplete)
-    bool incomplete = false;
-    std::vector<bool> start_conditional_reached;
-    std::vector<bool> end_conditional_reached;
-  };
-
   ReachabilityGrounder(const pddl::Domain& domain, const pddl::Problem& problem,
                        const std::vector<NormalAction>& variants, const StaticInfo& statics);
-  ~ReachabilityGrounder();
   ReachabilityGrounder(const ReachabilityGrounder&) = delete;
   ReachabilityGrounder& operator=(const ReachabilityGrounder&) = delete;
 
@@ -56,10 +43,10 @@ class ReachabilityGrounder {
   // Stable storage: drafts are only appended, and a deque never moves them.
   std::deque<Draft>& drafts() { return drafts_; }
   const TupleTable& atom_table() const { return atoms_; }
-  std::uint32_t layer(AtomId atom) const { return level_[atom.index()]; }
+  std::uint32_t layer(AtomId atom) const { return atom.index() < level_.size() ? level_[atom.index()] : kUndiscovered; }
   bool reached(AtomId atom) const { return atom.index() < popped_.size() && popped_[atom.index()]; }
-  ExpressionGrounder& expressions() { return expressions_; }
-  const std::vector<GroundingWarning>& warnings() const { return warnings_; }
+  ExpressionGrounder& expressions() { return instantiator_.expressions(); }
+  const std::vector<GroundingWarning>& warnings() const { return instantiator_.warnings(); }
 
   // Interns an atom of a changing predicate (for the goal and timed literals).
   AtomId atom(pddl::PredicateId predicate, std::span<const std::uint32_t> args);
@@ -69,20 +56,11 @@ class ReachabilityGrounder {
 
   // Folds one literal under `binding` into `out`. False if it makes `out` unsatisfiable.
   bool fold(const NormalLiteral& literal, std::span<const std::uint32_t> binding,
-            const std::optional<Rational>& duration, Conjunction& out);
+            const std::optional<Rational>& duration, Conjunction& out) {
+    return instantiator_.fold(literal, binding, duration, out);
+  }
 
  private:
-  // Where the atoms a join pattern matches come from: static facts, the initial state (atoms of
-  // changing predicates that no effect can touch), or the atoms reached so far.
-  enum class Source { kStatic, kInitial, kReached };
-  struct JoinStage;
-  struct Plan;
-  struct Trigger {
-    std::uint32_t plan;
-    bool end_stage;
-    std::uint32_t index;  // into the stage's triggers
-  };
-  enum class Mode { kWhole, kStartOnly, kAfterStart };
   struct Rule {
     enum class Kind { kEnd, kStartConditional, kEndConditional };
     Kind kind;
@@ -98,22 +76,18 @@ class ReachabilityGrounder {
   static constexpr std::uint32_t kUnbound = UINT32_MAX;
   static constexpr std::uint32_t kUndiscovered = GroundAtom::kUnreachable;
 
-  void plan_variants();
+  void seed_initial_state();
   void on_reached(AtomId atom, std::uint32_t layer);
-  bool unify(const pddl::Atom& pattern, std::span<const std::uint32_t> fact, const Plan& plan,
+  bool unify(const pddl::Atom& pattern, std::span<const std::uint32_t> fact, const JoinPlan& plan,
              std::vector<std::uint32_t>& binding) const;
-  const RelationIndex& relation_of(Source source) const;
-  void join(const Plan& plan, const JoinStage& stage, std::vector<std::uint32_t>& order, std::size_t k,
+  const RelationIndex& relation_of(AtomSource source) const;
+  void join(const JoinPlan& plan, const JoinStage& stage, std::vector<std::uint32_t>& order, std::size_t k,
             std::vector<std::uint32_t>& binding, std::uint32_t layer);
-  void enumerate(const Plan& plan, const JoinStage& stage, std::size_t k, std::vector<std::uint32_t>& binding,
+  void enumerate(const JoinPlan& plan, const JoinStage& stage, std::size_t k, std::vector<std::uint32_t>& binding,
                  std::uint32_t layer);
-  void instantiate(const Plan& plan, const std::vector<std::uint32_t>& binding, Mode mode, std::uint32_t layer);
-  std::optional<DurationBounds> duration(const Plan& plan, std::span<const std::uint32_t> binding);
-  static bool tidy(Conjunction& c);
-  bool ground_effects(const Plan& plan, std::span<const std::uint32_t> binding,
-                      const std::optional<Rational>& duration, pddl::TimeSpec time, Draft& draft);
-
-  void fire_start(const Plan& plan, std::uint32_t draft, std::uint32_t start_layer,
+  void instantiate(const JoinPlan& plan, const std::vector<std::uint32_t>& binding, InstanceMode mode,
+                   std::uint32_t layer);
+  void fire_start(const JoinPlan& plan, std::uint32_t draft, std::uint32_t start_layer,
                   std::optional<std::uint32_t> now = std::nullopt);
   void fire(Rule rule, std::uint32_t layer);
   void add_rule(Rule rule, const std::vector<const Conjunction*>& requirements, bool needs_start,
@@ -121,20 +95,18 @@ class ReachabilityGrounder {
   void discover(AtomId atom, std::uint32_t layer);
   void discover_all(const EffectList& effects, std::uint32_t layer);
   std::uint32_t intern(std::uint32_t predicate, std::span<const std::uint32_t> args);
+  // Per-atom state for the atoms interned since (by the instantiator, too).
+  void grow();
 
-  const pddl::Domain& domain_;
   const pddl::Problem& problem_;
   const std::vector<NormalAction>& variants_;
   const StaticInfo& statics_;
-  ExpressionGrounder expressions_;
-  std::vector<Plan> plans_;
-  // By head (predicates, then one virtual "started" head per variant): the join stages a newly
-  // reached atom of it triggers.
-  std::vector<std::vector<Trigger>> triggers_;
+  JoinPlans joins_;
 
   TupleTable atoms_;  // atoms of changing predicates
   RelationIndex reached_{atoms_};
   RelationIndex initial_{atoms_};  // the initial state's atoms
+  Instantiator instantiator_;
   std::vector<std::uint32_t> level_;
   std::vector<bool> popped_;
   std::vector<std::vector<std::uint32_t>> waiting_;  // by atom: rules it is missing for
@@ -145,7 +117,6 @@ class ReachabilityGrounder {
   TupleTable made_;  // (variant, parameter values) of every instance made
   std::deque<Draft> drafts_;
   std::vector<Rule> rules_;
-  std::vector<GroundingWarning> warnings_;
   std::vector<std::uint32_t> args_;   // scratch for one membership test in join()
   std::vector<std::uint32_t> order_;  // scratch: the join order of the current trigger
   std::vector<std::uint32_t> end_rule_;  // by draft

@@ -28,7 +28,7 @@ bool includes(const Conjunction& big, const Conjunction& small) {
 
 // Variants of one ground action share its effects; one whose conditions include another's
 // (at every time point) can never be needed.
-bool subsumes(const ReachabilityGrounder::Draft& general, const ReachabilityGrounder::Draft& special) {
+bool subsumes(const Draft& general, const Draft& special) {
   return includes(special.start.condition, general.start.condition) &&
          includes(special.action.invariant, general.action.invariant) &&
          includes(special.end.condition, general.end.condition);
@@ -50,8 +50,8 @@ GroundTask TaskBuilder::build(const std::vector<NormalConjunction>& goal, Ground
   task.problem = &problem_;
 
   // The actions a plan can use: they can finish, and they change something.
-  std::vector<ReachabilityGrounder::Draft*> kept;
-  for (ReachabilityGrounder::Draft& draft : fixpoint_.drafts()) {
+  std::vector<Draft*> kept;
+  for (Draft& draft : fixpoint_.drafts()) {
     if (draft.partial) {
       stats.dropped_unfinishable += draft.incomplete ? 1 : 0;
       continue;
@@ -82,7 +82,7 @@ GroundTask TaskBuilder::build(const std::vector<NormalConjunction>& goal, Ground
   }
   stats.actions_per_schema.assign(domain_.actions.size(), 0);
   for (std::size_t k = 0; k < kept.size(); ++k) {
-    ReachabilityGrounder::Draft* draft = kept[k];
+    Draft* draft = kept[k];
     if (redundant[k]) {
       ++stats.dropped_subsumed;
       continue;

@@ -11,90 +11,119 @@
 
 namespace dartplan::solve {
 
-EarliestTimes earliest_times(const ground::GroundTask& task, std::int64_t epsilon_units) {
-  using ground::AtomId;
-  using ground::HappeningId;
-  const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
-  EarliestTimes out;
-  out.atoms.assign(task.atoms.size(), kNever);
-  out.happenings.assign(task.happenings.size(), kNever);
-  IdVector<AtomId, bool> initial(task.atoms.size(), false);
-  IdVector<AtomId, bool> final_atom(task.atoms.size(), false);
-  for (const AtomId a : task.initial_atoms) initial[a] = true;
+namespace {
 
-  // Each happening waits for its positive condition atoms (an end also for its start); its time
-  // is the latest time they allow. A happening that can never happen misses one forever.
-  constexpr std::uint32_t kForever = UINT32_MAX;
-  IdVector<HappeningId, std::uint32_t> missing(task.happenings.size(), 0);
-  IdVector<HappeningId, std::int64_t> ready(task.happenings.size(), 0);
-  IdVector<HappeningId, bool> fired(task.happenings.size(), false);
-  IdVector<AtomId, std::vector<HappeningId>> waiting(task.atoms.size());
-  auto require = [&](HappeningId h, const ground::Conjunction& c) {
+using ground::AtomId;
+using ground::HappeningId;
+
+// Temporal h-max as a Dijkstra-like sweep over atoms and happenings in time order. Each
+// happening waits for its positive condition atoms (an end also for its start); its time is the
+// latest time they allow. A happening that can never happen misses one forever.
+class EarliestSweep {
+ public:
+  EarliestSweep(const ground::GroundTask& task, std::int64_t epsilon_units)
+      : task_(task), epsilon_(epsilon_units), durations_(ground::unit_durations(task)),
+        initial_(task.atoms.size(), false), settled_(task.atoms.size(), false),
+        missing_(task.happenings.size(), 0), ready_(task.happenings.size(), 0), fired_(task.happenings.size(), false),
+        waiting_(task.atoms.size()) {
+    out_.atoms.assign(task.atoms.size(), kNever);
+    out_.happenings.assign(task.happenings.size(), kNever);
+    for (const AtomId a : task.initial_atoms) initial_[a] = true;
+    for (const ground::ActionId a : task.actions.ids()) {
+      const ground::GroundAction& action = task.action(a);
+      if (!durations_[a].usable) {
+        missing_[action.start] = kForever;
+        continue;
+      }
+      require(action.start, task.happening(action.start).condition);
+      if (!action.durative) continue;
+      require(action.end, task.happening(action.end).condition);
+      require(action.end, action.invariant);
+      ++missing_[action.end];  // its start
+    }
+  }
+
+  EarliestTimes run() {
+    for (const AtomId a : task_.atoms.ids()) {
+      if (initial_[a]) queue_.emplace(0, kAtom, a.index());
+    }
+    // A timed initial literal makes its atom true at its time (rounded down: still a bound).
+    for (const ground::TimedInitialLiteral& til : task_.timed_literals) {
+      if (!til.literal.positive) continue;
+      const std::int64_t at = to_units(til.time, Rounding::kDown).value_or(0);
+      queue_.emplace(std::max<std::int64_t>(0, at), kAtom, til.literal.atom.index());
+    }
+    for (const HappeningId h : task_.happenings.ids()) {
+      if (missing_[h] == 0) queue_.emplace(0, kHappening, h.index());
+    }
+    while (!queue_.empty()) {
+      const auto [time, kind, index] = queue_.top();
+      queue_.pop();
+      if (kind == kAtom) {
+        settle(AtomId{index}, time);
+      } else {
+        fire(HappeningId{index}, time);
+      }
+    }
+    return std::move(out_);
+  }
+
+ private:
+  static constexpr std::uint32_t kForever = UINT32_MAX;
+  static constexpr int kAtom = 0;  // atoms settle before happenings at the same time
+  static constexpr int kHappening = 1;
+
+  void require(HappeningId h, const ground::Conjunction& c) {
     for (const ground::Literal& l : c.literals) {
       if (!l.positive) continue;
-      waiting[l.atom].push_back(h);
-      ++missing[h];
+      waiting_[l.atom].push_back(h);
+      ++missing_[h];
     }
-  };
-  for (const ground::ActionId a : task.actions.ids()) {
-    const ground::GroundAction& action = task.action(a);
-    if (!durations[a].usable) {
-      missing[action.start] = kForever;
-      continue;
-    }
-    require(action.start, task.happening(action.start).condition);
-    if (!action.durative) continue;
-    require(action.end, task.happening(action.end).condition);
-    require(action.end, action.invariant);
-    ++missing[action.end];  // its start
   }
-
-  // (time, 0 = atom / 1 = happening, index): atoms settle before happenings at the same time.
-  using Event = std::tuple<std::int64_t, int, std::size_t>;
-  std::priority_queue<Event, std::vector<Event>, std::greater<>> queue;
-  for (const AtomId a : task.atoms.ids()) {
-    if (initial[a]) queue.emplace(0, 0, a.index());
+  void satisfy(HappeningId h, std::int64_t at) {
+    ready_[h] = std::max(ready_[h], at);
+    if (missing_[h] != kForever && --missing_[h] == 0) queue_.emplace(ready_[h], kHappening, h.index());
   }
-  // A timed initial literal makes its atom true at its time (rounded down: still a bound).
-  for (const ground::TimedInitialLiteral& til : task.timed_literals) {
-    if (!til.literal.positive) continue;
-    const std::int64_t at = to_units(til.time, Rounding::kDown).value_or(0);
-    queue.emplace(std::max<std::int64_t>(0, at), 0, til.literal.atom.index());
+  void settle(AtomId a, std::int64_t time) {
+    if (settled_[a]) return;
+    settled_[a] = true;
+    out_.atoms[a] = time;
+    const std::int64_t usable_at = initial_[a] ? 0 : time + epsilon_;
+    for (const HappeningId h : waiting_[a]) satisfy(h, usable_at);
   }
-  for (const HappeningId h : task.happenings.ids()) {
-    if (missing[h] == 0) queue.emplace(0, 1, h.index());
-  }
-  auto satisfy = [&](HappeningId h, std::int64_t at) {
-    ready[h] = std::max(ready[h], at);
-    if (missing[h] != kForever && --missing[h] == 0) queue.emplace(ready[h], 1, h.index());
-  };
-  while (!queue.empty()) {
-    const auto [time, kind, index] = queue.top();
-    queue.pop();
-    if (kind == 0) {
-      const AtomId a{index};
-      if (final_atom[a]) continue;
-      final_atom[a] = true;
-      out.atoms[a] = time;
-      const std::int64_t usable_at = initial[a] ? 0 : time + epsilon_units;
-      for (const HappeningId h : waiting[a]) satisfy(h, usable_at);
-      continue;
-    }
-    const HappeningId id{index};
-    if (fired[id]) continue;
-    fired[id] = true;
-    out.happenings[id] = time;
-    const ground::Happening& h = task.happening(id);
+  void fire(HappeningId id, std::int64_t time) {
+    if (fired_[id]) return;
+    fired_[id] = true;
+    out_.happenings[id] = time;
+    const ground::Happening& h = task_.happening(id);
     auto added = [&](const ground::EffectList& e) {
       for (const AtomId a : e.adds) {
-        if (!final_atom[a]) queue.emplace(time, 0, a.index());
+        if (!settled_[a]) queue_.emplace(time, kAtom, a.index());
       }
     };
     added(h.effects);
     for (const ground::ConditionalEffect& c : h.conditional) added(c.effects);
-    if (h.kind == ground::Happening::Kind::kStart) satisfy(task.action(h.action).end, time + durations[h.action].lower);
+    if (h.kind == ground::Happening::Kind::kStart) satisfy(task_.action(h.action).end, time + durations_[h.action].lower);
   }
-  return out;
+
+  const ground::GroundTask& task_;
+  std::int64_t epsilon_;
+  IdVector<ground::ActionId, ground::UnitDuration> durations_;
+  IdVector<AtomId, bool> initial_;
+  IdVector<AtomId, bool> settled_;
+  IdVector<HappeningId, std::uint32_t> missing_;
+  IdVector<HappeningId, std::int64_t> ready_;
+  IdVector<HappeningId, bool> fired_;
+  IdVector<AtomId, std::vector<HappeningId>> waiting_;
+  using Event = std::tuple<std::int64_t, int, std::size_t>;  // time, kind, index
+  std::priority_queue<Event, std::vector<Event>, std::greater<>> queue_;
+  EarliestTimes out_;
+};
+
+}  // namespace
+
+EarliestTimes earliest_times(const ground::GroundTask& task, std::int64_t epsilon_units) {
+  return EarliestSweep(task, epsilon_units).run();
 }
 
 std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task, std::int64_t epsilon_units) {
