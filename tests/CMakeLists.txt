@@ -66,4 +66,4 @@ target_link_libraries(railway_tests PRIVATE dartplan_test_support dartplan_solve
 gtest_discover_tests(railway_tests DISCOVERY_TIMEOUT 60)
 
 # The benchmark runner and report scripts (tools/bench, tools/report) on a tiny generated suite.
-add_test(NAME tools.bench_and_report COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/bench_report_test.sh)
+add_test(NAME tools.bench_and_report COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/bench_report_test.sh $<TARGET_FILE:dartplan>)

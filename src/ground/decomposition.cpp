@@ -42,7 +42,7 @@ std::vector<TaskPart> split_independent(const GroundTask& task) {
   UnionFind groups(atoms + task.actions.size());
   for (const AtomId atom : task.atoms.ids()) {
     for (const auto* index : {&task.atom_readers, &task.atom_adders, &task.atom_deleters}) {
-      for (const HappeningId h : (*index)[atom]) groups.unite(static_cast<std::uint32_t>(atom.index()), node(task.happening(h).action));
+      for (const HappeningId h : (*index)[atom]) groups.unite(packed(atom), node(task.happening(h).action));
     }
   }
   std::vector<std::optional<std::size_t>> part_of_root(atoms + task.actions.size());
@@ -57,7 +57,7 @@ std::vector<TaskPart> split_independent(const GroundTask& task) {
   // Every goal literal must belong to one part: its atom is touched by that part's actions.
   std::vector<std::vector<Literal>> goals(parts);
   for (const Literal& l : task.goal.front().literals) {
-    const std::optional<std::size_t> part = part_of_root[groups.find(static_cast<std::uint32_t>(l.atom.index()))];
+    const std::optional<std::size_t> part = part_of_root[groups.find(packed(l.atom))];
     if (!part) return whole();  // an atom no action touches: the relaxation would have said
     goals[*part].push_back(l);
   }

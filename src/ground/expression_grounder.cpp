@@ -30,7 +30,7 @@ bool ExpressionGrounder::compare(pddl::Comparison comparison, const Rational& lh
 }
 
 FluentId ExpressionGrounder::fluent(pddl::FunctionId function, std::span<const std::uint32_t> args) {
-  return FluentId{fluents_.intern(function.index(), args)};
+  return FluentId{fluents_.intern(packed(function), args)};
 }
 
 std::vector<GroundFluent> ExpressionGrounder::fluents() const {
@@ -75,7 +75,7 @@ ExpressionGrounder::Result ExpressionGrounder::ground(const pddl::NumericExpr& e
       }
       GroundExpr e;
       e.kind = GroundExpr::Kind::kFluent;
-      e.fluent = FluentId{fluents_.intern(expr.fluent.function.index(), args)};
+      e.fluent = FluentId{fluents_.intern(packed(expr.fluent.function), args)};
       return {std::move(e), {}};
     }
     case Kind::kDuration: {

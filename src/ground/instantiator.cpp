@@ -82,7 +82,7 @@ bool Instantiator::fold(const NormalLiteral& literal, std::span<const std::uint3
         return statics_.holds(literal.atom.predicate, args) == literal.positive;
       }
       if (!statics_.may_change(literal.atom.predicate, args)) {
-        const auto id = atoms_.find(static_cast<std::uint32_t>(literal.atom.predicate.index()), args);
+        const auto id = atoms_.find(packed(literal.atom.predicate), args);
         return (id && initial_.contains(*id)) == literal.positive;
       }
       out.literals.push_back({intern(literal.atom.predicate, args), literal.positive});

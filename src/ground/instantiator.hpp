@@ -64,7 +64,7 @@ class Instantiator {
   bool ground_effects(const JoinPlan& plan, std::span<const std::uint32_t> binding,
                       const std::optional<Rational>& duration, pddl::TimeSpec time, Draft& draft);
   AtomId intern(pddl::PredicateId predicate, std::span<const std::uint32_t> args) {
-    return AtomId{atoms_.intern(static_cast<std::uint32_t>(predicate.index()), args)};
+    return AtomId{atoms_.intern(packed(predicate), args)};
   }
 
   const pddl::Problem& problem_;

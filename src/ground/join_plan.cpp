@@ -134,7 +134,7 @@ JoinPlans plan_joins(const pddl::Domain& domain, const pddl::Problem& problem, c
       if (stage == nullptr) continue;
       for (std::uint32_t j = 0; j < stage->patterns.size(); ++j) {
         if (stage->sources[j] != AtomSource::kReached) continue;
-        const auto head = static_cast<std::uint32_t>(stage->patterns[j].predicate.index());
+        const auto head = packed(stage->patterns[j].predicate);
         out.triggers[head].push_back({v, stage->second, static_cast<std::uint32_t>(stage->triggers.size())});
         stage->triggers.push_back(j);
       }

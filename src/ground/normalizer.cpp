@@ -192,7 +192,7 @@ Normalizer::Dnf Normalizer::quantified(const Condition& c, bool conjunctive, boo
     }
     const pddl::VariableId v = c.variables[i];
     for (const pddl::ObjectId o : objects_of(scope.variables[v.index()].types)) {
-      subst[v.index()] = o.index();
+      subst[v.index()] = packed(o);
       self(self, i + 1);
       if (conjunctive && result.empty()) break;  // already false
     }
@@ -242,7 +242,7 @@ void Normalizer::effect(const Effect& e, TimeSpec time, bool timed, std::size_t 
         }
         const pddl::VariableId v = e.variables[i];
         for (const pddl::ObjectId o : objects_of(scope.variables[v.index()].types)) {
-          subst[v.index()] = o.index();
+          subst[v.index()] = packed(o);
           self(self, i + 1);
         }
         subst[v.index()] = kUnbound;

@@ -25,7 +25,7 @@ void ReachabilityGrounder::grow() {
 }
 
 AtomId ReachabilityGrounder::atom(pddl::PredicateId predicate, std::span<const std::uint32_t> args) {
-  return AtomId{intern(static_cast<std::uint32_t>(predicate.index()), args)};
+  return AtomId{intern(packed(predicate), args)};
 }
 
 const RelationIndex& ReachabilityGrounder::relation_of(AtomSource source) const {
@@ -41,14 +41,14 @@ void ReachabilityGrounder::seed_initial_state() {
   for (const pddl::Atom& fact : problem_.init_facts) {
     if (statics_.is_static(fact.predicate)) continue;
     const std::vector<std::uint32_t> args = bind_terms(fact.args, {});
-    const std::uint32_t id = intern(static_cast<std::uint32_t>(fact.predicate.index()), args);
+    const std::uint32_t id = intern(packed(fact.predicate), args);
     // Atoms no effect touches are folded wherever they occur; the task's state leaves them out.
     if (level_[id] == kUndiscovered && statics_.may_change(fact.predicate, args)) initial_atoms_.emplace_back(id);
     initial_.add(id);
     discover(AtomId{id}, 0);
   }
   for (const pddl::TimedLiteral& til : problem_.timed_literals) {
-    const std::uint32_t id = intern(static_cast<std::uint32_t>(til.atom.predicate.index()), bind_terms(til.atom.args, {}));
+    const std::uint32_t id = intern(packed(til.atom.predicate), bind_terms(til.atom.args, {}));
     if (til.positive) discover(AtomId{id}, 0);
   }
 }
@@ -79,7 +79,7 @@ void ReachabilityGrounder::run() {
 void ReachabilityGrounder::discover(AtomId atom, std::uint32_t layer) {
   if (level_[atom.index()] != kUndiscovered) return;
   level_[atom.index()] = layer;
-  queue_.push_back({static_cast<std::uint32_t>(atom.index()), false, layer});
+  queue_.push_back({packed(atom), false, layer});
 }
 
 void ReachabilityGrounder::discover_all(const EffectList& effects, std::uint32_t layer) {
@@ -87,7 +87,7 @@ void ReachabilityGrounder::discover_all(const EffectList& effects, std::uint32_t
 }
 
 void ReachabilityGrounder::on_reached(AtomId atom, std::uint32_t layer) {
-  const auto a = static_cast<std::uint32_t>(atom.index());
+  const auto a = packed(atom);
   popped_[a] = true;
   reached_.add(a);
   const std::vector<std::uint32_t> rules = std::move(waiting_[a]);
@@ -141,7 +141,7 @@ void ReachabilityGrounder::join(const JoinPlan& plan, const JoinStage& stage, st
   std::span<const std::uint32_t> best_list;
   for (std::size_t i = k; i < order.size(); ++i) {
     const pddl::Atom& pattern = stage.patterns[order[i]];
-    const std::uint32_t head = pattern.predicate.index();
+    const std::uint32_t head = packed(pattern.predicate);
     const AtomSource source = stage.sources[order[i]];
     const bool is_static = source == AtomSource::kStatic;
     const RelationIndex& relation = relation_of(source);
@@ -249,7 +249,7 @@ void ReachabilityGrounder::fire_start(const JoinPlan& plan, std::uint32_t d, std
   if (!draft.action.durative) return;
   if (draft.partial) {
     std::vector<std::uint32_t> start_args;
-    for (const std::uint32_t i : plan.start_params) start_args.push_back(draft.action.args[i].index());
+    for (const std::uint32_t i : plan.start_params) start_args.push_back(packed(draft.action.args[i]));
     discover(AtomId{intern(plan.started_head, start_args)}, start_layer + 1);
     return;
   }
@@ -263,7 +263,7 @@ void ReachabilityGrounder::add_rule(Rule rule, const std::vector<const Conjuncti
   rule.missing = needs_start ? 1 : 0;
   for (const Conjunction* conjunction : requirements) {
     for (const Literal& literal : conjunction->literals) {
-      const std::uint32_t a = literal.atom.index();
+      const std::uint32_t a = packed(literal.atom);
       if (!literal.positive || popped_[a]) continue;
       std::vector<std::uint32_t>& waiting = waiting_[a];
       if (!waiting.empty() && waiting.back() == id) continue;  // listed twice

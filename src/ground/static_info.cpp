@@ -45,10 +45,10 @@ StaticInfo::StaticInfo(const pddl::Domain& domain, const pddl::Problem& problem,
 
   for (const pddl::Atom& fact : problem.init_facts) {
     if (!is_static(fact.predicate)) continue;
-    fact_index_.add(facts_.intern(fact.predicate.index(), bind_terms(fact.args, {})));
+    fact_index_.add(facts_.intern(packed(fact.predicate), bind_terms(fact.args, {})));
   }
   for (const pddl::NumericInit& init : problem.init_values) {
-    const std::uint32_t id = value_keys_.intern(init.fluent.function.index(), bind_terms(init.fluent.args, {}));
+    const std::uint32_t id = value_keys_.intern(packed(init.fluent.function), bind_terms(init.fluent.args, {}));
     if (id == values_.size()) {
       values_.push_back(init.value.exact());
     } else {
@@ -58,7 +58,7 @@ StaticInfo::StaticInfo(const pddl::Domain& domain, const pddl::Problem& problem,
 }
 
 std::optional<Rational> StaticInfo::initial_value(pddl::FunctionId f, std::span<const std::uint32_t> args) const {
-  const auto id = value_keys_.find(f.index(), args);
+  const auto id = value_keys_.find(packed(f), args);
   if (!id) return std::nullopt;
   return values_[*id];
 }

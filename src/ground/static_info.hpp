@@ -27,7 +27,7 @@ class StaticInfo {
   const TupleTable& facts() const { return facts_; }
   const RelationIndex& fact_index() const { return fact_index_; }
   bool holds(pddl::PredicateId p, std::span<const std::uint32_t> args) const {
-    return facts_.find(p.index(), args).has_value();
+    return facts_.find(packed(p), args).has_value();
   }
   // The initial value of a function term, static or not; nullopt if :init gives none.
   std::optional<Rational> initial_value(pddl::FunctionId f, std::span<const std::uint32_t> args) const;

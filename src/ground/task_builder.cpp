@@ -140,7 +140,7 @@ void TaskBuilder::ground_goal(const std::vector<NormalConjunction>& goal, Ground
           !fixpoint_.reached(out.literals.back().atom)) {
         possible = false;
         task.unreachable_goal_atoms.push_back(
-            make_atom(fixpoint_.atom_table(), out.literals.back().atom.index(), GroundAtom::kUnreachable));
+            make_atom(fixpoint_.atom_table(), packed(out.literals.back().atom), GroundAtom::kUnreachable));
       }
     }
     if (possible) task.goal.push_back(std::move(out));

@@ -14,7 +14,7 @@ namespace {
 std::vector<std::uint32_t> binding_ids(const Binding& binding) {
   std::vector<std::uint32_t> ids;
   ids.reserve(binding.values.size());
-  for (const pddl::ObjectId o : binding.values) ids.push_back(o.index());
+  for (const pddl::ObjectId o : binding.values) ids.push_back(packed(o));
   return ids;
 }
 
@@ -68,11 +68,11 @@ GroundKey Evaluator::ground(std::uint32_t head, const std::vector<pddl::Term>& a
 }
 
 GroundKey Evaluator::ground(const pddl::Atom& atom, const Binding& binding) const {
-  return ground(atom.predicate.index(), atom.args, binding);
+  return ground(packed(atom.predicate), atom.args, binding);
 }
 
 GroundKey Evaluator::ground(const pddl::FunctionTerm& fluent, const Binding& binding) const {
-  return ground(fluent.function.index(), fluent.args, binding);
+  return ground(packed(fluent.function), fluent.args, binding);
 }
 
 namespace {

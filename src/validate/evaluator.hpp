@@ -27,7 +27,7 @@ struct Binding {
   const std::vector<pddl::TypedName>* variables = nullptr;
   std::vector<pddl::ObjectId> values;
 
-  std::uint32_t operator[](std::size_t variable) const { return values[variable].index(); }
+  std::uint32_t operator[](std::size_t variable) const { return packed(values[variable]); }
 };
 
 // What a happening touches, for interference checks.

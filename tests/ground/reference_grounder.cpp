@@ -44,7 +44,7 @@ void ReferenceGrounder::collect_changes(const ground::NormalAction& variant, con
   for (const ground::EffectGroup& group : variant.effects) {
     for (const NormalEffect& e : group.effects) {
       if (e.kind == NormalEffect::Kind::kNumeric) {
-        changing_functions_.insert(e.fluent.function.index());
+        changing_functions_.insert(packed(e.fluent.function));
       } else {
         changeable_.insert(key(e.atom, binding));
       }
@@ -94,7 +94,7 @@ ReferenceGrounder::Value ReferenceGrounder::value(const pddl::NumericExpr& e, co
   switch (e.kind) {
     case K::kNumber: out.value = e.number.exact(); return out;
     case K::kFluent: {
-      if (changing_functions_.count(e.fluent.function.index()) != 0U) return {Value::Kind::kChanging, {}};
+      if (changing_functions_.count(packed(e.fluent.function)) != 0U) return {Value::Kind::kChanging, {}};
       const auto it = values_.find(fluent_key(e.fluent, binding));
       if (it == values_.end()) return {Value::Kind::kUndefined, {}};
       out.value = it->second;

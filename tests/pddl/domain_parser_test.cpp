@@ -213,10 +213,23 @@ TEST(DomainParser, SectionsInAnyOrderAndQuantifierShadowing) {
 
 TEST(DomainParser, VariableOfSupertypeMayFillASubtypeParameter) {
   // Common in IPC files: the precondition narrows the type; objects of other types never match.
-  EXPECT_NO_THROW(domain_with(R"(
+  const Domain domain = domain_with(R"(
     (:types truck - vehicle)
     (:predicates (driving ?t - truck))
-    (:action a :parameters (?v - vehicle) :precondition (driving ?v) :effect ()))"));
+    (:action a :parameters (?v - vehicle) :precondition (driving ?v) :effect ()))");
+  const Action& a = domain.actions.front();
+  ASSERT_EQ(a.variables.size(), 1U);
+  ASSERT_EQ(a.variables[0].types.size(), 1U);
+  EXPECT_EQ(domain.types[a.variables[0].types[0].index()].name, "vehicle");  // kept, not narrowed
+  ASSERT_EQ(a.condition.kind, Condition::Kind::kAtom);
+  EXPECT_TRUE(a.condition.atom.args[0].is_variable());
+  EXPECT_EQ(a.condition.atom.args[0].id, 0U);
+  // A constant has its type: one that is only a vehicle cannot fill the truck's place.
+  testing::expect_domain_error_at<TypeMismatch>(R"((define (domain d) (:requirements :typing)
+    (:types truck - vehicle) (:constants van - vehicle)
+    (:predicates (driving ?t - truck))
+    (:action a :parameters () :precondition (driving @@van) :effect ())))",
+                                      "van");
 }
 
 }  // namespace

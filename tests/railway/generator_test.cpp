@@ -51,7 +51,15 @@ TEST(Random, IsTheSameSequenceEverywhere) {
     ASSERT_GE(x, 150);
     ASSERT_LE(x, 350);
   }
-  EXPECT_EQ(railway::Random(7).between(0, 1'000'000), railway::Random(7).between(0, 1'000'000));
+  // Two generators of one seed agree draw for draw; another seed does not.
+  railway::Random a(7), b(7), c(8);
+  std::size_t differ = 0;
+  for (int i = 0; i < 100; ++i) {
+    const std::int64_t x = a.between(0, 1'000'000);
+    ASSERT_EQ(x, b.between(0, 1'000'000)) << "draw " << i;
+    differ += x != c.between(0, 1'000'000) ? 1 : 0;
+  }
+  EXPECT_GT(differ, 90U);
 }
 
 TEST(Generator, TheSameSeedGivesTheSameInstance) {

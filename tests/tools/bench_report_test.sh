@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # The benchmark runner and the report on a tiny generated suite (two nominal instances and the
 # disrupted twin of one): every CSV column filled, the report and its figures written.
+# Usage: bench_report_test.sh DARTPLAN (the binary to test; CTest passes the one it built).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+[ $# -eq 1 ] && [ -x "$1" ] || { echo "usage: $0 PATH-TO-DARTPLAN" >&2; exit 2; }
+export DARTPLAN="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/suite/nominal" "$work/suite/disrupted"
-gen() { "$root/build/dartplan" generate --trains 1 --stations 2 --points 8 --junctions 0 "$@"; }
+gen() { "$DARTPLAN" generate --trains 1 --stations 2 --points 8 --junctions 0 "$@"; }
 gen --seed 1 --out "$work/suite/nominal/p1.pddl"
 gen --seed 2 --out "$work/suite/nominal/p2.pddl"
 gen --seed 1 --blocked-trains 1 --slowdowns 1 --out "$work/suite/disrupted/p101.pddl"

@@ -39,6 +39,7 @@ class Mutations : public ::testing::TestWithParam<const char*> {
 };
 
 TEST_P(Mutations, ShortenedDurationIsRejectedForItsDuration) {
+  ASSERT_FALSE(plan_.steps.empty());
   for (std::size_t i = 0; i < plan_.steps.size(); ++i) {
     Plan mutant = plan_;
     mutant.steps[i].duration = *mutant.steps[i].duration - Rational(1, 100);
@@ -62,16 +63,20 @@ TEST_P(Mutations, BoardingBeforeArrivalIsRejected) {
 }
 
 TEST_P(Mutations, BoardingWithinEpsilonOfArrivalInterferes) {
+  std::size_t mutated = 0;
   for (std::size_t i = 0; i < plan_.steps.size(); ++i) {
     if (action_of(plan_.steps[i]) != "board-passengers" || plan_.steps[i].time < Rational(1)) continue;
     Plan mutant = plan_;
     mutant.steps[i].time = mutant.steps[i].time - Rational(1, 2000);  // 0.0005 after the arrival
     const ValidationReport report = check(mutant);
     EXPECT_EQ(report.failure, Failure::kInterference) << "step " << i << ": " << report.explanation;
+    ++mutated;
   }
+  EXPECT_GT(mutated, 0U);
 }
 
 TEST_P(Mutations, DroppedStepIsRejected) {
+  ASSERT_FALSE(plan_.steps.empty());
   for (std::size_t i = 0; i < plan_.steps.size(); ++i) {
     Plan mutant = plan_;
     mutant.steps.erase(mutant.steps.begin() + static_cast<std::ptrdiff_t>(i));

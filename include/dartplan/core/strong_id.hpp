@@ -28,6 +28,13 @@ class StrongId {
   std::uint32_t index_ = 0;
 };
 
+// The id as the 32-bit number it is stored as: for keys of tuple tables and hashes that pack ids
+// of several kinds into one row, never for indexing.
+template <class Tag>
+constexpr std::uint32_t packed(StrongId<Tag> id) {
+  return static_cast<std::uint32_t>(id.index());
+}
+
 // The ids 0 .. n-1 of one table, for range-for loops.
 template <class Id>
 class IdRange {

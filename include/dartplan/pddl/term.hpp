@@ -17,8 +17,8 @@ struct Term {
   std::uint32_t id = 0;  // VariableId or ObjectId value, by kind
   SourceLoc loc;
 
-  static Term variable(VariableId v, SourceLoc loc) { return {Kind::kVariable, static_cast<std::uint32_t>(v.index()), loc}; }
-  static Term object(ObjectId o, SourceLoc loc) { return {Kind::kObject, static_cast<std::uint32_t>(o.index()), loc}; }
+  static Term variable(VariableId v, SourceLoc loc) { return {Kind::kVariable, packed(v), loc}; }
+  static Term object(ObjectId o, SourceLoc loc) { return {Kind::kObject, packed(o), loc}; }
   bool is_variable() const { return kind == Kind::kVariable; }
   VariableId variable_id() const { return VariableId{id}; }
   ObjectId object_id() const { return ObjectId{id}; }
