@@ -65,7 +65,7 @@ std::vector<SolveResult> DecomposedPlanner::solve_parts(const std::vector<ground
     try {
       SolveObserver quiet;
       const PlanChecker none = [](const TimedPlan&) { return std::string(); };
-      const std::shared_ptr<z3::context> context = Planner::make_context(options_);
+      const auto context = std::make_shared<LazyContext>();
       for (std::size_t p = next++; p < parts.size(); p = next++) {
         SolveOptions options = options_;
         options.time_limit_seconds = std::max(0.001, options_.time_limit_seconds - (now_seconds() - started_at));

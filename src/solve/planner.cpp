@@ -29,15 +29,23 @@ std::int64_t epsilon_in_units(const Rational& epsilon) {
 
 }  // namespace
 
-std::shared_ptr<z3::context> Planner::make_context(const SolveOptions& options) {
-  configure_z3_process(options);
-  return std::make_shared<z3::context>();
+z3::context& LazyContext::get() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (!context_) context_ = std::make_unique<z3::context>();
+  return *context_;
+}
+
+void LazyContext::interrupt() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (context_) context_->interrupt();
 }
 
 Planner::Planner(const ground::GroundTask& task, SolveOptions options, SolveObserver& observer, PlanChecker checker,
-                 std::shared_ptr<z3::context> context)
+                 std::shared_ptr<LazyContext> context)
     : task_(task), options_(std::move(options)), observer_(observer), checker_(std::move(checker)),
-      context_(context ? std::move(context) : make_context(options_)) {}
+      context_(context ? std::move(context) : std::make_shared<LazyContext>()) {
+  configure_z3_process(options_);
+}
 
 void Planner::interrupt() {
   interrupted_ = true;
@@ -51,9 +59,6 @@ SolveResult Planner::solve() {
     incumbent.stats().seconds = deadline.elapsed();
     return incumbent.finish(std::move(stop));
   };
-  // Z3 does not always look at its timeout (a large formula's first check overran a 60 s limit
-  // by 90 s): at the limit an alarm interrupts it.
-  const Alarm alarm(options_.time_limit_seconds, [this] { context_->interrupt(); });
   try {
     const std::int64_t epsilon = epsilon_in_units(options_.epsilon);
     const BoundVerdict bounds = BoundProver(task_, epsilon).prove();
@@ -73,7 +78,11 @@ SolveResult Planner::solve() {
         }
       }
     }
-    HorizonLoop loop(task_, options_, *context_, deadline, incumbent, observer_, {epsilon, bounds.earliest});
+    // Z3 does not always look at its timeout (a large formula's first check overran a 60 s limit
+    // by 90 s): at the limit an alarm interrupts it.
+    z3::context& context = context_->get();
+    const Alarm alarm(std::max(0.0, deadline.remaining()), [this] { context_->interrupt(); });
+    HorizonLoop loop(task_, options_, context, deadline, incumbent, observer_, {epsilon, bounds.earliest});
     return finish(loop.run());
   } catch (const z3::exception&) {
     // After an interrupt, Z3 calls may fail ("canceled", "no current model"): keep what we have.

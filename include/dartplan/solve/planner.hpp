@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "dartplan/ground/ground_task.hpp"
+#include "dartplan/solve/lazy_context.hpp"
 #include "dartplan/solve/solve_observer.hpp"
 #include "dartplan/solve/solve_options.hpp"
 #include "dartplan/solve/solve_result.hpp"
@@ -19,12 +20,10 @@ namespace dartplan::solve {
 
 class Planner {
  public:
-  // `context`, when given, is shared with other planners (one per part of a task): creating a
-  // Z3 context per part would cost more than solving the small ones.
+  // `context`, when given, is shared with other planners (one per part of a task, on one
+  // thread): creating a Z3 context per part would cost more than solving the small ones.
   Planner(const ground::GroundTask& task, SolveOptions options, SolveObserver& observer, PlanChecker checker,
-          std::shared_ptr<z3::context> context = nullptr);
-  // A context for these options; the process-wide Z3 settings are made once, before the first.
-  static std::shared_ptr<z3::context> make_context(const SolveOptions& options);
+          std::shared_ptr<LazyContext> context = nullptr);
   SolveResult solve();
   // Stops the search at the next opportunity; safe to call from another thread.
   void interrupt();
@@ -34,7 +33,7 @@ class Planner {
   SolveOptions options_;
   SolveObserver& observer_;
   PlanChecker checker_;
-  std::shared_ptr<z3::context> context_;  // declared before everything that holds expressions
+  std::shared_ptr<LazyContext> context_;  // declared before everything that holds expressions
   std::atomic<bool> interrupted_{false};
 };
 

@@ -44,6 +44,11 @@ void SolverSession::set_timeout(double remaining_seconds) {
 }
 
 z3::check_result SolverSession::check(const z3::expr_vector& assumptions, double at_most_seconds) {
+  // An interrupt between two checks would be lost on Z3's side: the next one is not made.
+  if (deadline_.interrupted()) {
+    last_unknown_ = "canceled";
+    return z3::unknown;
+  }
   set_timeout(std::min(deadline_.remaining(), at_most_seconds));
   ++checks_;
   const z3::check_result r = solver_.check(assumptions);
