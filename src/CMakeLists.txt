@@ -80,9 +80,13 @@ add_library(dartplan_solve
   solve/search/earliest_schedule.cpp
   solve/search/goal_groups.cpp
   solve/search/greedy_search.cpp
+  solve/search/interleaved_planner.cpp
   solve/search/macro_task.cpp
+  solve/search/relaxed_duration.cpp
   solve/search/relaxed_heuristic.cpp
   solve/search/sequential_search.cpp
+  solve/search/timed_group_search.cpp
+  solve/search/timeline.cpp
   solve/search_seed.cpp
   solve/smt/horizon_loop.cpp
   solve/smt/makespan_bisection.cpp

@@ -16,6 +16,7 @@ std::optional<std::string> Incumbent::validate(const TimedPlan& plan) const {
 
 std::optional<std::string> Incumbent::offer_seed(TimedPlan plan) {
   if (auto problem = validate(plan)) return problem;
+  if (seed_ && seed_->makespan <= plan.makespan) return std::nullopt;
   observer_.on_plan(plan, 0);
   seed_ = std::move(plan);
   return std::nullopt;

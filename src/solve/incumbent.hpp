@@ -24,6 +24,7 @@ class Incumbent {
   std::optional<std::int64_t> lower_bound() const { return lower_bound_; }
 
   // Each returns the validator's words if the plan is invalid (and keeps nothing), else nullopt.
+  // A seed is kept if it is shorter than the one before.
   std::optional<std::string> offer_seed(TimedPlan plan);
   // A plan of the solver at `horizon` steps, kept unless longer than its best so far.
   std::optional<std::string> offer_solved(TimedPlan plan, std::size_t horizon, const encodings::EncodingSize& size);

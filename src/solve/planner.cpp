@@ -69,14 +69,19 @@ SolveResult Planner::solve() {
       return finish(Stop::plan(StopReason::kGoalHoldsInitially, "the goal holds initially", MakespanStatus::kOptimal));
     }
     if (options_.search_first && !options_.horizon) {
-      if (std::optional<TimedPlan> seed = search_seed(task_, options_, epsilon, interrupted_)) {
-        if (auto problem = incumbent.offer_seed(*seed)) return finish(Stop::rejected("the plan of the sequential search: " + *problem));
-        if (incumbent.meets_lower_bound(*seed)) {
+      std::optional<Stop> stop;
+      search_seeds(task_, options_, epsilon, interrupted_, [&](SeedSource source, TimedPlan seed) {
+        const bool meets = incumbent.meets_lower_bound(seed);
+        if (auto problem = incumbent.offer_seed(std::move(seed))) {
+          stop = Stop::rejected("the plan of " + std::string(to_string(source)) + ": " + *problem);
+        } else if (meets) {
           incumbent.adopt_seed();
-          return finish(Stop::plan(StopReason::kMeetsLowerBound, "the sequential search's plan meets the lower bound",
-                                   MakespanStatus::kOptimal));
+          stop = Stop::plan(StopReason::kMeetsLowerBound, std::string(to_string(source)) + "'s plan meets the lower bound",
+                            MakespanStatus::kOptimal);
         }
-      }
+        return !stop;
+      });
+      if (stop) return finish(std::move(*stop));
     }
     // Z3 does not always look at its timeout (a large formula's first check overran a 60 s limit
     // by 90 s): at the limit an alarm interrupts it.

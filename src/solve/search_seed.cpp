@@ -14,12 +14,20 @@ double search_seconds(const SolveOptions& options) {
   return std::min(kMaxSeconds, std::max(limit * options.search_share, std::min(limit * kShortLimitShare, kShortLimitSeconds)));
 }
 
-std::optional<TimedPlan> search_seed(const ground::GroundTask& task, const SolveOptions& options,
-                                     std::int64_t epsilon_units, const std::atomic<bool>& interrupted) {
+const char* to_string(SeedSource source) {
+  return source == SeedSource::kSequential ? "the sequential search" : "the interleaving search";
+}
+
+void search_seeds(const ground::GroundTask& task, const SolveOptions& options, std::int64_t epsilon_units,
+                  const std::atomic<bool>& interrupted, const std::function<bool(SeedSource, TimedPlan)>& take) {
   const SequentialSearchLimits limits{search_seconds(options), options.search_max_states, &interrupted};
-  const std::optional<std::vector<ground::ActionId>> actions = find_sequential_plan(task, limits);
-  if (!actions) return std::nullopt;
-  return earliest_schedule(task, *actions, epsilon_units);
+  if (const auto actions = find_sequential_plan(task, limits)) {
+    if (!take(SeedSource::kSequential, earliest_schedule(task, *actions, epsilon_units))) return;
+  }
+  if (interrupted) return;
+  if (std::optional<TimedPlan> woven = find_interleaved_plan(task, epsilon_units, limits)) {
+    (void)take(SeedSource::kInterleaved, std::move(*woven));
+  }
 }
 
 }  // namespace dartplan::solve

@@ -1,10 +1,14 @@
 #pragma once
 
-// The sequential search's plan as the planner's first answer: searched within its share of the
-// time limit, each action then moved as early as the order allows.
+// The searches' plans as the planner's first answers, before any formula: the sequential
+// search's (one action at a time, then each moved as early as the order allows), then, where
+// the goal falls into groups by object, the interleaving search's (groups woven into one
+// timeline, trains passing at loops). Each gets SolveOptions::search_share of the time limit
+// (at least a quarter of it up to 5 s, at most 30 s).
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 
 #include "dartplan/ground/ground_task.hpp"
@@ -13,11 +17,14 @@
 
 namespace dartplan::solve {
 
-// The search's time: SolveOptions::search_share of the limit, at least a quarter of it up to
-// 5 s, at most 30 s.
 double search_seconds(const SolveOptions& options);
 
-std::optional<TimedPlan> search_seed(const ground::GroundTask& task, const SolveOptions& options,
-                                     std::int64_t epsilon_units, const std::atomic<bool>& interrupted);
+enum class SeedSource { kSequential, kInterleaved };
+const char* to_string(SeedSource source);
+
+// Runs the searches in turn, handing each plan found to `take` (which may validate and keep it)
+// as soon as it exists; stops early when `take` returns false (the plan is good enough).
+void search_seeds(const ground::GroundTask& task, const SolveOptions& options, std::int64_t epsilon_units,
+                  const std::atomic<bool>& interrupted, const std::function<bool(SeedSource, TimedPlan)>& take);
 
 }  // namespace dartplan::solve

@@ -26,6 +26,12 @@ struct SequentialSearchLimits {
 std::optional<std::vector<ground::ActionId>> find_sequential_plan(const ground::GroundTask& task,
                                                                    const SequentialSearchLimits& limits);
 
+// Where the goal falls into groups by object (goal_groups), the groups planned one after another
+// into one timeline, each around the timed happenings of those before (interleaved_planner.hpp);
+// nullopt if the task has fewer than two groups, cannot be searched, or a group finds no plan.
+std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, std::int64_t epsilon_units,
+                                               const SequentialSearchLimits& limits);
+
 // Those actions in that order, each as early as the order allows: an event comes an ε after every
 // earlier event it interferes with (so every state the order gives is kept), an execution an ε
 // after the previous one of the same action. Durations are the encodings'. A plan valid one

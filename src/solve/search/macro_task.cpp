@@ -66,10 +66,12 @@ bool MacroTask::searchable(const ground::GroundTask& task) {
   return std::all_of(task.goal.begin(), task.goal.end(), [](const ground::Conjunction& g) { return g.numeric.empty(); });
 }
 
-MacroTask::MacroTask(const ground::GroundTask& task) : task_(task) {
+MacroTask::MacroTask(const ground::GroundTask& task) : MacroTask(task, [](ground::ActionId) { return true; }) {}
+
+MacroTask::MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep) : task_(task) {
   const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
   for (const ground::ActionId a : task.actions.ids()) {
-    if (durations[a].usable) macros_.push_back(make_macro(task, a));
+    if (durations[a].usable && keep(a)) macros_.push_back(make_macro(task, a));
   }
   needed_by_.resize(task.atoms.size());
   keyed_by_.resize(task.atoms.size());

@@ -4,6 +4,7 @@
 // ground action is a macro that runs from start to end with nothing in between.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -49,6 +50,8 @@ class MacroTask {
  public:
   // Only for tasks without conditional effects, numeric fluents and timed literals (searchable()).
   explicit MacroTask(const ground::GroundTask& task);
+  // Only the actions `keep` takes.
+  MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep);
   static bool searchable(const ground::GroundTask& task);
 
   const ground::GroundTask& task() const { return task_; }

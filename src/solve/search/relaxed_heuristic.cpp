@@ -1,5 +1,6 @@
 #include "relaxed_heuristic.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <queue>
 
@@ -73,7 +74,7 @@ std::optional<std::uint64_t> RelaxedHeuristic::h_add(const State& s, const std::
 }
 
 std::optional<std::uint64_t> RelaxedHeuristic::relaxed_plan(const State& s, const std::vector<ground::Conjunction>& goals,
-                                                            IdVector<MacroId, bool>* helpful) {
+                                                            IdVector<MacroId, bool>* marked, Marks marks) {
   const auto estimate = evaluate(s, goals);
   if (!estimate) return std::nullopt;
   IdVector<MacroId, bool> in_plan(task_.macros().size(), false);
@@ -94,7 +95,27 @@ std::optional<std::uint64_t> RelaxedHeuristic::relaxed_plan(const State& s, cons
     ++size;
     for (const AtomId need : task_.macro(*m).relaxed_needs) stack.push_back(need);
   }
-  if (helpful != nullptr) *helpful = std::move(in_plan);
+  if (marked == nullptr) return size;
+  if (marks == Marks::kWholePlan) {
+    *marked = std::move(in_plan);
+  } else {
+    IdVector<AtomId, bool> wanted(task_.task().atoms.size(), false);
+    for (const ground::Literal& l : estimate->first->literals) {
+      if (l.positive && cost_[l.atom] == 1) wanted[l.atom] = true;
+    }
+    for (const MacroId m : task_.macros().ids()) {
+      if (!in_plan[m]) continue;
+      const std::vector<AtomId>& needs = task_.macro(m).relaxed_needs;
+      if (!std::all_of(needs.begin(), needs.end(), [&](AtomId n) { return cost_[n] <= 1; })) continue;
+      for (const AtomId n : needs) wanted[n] = wanted[n] || cost_[n] == 1;
+    }
+    IdVector<MacroId, bool> first(task_.macros().size(), false);
+    for (const MacroId m : task_.macros().ids()) {
+      const std::vector<AtomId>& adds = task_.macro(m).relaxed_adds;
+      first[m] = in_plan[m] && std::any_of(adds.begin(), adds.end(), [&](AtomId a) { return wanted[a]; });
+    }
+    *marked = std::move(first);
+  }
   return size;
 }
 

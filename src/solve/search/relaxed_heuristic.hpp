@@ -19,9 +19,13 @@ class RelaxedHeuristic {
 
   // nullopt if the relaxation cannot reach `goals` from `s`.
   std::optional<std::uint64_t> h_add(const State& s, const std::vector<ground::Conjunction>& goals);
-  // The relaxed plan's size (FF's heuristic); `helpful`, if given, marks its macros.
+  // Which macros relaxed_plan marks: all of the plan's, or FF's helpful actions (those of the
+  // plan's that add what it wants at its first layer: a goal atom, or a need of a plan macro
+  // one step from applicable).
+  enum class Marks { kWholePlan, kFirstLayer };
+  // The relaxed plan's size (FF's heuristic); `marked`, if given, marks its macros as asked.
   std::optional<std::uint64_t> relaxed_plan(const State& s, const std::vector<ground::Conjunction>& goals,
-                                            IdVector<MacroId, bool>* helpful);
+                                            IdVector<MacroId, bool>* marked, Marks marks = Marks::kWholePlan);
 
  private:
   static constexpr std::uint64_t kInfinite = UINT64_MAX / 4;

@@ -1,7 +1,9 @@
 #include "dartplan/solve/sequential_search.hpp"
 
+
 #include "goal_groups.hpp"
 #include "greedy_search.hpp"
+#include "interleaved_planner.hpp"
 #include "macro_task.hpp"
 #include "relaxed_heuristic.hpp"
 
@@ -12,6 +14,10 @@ using search::Guidance;
 using search::MacroId;
 
 namespace {
+
+// A group's timed search gives up after this many expansions (measured on routes of 3-8 loops:
+// the groups that weave in do so within a few hundred; the others are planned after everything).
+constexpr std::size_t kExpansionsPerGroup = 3000;
 
 // All goals at once for half the time; then, where the goal is one conjunction, goal group
 // after goal group (goal_groups.hpp) in the rest.
@@ -52,6 +58,39 @@ std::optional<std::vector<ground::ActionId>> find_sequential_plan(const ground::
                                                                    const SequentialSearchLimits& limits) {
   if (!search::MacroTask::searchable(task) || task.goal.empty()) return std::nullopt;
   return run(task, limits);
+}
+
+std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, std::int64_t epsilon_units,
+                                               const SequentialSearchLimits& limits) {
+  if (!search::MacroTask::searchable(task) || task.goal.size() != 1) return std::nullopt;
+  const std::vector<search::ObjectGroup> groups = search::goal_groups(task, task.goal.front());
+  if (groups.size() < 2) return std::nullopt;
+  // Which group goes first matters as in any prioritized planning: the goal's order, the
+  // order in which the groups' solo plans get in each other's way least (followers together),
+  // and that one reversed; the shortest plan wins.
+  const auto start = std::chrono::steady_clock::now();
+  auto left = [&] { return limits.seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  std::vector<std::vector<search::ObjectGroup>> orders{groups};
+  {
+    const search::MacroTask macros(task);
+    search::RelaxedHeuristic heuristic(macros);
+    const auto until = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(limits.seconds / 4));
+    if (const auto solo = search::separable_solo_plans(macros, heuristic, groups, macros.initial_state(),
+                                                       {until, limits.max_states, limits.interrupted})) {
+      std::vector<search::ObjectGroup>& ordered = orders.emplace_back();
+      for (const std::size_t g : search::least_interfering_order(macros, *solo)) ordered.push_back(groups[g]);
+      orders.emplace_back(ordered.rbegin(), ordered.rend());
+    }
+  }
+  std::optional<TimedPlan> best;
+  for (std::size_t i = 0; i < orders.size() && left() > 0; ++i) {
+    const double share = left() / static_cast<double>(orders.size() - i);
+    std::optional<TimedPlan> plan =
+        search::interleaved_plan(task, orders[i], epsilon_units, {share, kExpansionsPerGroup, limits.interrupted});
+    if (plan && (!best || plan->makespan < best->makespan)) best = std::move(plan);
+  }
+  return best;
 }
 
 }  // namespace dartplan::solve

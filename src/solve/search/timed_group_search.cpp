@@ -1,0 +1,491 @@
+#include "timed_group_search.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <queue>
+#include <tuple>
+#include <unordered_map>
+
+namespace dartplan::solve::search {
+
+using ground::ActionId;
+using ground::AtomId;
+
+namespace {
+
+// The atom must be written to `value` at a time ≤ `deadline`: a placed happening needs it.
+struct Obligation {
+  AtomId atom;
+  bool value;
+  std::int64_t deadline;
+  auto operator<=>(const Obligation&) const = default;
+};
+
+// The search's own path, as the timeline's sink: what its placed executions write, need and
+// touch, by atom.
+class PathOverlay {
+ public:
+  struct Lists {
+    std::vector<AtomWrite> writes;
+    std::vector<AtomNeed> needs;
+    std::vector<AtomTouchAt> touches;
+  };
+
+  void add_execution(ActionId id, std::int64_t start, std::int64_t end) { executions_[id.index()].emplace_back(start, end); }
+  void add_need(AtomId atom, AtomNeed need) { by_atom_[atom.index()].needs.push_back(need); }
+  void add_write(AtomId atom, AtomWrite write) { by_atom_[atom.index()].writes.push_back(write); }
+  void add_touch(AtomId atom, AtomTouchAt touch) { by_atom_[atom.index()].touches.push_back(touch); }
+
+  const Lists* lists(AtomId atom) const {
+    const auto it = by_atom_.find(atom.index());
+    return it == by_atom_.end() ? nullptr : &it->second;
+  }
+  const std::vector<std::pair<std::int64_t, std::int64_t>>* executions(ActionId id) const {
+    const auto it = executions_.find(id.index());
+    return it == executions_.end() ? nullptr : &it->second;
+  }
+  // The atoms the path writes, with the value of its last write (by time).
+  std::vector<std::pair<AtomId, bool>> own_state() const {
+    std::vector<std::pair<AtomId, bool>> out;
+    for (const auto& [atom, lists] : by_atom_) {
+      if (lists.writes.empty()) continue;
+      const auto last = std::max_element(lists.writes.begin(), lists.writes.end(),
+                                         [](const AtomWrite& a, const AtomWrite& b) { return a.time < b.time; });
+      out.emplace_back(AtomId{atom}, last->value);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+ private:
+  std::unordered_map<std::size_t, Lists> by_atom_;
+  std::unordered_map<std::size_t, std::vector<std::pair<std::int64_t, std::int64_t>>> executions_;
+};
+
+// The timeline and the path together.
+class View {
+ public:
+  View(const Timeline& base, const PathOverlay& path) : base_(base), path_(path) {}
+
+  bool value(AtomId atom, std::int64_t x) const {
+    std::optional<AtomWrite> latest;
+    const std::vector<AtomWrite>& writes = base_.writes(atom);
+    const auto after = std::upper_bound(writes.begin(), writes.end(), x, [](std::int64_t t, const AtomWrite& w) { return t < w.time; });
+    if (after != writes.begin()) latest = *std::prev(after);
+    if (const PathOverlay::Lists* own = path_.lists(atom)) {
+      for (const AtomWrite& w : own->writes) {
+        if (w.time <= x && (!latest || w.time >= latest->time)) latest = w;
+      }
+    }
+    return latest ? latest->value : base_.initially(atom);
+  }
+  // The earliest write of the atom after time x; kForever + 1 if none.
+  std::int64_t next_write_after(AtomId atom, std::int64_t x) const {
+    std::int64_t next = kForever + 1;
+    const std::vector<AtomWrite>& writes = base_.writes(atom);
+    const auto after = std::upper_bound(writes.begin(), writes.end(), x, [](std::int64_t t, const AtomWrite& w) { return t < w.time; });
+    if (after != writes.end()) next = after->time;
+    if (const PathOverlay::Lists* own = path_.lists(atom)) {
+      for (const AtomWrite& w : own->writes) {
+        if (w.time > x) next = std::min(next, w.time);
+      }
+    }
+    return next;
+  }
+  // Some write in [from, to] sets the atom other than `value`.
+  bool written_otherwise(AtomId atom, std::int64_t from, std::int64_t to, bool value) const {
+    if (from > to) return false;
+    const std::vector<AtomWrite>& writes = base_.writes(atom);
+    auto it = std::lower_bound(writes.begin(), writes.end(), from, [](const AtomWrite& w, std::int64_t t) { return w.time < t; });
+    for (; it != writes.end() && it->time <= to; ++it) {
+      if (it->value != value) return true;
+    }
+    if (const PathOverlay::Lists* own = path_.lists(atom)) {
+      for (const AtomWrite& w : own->writes) {
+        if (w.time >= from && w.time <= to && w.value != value) return true;
+      }
+    }
+    return false;
+  }
+  template <class Visit>
+  void for_each_need(AtomId atom, Visit visit) const {
+    for (const AtomNeed& n : base_.needs(atom)) visit(n);
+    if (const PathOverlay::Lists* own = path_.lists(atom)) {
+      for (const AtomNeed& n : own->needs) visit(n);
+    }
+  }
+  // Some touch of the atom less than ε from `at` interferes with `roles`.
+  bool interferes_near(AtomId atom, std::int64_t at, std::uint8_t roles) const {
+    const std::int64_t eps = base_.epsilon();
+    const std::vector<AtomTouchAt>& touches = base_.touches(atom);
+    auto it = std::lower_bound(touches.begin(), touches.end(), at - eps + 1,
+                               [](const AtomTouchAt& t, std::int64_t x) { return t.time < x; });
+    for (; it != touches.end() && it->time < at + eps; ++it) {
+      if (ground::touches_interfere(roles, it->roles)) return true;
+    }
+    if (const PathOverlay::Lists* own = path_.lists(atom)) {
+      for (const AtomTouchAt& t : own->touches) {
+        if (t.time > at - eps && t.time < at + eps && ground::touches_interfere(roles, t.roles)) return true;
+      }
+    }
+    return false;
+  }
+  // An execution of the action, placed or on the path, that [start, end] would overlap or come
+  // within ε of.
+  bool overlaps_itself(ActionId id, std::int64_t start, std::int64_t end) const {
+    const std::int64_t eps = base_.epsilon();
+    auto clash = [&](const std::pair<std::int64_t, std::int64_t>& other) {
+      return !(start >= other.second + eps || end + eps <= other.first);
+    };
+    const auto& placed = base_.executions(id);
+    if (std::any_of(placed.begin(), placed.end(), clash)) return true;
+    const auto* own = path_.executions(id);
+    return own != nullptr && std::any_of(own->begin(), own->end(), clash);
+  }
+  // Times at which whether the action fits may change: writes, touches and needs' ends on
+  // its atoms, and the ends of its other executions.
+  void event_times(AtomId atom, std::vector<std::int64_t>& out) const {
+    for (const AtomWrite& w : base_.writes(atom)) out.push_back(w.time);
+    for (const AtomTouchAt& t : base_.touches(atom)) out.push_back(t.time);
+    for (const AtomNeed& n : base_.needs(atom)) {
+      if (n.to < kForever) out.push_back(n.to);
+    }
+    if (const PathOverlay::Lists* own = path_.lists(atom)) {
+      for (const AtomWrite& w : own->writes) out.push_back(w.time);
+      for (const AtomTouchAt& t : own->touches) out.push_back(t.time);
+    }
+  }
+
+  const Timeline& base() const { return base_; }
+
+ private:
+  const Timeline& base_;
+  const PathOverlay& path_;
+};
+
+// Whether the action fits at `start` given the path and its obligations: the obligations after
+// it if so.
+std::optional<std::vector<Obligation>> fits(const View& view, ActionId id, std::int64_t start,
+                                            const std::vector<Obligation>& obligations) {
+  const Timeline& base = view.base();
+  const ActionShape& shape = base.shape(id);
+  const ground::GroundAction& action = base.task().action(id);
+  const std::int64_t end = start + shape.duration;
+  if (view.overlaps_itself(id, start, end)) return std::nullopt;
+  // ε-separation from every interfering touch.
+  for (const ground::AtomTouch& t : base.touches_of(action.start)) {
+    if (view.interferes_near(t.atom, start, t.roles)) return std::nullopt;
+  }
+  if (shape.durative) {
+    for (const ground::AtomTouch& t : base.touches_of(action.end)) {
+      if (view.interferes_near(t.atom, end, t.roles)) return std::nullopt;
+    }
+  }
+  // Conditions: at start in the state before it; the invariant from the start's own writes on;
+  // at end in the state before the end.
+  for (const ground::Literal& l : shape.start_needs) {
+    if (view.value(l.atom, start - 1) != l.positive) return std::nullopt;
+  }
+  auto after_start = [&](AtomId atom, std::int64_t x) {
+    for (const auto& [a, v] : shape.start_writes) {
+      if (a == atom && view.next_write_after(atom, start) > x) return v;
+    }
+    return view.value(atom, x);
+  };
+  if (shape.durative) {
+    for (const ground::Literal& l : shape.invariant) {
+      if (after_start(l.atom, start) != l.positive || view.written_otherwise(l.atom, start + 1, end - 1, l.positive)) {
+        return std::nullopt;
+      }
+    }
+    for (const ground::Literal& l : shape.end_needs) {
+      if (after_start(l.atom, end - 1) != l.positive) return std::nullopt;
+    }
+  }
+  // Writes: until the next write of the atom, nothing may need it otherwise — unless the need
+  // starts later and the path can still write it back in time (an obligation).
+  std::vector<Obligation> out;
+  for (const Obligation& o : obligations) {
+    const bool kept_by_start = std::any_of(shape.start_writes.begin(), shape.start_writes.end(), [&](const auto& w) {
+      return w.first == o.atom && w.second == o.value && start <= o.deadline;
+    });
+    const bool kept_by_end = shape.durative && std::any_of(shape.end_writes.begin(), shape.end_writes.end(), [&](const auto& w) {
+      return w.first == o.atom && w.second == o.value && end <= o.deadline;
+    });
+    if (!kept_by_start && !kept_by_end) out.push_back(o);
+  }
+  bool broken = false;
+  auto check_write = [&](AtomId atom, bool value, std::int64_t at, std::int64_t until) {
+    view.for_each_need(atom, [&](const AtomNeed& n) {
+      if (broken || n.value == value || n.to < at || n.from >= until) return;
+      if (n.from <= at) {
+        broken = true;  // needed otherwise right now
+        return;
+      }
+      out.push_back({atom, n.value, n.from});
+    });
+  };
+  for (const auto& [atom, value] : shape.start_writes) {
+    std::int64_t until = view.next_write_after(atom, start);
+    for (const auto& [a, v] : shape.end_writes) {
+      if (a == atom && shape.durative) until = std::min(until, end);
+    }
+    check_write(atom, value, start, until);
+  }
+  if (shape.durative) {
+    for (const auto& [atom, value] : shape.end_writes) check_write(atom, value, end, view.next_write_after(atom, end));
+  }
+  if (broken) return std::nullopt;
+  // The next action starts no earlier than this one: what must be written before cannot be.
+  for (const Obligation& o : out) {
+    if (o.deadline < start) return std::nullopt;
+  }
+  // Of two owed writes of one atom and value, the earlier deadline is the one that matters.
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end(),
+                        [](const Obligation& a, const Obligation& b) { return a.atom == b.atom && a.value == b.value; }),
+            out.end());
+  return out;
+}
+
+// A* on time: the time the path ends plus the relaxed time still needed. (Weights over 1 were
+// tried on routes of 3-8 loops: fewer expansions, longer plans, no fewer failures.)
+constexpr std::int64_t kRemainingWeight = 1;
+
+struct Fit {
+  std::int64_t start;
+  std::vector<Obligation> obligations;
+};
+
+// The starts ≥ not_before at which the action fits, as safe-interval planning takes them: the
+// earliest of each run of times at which it fits with the same obligations after it (a later
+// run may owe less: a train waiting on its siding until the opposing one has passed, instead of
+// entering the single track at once and owing its leaving). At most `most` of them.
+std::vector<Fit> fits_by_interval(const View& view, ActionId id, std::int64_t not_before,
+                                  const std::vector<Obligation>& obligations, std::size_t most) {
+  const Timeline& base = view.base();
+  const ActionShape& shape = base.shape(id);
+  const ground::GroundAction& action = base.task().action(id);
+  std::vector<std::int64_t> events;
+  for (const ground::AtomTouch& t : base.touches_of(action.start)) view.event_times(t.atom, events);
+  if (shape.durative) {
+    for (const ground::AtomTouch& t : base.touches_of(action.end)) view.event_times(t.atom, events);
+  }
+  for (const auto& [s, e] : base.executions(id)) events.push_back(e);
+  const std::int64_t eps = base.epsilon();
+  const std::int64_t d = shape.duration;
+  std::vector<std::int64_t> candidates{not_before};
+  for (const std::int64_t x : events) {
+    for (const std::int64_t c : {x + eps, x + eps - d, x + 1, x + 1 - d}) {
+      if (c > not_before) candidates.push_back(c);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  constexpr std::size_t kMaxTries = 4000;
+  std::vector<Fit> out;
+  bool in_run = false;
+  for (std::size_t i = 0; i < candidates.size() && i < kMaxTries && out.size() < most; ++i) {
+    std::optional<std::vector<Obligation>> after = fits(view, id, candidates[i], obligations);
+    if (!after) {
+      in_run = false;
+      continue;
+    }
+    if (in_run && out.back().obligations == *after) continue;
+    // A later run that owes more than an earlier one is no better than waiting within it.
+    const bool owes_more = !out.empty() && std::includes(after->begin(), after->end(), out.back().obligations.begin(),
+                                                         out.back().obligations.end()) &&
+                           after->size() > out.back().obligations.size();
+    in_run = true;
+    if (owes_more) continue;
+    out.push_back({candidates[i], std::move(*after)});
+    if (out.back().obligations.empty()) break;  // nothing later can owe less
+  }
+  return out;
+}
+
+// The path's actions start in order but may overlap (a turnout thrown while the train drives):
+// everything they do is in the view, so each is checked against the others as against the
+// timeline.
+struct Node {
+  std::optional<std::size_t> parent;
+  ActionId action;
+  std::int64_t start = 0;   // also the earliest start of the next action
+  std::int64_t finish = 0;  // the latest end on the path
+  std::vector<Obligation> obligations;
+};
+
+std::vector<PlacedAction> path_to(const std::vector<Node>& nodes, std::size_t n) {
+  std::vector<PlacedAction> out;
+  for (std::optional<std::size_t> at = n; at && nodes[*at].parent; at = nodes[*at].parent) {
+    out.push_back({nodes[*at].action, nodes[*at].start});
+  }
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+PathOverlay overlay_of(const Timeline& base, const std::vector<PlacedAction>& path) {
+  PathOverlay overlay;
+  for (const PlacedAction& p : path) emit_execution(base.task(), base.shape(p.action), base.all_touches(), p.action, p.start, overlay);
+  return overlay;
+}
+
+// The state the heuristic sees at time x: the path's own atoms as it left them, every other
+// atom true if the timeline makes it true at some time from x on (optimistic).
+State estimate_state(const Timeline& base, const std::vector<std::pair<AtomId, bool>>& own, std::int64_t x) {
+  State s((base.task().atoms.size() + 63) / 64, 0);
+  for (const AtomId a : base.task().atoms.ids()) {
+    if (base.true_at_or_after(a, x)) set(s, a, true);
+  }
+  for (const auto& [atom, value] : own) set(s, atom, value);
+  return s;
+}
+
+bool goal_reached(const View& view, const std::vector<ground::Literal>& goals) {
+  return std::all_of(goals.begin(), goals.end(), [&](const ground::Literal& l) { return view.value(l.atom, kForever) == l.positive; });
+}
+
+bool out_of_limits(const TimedGroupLimits& limits) {
+  return std::chrono::steady_clock::now() > limits.deadline || (limits.interrupted != nullptr && limits.interrupted->load());
+}
+
+}  // namespace
+
+namespace {
+
+// One group's search: nodes, the best time per own state and obligations, the open list.
+class GroupSearch {
+ public:
+  GroupSearch(const Timeline& timeline, const MacroTask& macros, RelaxedHeuristic& heuristic, RelaxedDuration& remaining,
+              const std::vector<ground::Literal>& goals)
+      : timeline_(timeline), macros_(macros), heuristic_(heuristic), remaining_(remaining),
+        goal_{ground::Conjunction{goals, {}}} {}
+
+  // With helpful actions first; where that runs out of nodes (a train that must step aside
+  // into a siding its relaxed plan does not need), again with every applicable action.
+  std::optional<std::vector<PlacedAction>> run(std::int64_t not_before, const TimedGroupLimits& limits) {
+    if (auto path = run_once(not_before, limits)) return path;
+    if (!open_.empty() || out_of_limits(limits)) return std::nullopt;
+    nodes_.clear();
+    best_.clear();
+    every_successor_ = true;
+    return run_once(not_before, limits);
+  }
+
+ private:
+  std::optional<std::vector<PlacedAction>> run_once(std::int64_t not_before, const TimedGroupLimits& limits) {
+    nodes_.push_back({std::nullopt, ActionId{}, not_before, not_before, {}});
+    open_.emplace(not_before, 0, 0);
+    for (std::size_t expanded = 0; !open_.empty() && expanded < limits.max_expansions; ++expanded) {
+      const std::size_t n = std::get<2>(open_.top());
+      open_.pop();
+      if ((expanded & 15U) == 0 && out_of_limits(limits)) return std::nullopt;
+      if (std::optional<std::vector<PlacedAction>> done = expand(n)) return done;
+    }
+    return std::nullopt;
+  }
+
+  // Expands node n; its path if it reaches the goal with nothing owed.
+  std::optional<std::vector<PlacedAction>> expand(std::size_t n) {
+    const std::vector<PlacedAction> path = path_to(nodes_, n);
+    const PathOverlay overlay = overlay_of(timeline_, path);
+    const View view(timeline_, overlay);
+    if (nodes_[n].obligations.empty() && goal_reached(view, goal_.front().literals)) return path;
+    const State state = estimate_state(timeline_, overlay.own_state(), nodes_[n].start);
+    IdVector<MacroId, bool> helpful;
+    const std::optional<std::uint64_t> count =
+        heuristic_.relaxed_plan(state, goal_, &helpful, RelaxedHeuristic::Marks::kFirstLayer);
+    if (!count) return std::nullopt;
+    for (const MacroId m : successors(state, helpful, nodes_[n])) {
+      const ActionId id = macros_.macro(m).action;
+      for (Fit& fit : fits_by_interval(view, id, nodes_[n].start, nodes_[n].obligations, kIntervalsPerAction)) {
+        add_child(n, path, id, std::move(fit), *count);
+      }
+    }
+    return std::nullopt;
+  }
+
+  // FF's helpful actions among the applicable ones, and those that write back what is owed;
+  // every applicable one where neither is. In the second round (every_successor_), also those
+  // that touch what the node's action touched: stepping aside, setting the turnout one is at.
+  std::vector<MacroId> successors(const State& state, const IdVector<MacroId, bool>& helpful, const Node& node) const {
+    const std::vector<Obligation>& owed = node.obligations;
+    std::vector<MacroId> all = macros_.applicable(state);
+    auto pays = [&](MacroId m) {
+      const ActionShape& shape = timeline_.shape(macros_.macro(m).action);
+      auto writes = [&](const Obligation& o, const std::vector<std::pair<AtomId, bool>>& list) {
+        return std::any_of(list.begin(), list.end(), [&](const auto& w) { return w.first == o.atom && w.second == o.value; });
+      };
+      return std::any_of(owed.begin(), owed.end(),
+                         [&](const Obligation& o) { return writes(o, shape.start_writes) || writes(o, shape.end_writes); });
+    };
+    std::vector<bool> near(timeline_.task().atoms.size(), false);
+    if (every_successor_ && node.parent) {
+      const ground::GroundAction& last = timeline_.task().action(node.action);
+      for (const ground::HappeningId h : {last.start, last.end}) {
+        for (const ground::AtomTouch& t : timeline_.touches_of(h)) near[t.atom.index()] = true;
+      }
+    }
+    auto touches_near = [&](MacroId m) {
+      const ground::GroundAction& action = timeline_.task().action(macros_.macro(m).action);
+      for (const ground::HappeningId h : {action.start, action.end}) {
+        for (const ground::AtomTouch& t : timeline_.touches_of(h)) {
+          if (near[t.atom.index()]) return true;
+        }
+      }
+      return false;
+    };
+    std::vector<MacroId> preferred;
+    std::copy_if(all.begin(), all.end(), std::back_inserter(preferred),
+                 [&](MacroId m) { return helpful[m] || pays(m) || (every_successor_ && touches_near(m)); });
+    return preferred.empty() ? all : preferred;
+  }
+
+  void add_child(std::size_t n, const std::vector<PlacedAction>& path, ActionId id, Fit fit, std::uint64_t parent_count) {
+    const std::int64_t finish = std::max(nodes_[n].finish, fit.start + timeline_.shape(id).duration);
+    std::vector<PlacedAction> child_path = path;
+    child_path.push_back({id, fit.start});
+    const std::vector<std::pair<AtomId, bool>> own = overlay_of(timeline_, child_path).own_state();
+    // The key: what the path changed for good (a turnout thrown and thrown back is no change).
+    std::vector<std::pair<AtomId, bool>> changed;
+    std::copy_if(own.begin(), own.end(), std::back_inserter(changed),
+                 [&](const auto& w) { return timeline_.value(w.first, fit.start) != w.second; });
+    auto key = std::make_pair(std::move(changed), fit.obligations);
+    const auto seen = best_.find(key);
+    if (seen != best_.end() && seen->second <= fit.start) return;
+    const std::optional<std::int64_t> left = remaining_.time_to_goal(estimate_state(timeline_, own, fit.start), goal_);
+    if (!left) return;
+    best_[std::move(key)] = fit.start;
+    // Ties go to fewer actions left (the parent's FF count) and less owed.
+    const std::uint64_t count = parent_count + fit.obligations.size();
+    nodes_.push_back({n, id, fit.start, finish, std::move(fit.obligations)});
+    open_.emplace(finish + kRemainingWeight * *left, count, nodes_.size() - 1);
+  }
+
+  static constexpr std::size_t kIntervalsPerAction = 3;
+
+  const Timeline& timeline_;
+  const MacroTask& macros_;
+  RelaxedHeuristic& heuristic_;
+  RelaxedDuration& remaining_;
+  const std::vector<ground::Conjunction> goal_;
+  std::vector<Node> nodes_;
+  bool every_successor_ = false;
+  // By own state and obligations: the earliest start a node had them with (a later one is
+  // dominated: it could have waited).
+  std::map<std::pair<std::vector<std::pair<AtomId, bool>>, std::vector<Obligation>>, std::int64_t> best_;
+  using Entry = std::tuple<std::int64_t, std::uint64_t, std::size_t>;  // time + remaining, count, node
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
+};
+
+}  // namespace
+
+std::optional<std::vector<PlacedAction>> plan_group(const Timeline& timeline, const MacroTask& macros,
+                                                    RelaxedHeuristic& heuristic, RelaxedDuration& remaining,
+                                                    const std::vector<ground::Literal>& goals, std::int64_t not_before,
+                                                    const TimedGroupLimits& limits) {
+  return GroupSearch(timeline, macros, heuristic, remaining, goals).run(not_before, limits);
+}
+
+}  // namespace dartplan::solve::search

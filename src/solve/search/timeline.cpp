@@ -1,0 +1,98 @@
+#include "timeline.hpp"
+
+#include <algorithm>
+
+namespace dartplan::solve::search {
+
+using ground::AtomId;
+
+namespace {
+
+std::vector<std::pair<AtomId, bool>> writes_of(const ground::EffectList& effects) {
+  std::vector<std::pair<AtomId, bool>> out;
+  for (const AtomId a : effects.deletes) {
+    if (std::find(effects.adds.begin(), effects.adds.end(), a) == effects.adds.end()) out.emplace_back(a, false);
+  }
+  for (const AtomId a : effects.adds) out.emplace_back(a, true);
+  return out;
+}
+
+template <class T>
+void insert_sorted(std::vector<T>& list, T item) {
+  const auto at = std::upper_bound(list.begin(), list.end(), item, [](const T& a, const T& b) { return a.time < b.time; });
+  list.insert(at, item);
+}
+
+}  // namespace
+
+Timeline::Timeline(const ground::GroundTask& task, std::int64_t epsilon_units)
+    : task_(task), epsilon_(epsilon_units), shapes_(task.actions.size()), usable_(task.actions.size(), false),
+      touches_by_happening_(ground::atom_touches(task)), initial_(task.atoms.size(), false), writes_(task.atoms.size()),
+      needs_(task.atoms.size()), touched_(task.atoms.size()), last_true_(task.atoms.size(), -1),
+      executions_(task.actions.size()) {
+  for (const AtomId a : task.initial_atoms) {
+    initial_[a] = true;
+    last_true_[a] = kForever;
+  }
+  const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
+  for (const ground::ActionId id : task.actions.ids()) {
+    const ground::GroundAction& action = task.action(id);
+    ActionShape& shape = shapes_[id];
+    usable_[id] = durations[id].usable;
+    shape.durative = action.durative;
+    shape.duration = action.durative ? durations[id].lower : 0;
+    shape.start_writes = writes_of(task.happening(action.start).effects);
+    shape.start_needs = task.happening(action.start).condition.literals;
+    if (!action.durative) continue;
+    shape.end_writes = writes_of(task.happening(action.end).effects);
+    shape.invariant = action.invariant.literals;
+    shape.end_needs = task.happening(action.end).condition.literals;
+  }
+}
+
+void Timeline::place(ground::ActionId id, std::int64_t start) {
+  emit_execution(task_, shapes_[id], touches_by_happening_, id, start, *this);
+}
+
+void Timeline::add_execution(ground::ActionId id, std::int64_t start, std::int64_t end) {
+  steps_.push_back({id, start, end - start});
+  executions_[id].emplace_back(start, end);
+  end_ = std::max(end_, end);
+}
+
+void Timeline::add_write(AtomId atom, AtomWrite write) {
+  std::vector<AtomWrite>& list = writes_[atom];
+  insert_sorted(list, write);
+  // The states between two writes have the earlier one's value; the last true such span ends
+  // where the next write begins.
+  std::int64_t last = list.back().value ? kForever : -1;
+  for (std::size_t i = list.size(); i-- > 0 && last == -1;) {
+    const bool before = i == 0 ? initial_[atom] : list[i - 1].value;
+    if (before) last = list[i].time - 1;
+  }
+  last_true_[atom] = last;
+}
+
+void Timeline::add_touch(AtomId atom, AtomTouchAt touch) { insert_sorted(touched_[atom], touch); }
+
+void Timeline::require_forever(const ground::Literal& literal) { add_need(literal.atom, {kForever, kForever, literal.positive}); }
+
+bool Timeline::value(AtomId atom, std::int64_t x) const {
+  const std::vector<AtomWrite>& list = writes_[atom];
+  const auto after = std::upper_bound(list.begin(), list.end(), x, [](std::int64_t t, const AtomWrite& w) { return t < w.time; });
+  if (after == list.begin()) return initial_[atom];
+  // Writes at one time agree (they would interfere otherwise); the last one stands.
+  return std::prev(after)->value;
+}
+
+bool Timeline::true_at_or_after(AtomId atom, std::int64_t x) const { return last_true_[atom] >= x; }
+
+TimedPlan Timeline::plan() const {
+  TimedPlan plan;
+  plan.steps = steps_;
+  std::stable_sort(plan.steps.begin(), plan.steps.end(), [](const TimedStep& a, const TimedStep& b) { return a.start < b.start; });
+  for (const TimedStep& s : plan.steps) plan.makespan = std::max(plan.makespan, s.start + s.duration);
+  return plan;
+}
+
+}  // namespace dartplan::solve::search

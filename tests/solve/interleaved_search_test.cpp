@@ -1,0 +1,76 @@
+// The interleaving search: goal groups woven into one timeline. Every plan it makes must pass
+// the validator as printed (it reasons about the timeline itself, so the validator is its
+// judge), and where trains meet head-on it must beat running them one after another.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "dartplan/ground/grounder.hpp"
+#include "dartplan/ground/simplifier.hpp"
+#include "dartplan/railway/generator.hpp"
+#include "dartplan/railway/pddl_writer.hpp"
+#include "dartplan/solve/plan_validation.hpp"
+#include "dartplan/solve/sequential_search.hpp"
+#include "support/pddl_fixtures.hpp"
+
+namespace dartplan::testing {
+namespace {
+
+struct Woven {
+  pddl::Domain domain;
+  pddl::Problem problem;
+  ground::GroundTask task;
+};
+
+std::unique_ptr<Woven> load(const std::string& problem_text) {
+  auto w = std::make_unique<Woven>();
+  w->domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  w->problem = pddl::parse_problem_text(w->domain, problem_text);
+  w->task = ground::simplify(ground::ground(w->domain, w->problem));
+  return w;
+}
+
+// No time limit in effect (10 minutes): what the search finds does not depend on the machine.
+const solve::SequentialSearchLimits kGenerous{600, 2'000'000, nullptr};
+
+// Random routes of 2-4 loops and 2-5 trains, some single-gauge loop tracks, every third with
+// disruptions (blocked trains, blocked tracks, slowdowns, an engine failure and its rescue):
+// every plan the interleaving search makes is valid as printed.
+TEST(InterleavedSearch, EveryPlanOnRandomRoutesIsValid) {
+  std::size_t woven = 0;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    railway::RouteParams params;
+    params.loops = 2 + seed % 3;
+    params.trains = 2 + (seed / 3) % 4;
+    params.stops = 1 + seed % 2;
+    params.seed = seed;
+    railway::Instance instance = railway::generate_route(params);
+    if (seed % 3 == 0) railway::add_disruptions(instance, {1, 1, 2, seed % 2}, seed);
+    const auto w = load(railway::write_problem(instance));
+    const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(w->task, 1, kGenerous);
+    if (!plan) continue;
+    ++woven;
+    const std::string problem = solve::validating_checker(w->domain, w->problem, w->task, Rational(1, 1000))(*plan);
+    EXPECT_EQ(problem, "") << "seed " << seed;
+  }
+  EXPECT_GE(woven, 20U);
+}
+
+// Two trains head-on through three loops: woven, the second one waits at a loop for the first
+// instead of starting when the first has arrived.
+TEST(InterleavedSearch, TrainsMeetingHeadOnPassAtALoop) {
+  railway::RouteParams params;
+  params.loops = 3;
+  params.trains = 2;
+  const auto w = load(railway::write_problem(railway::generate_route(params)));
+  const auto order = solve::find_sequential_plan(w->task, kGenerous);
+  ASSERT_TRUE(order);
+  const solve::TimedPlan sequential = solve::earliest_schedule(w->task, *order, 1);
+  const std::optional<solve::TimedPlan> woven = solve::find_interleaved_plan(w->task, 1, kGenerous);
+  ASSERT_TRUE(woven);
+  EXPECT_LT(woven->makespan * 4, sequential.makespan * 3) << woven->makespan << " vs " << sequential.makespan;
+}
+
+}  // namespace
+}  // namespace dartplan::testing
