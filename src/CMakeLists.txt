@@ -74,6 +74,8 @@ add_library(dartplan_solve
   solve/bounds/lower_bound.cpp
   solve/bounds/pair_lower_bound.cpp
   solve/decomposed_planner.cpp
+  solve/improve/large_neighbourhood_search.cpp
+  solve/improve/neighbourhoods.cpp
   solve/incumbent.cpp
   solve/plan_validation.cpp
   solve/planner.cpp

@@ -12,7 +12,7 @@ using ground::GroundAction;
 CausalEncoding::CausalEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver,
                                const EncodingOptions& options)
     : CountedEncoding(task, context, solver, options), eps_(context.int_val(options.epsilon_units)),
-      makespan_(context.int_val(0)), durations_(ground::unit_durations(task)),
+      makespan_(context.int_val(0)), free_makespan_(context.int_val(0)), durations_(ground::unit_durations(task)),
       touches_by_happening_(ground::atom_touches(task)) {
   touchers_.resize(task_.atoms.size());
   literals_.resize(2 * task_.atoms.size());
@@ -24,9 +24,12 @@ CausalEncoding::CausalEncoding(const ground::GroundTask& task, z3::context& cont
     initially_[literal_of(a, false)] = false;
   }
   prepare_conditions();
+  fixed_of_.resize(task_.actions.size());
 
   makespan_ = new_int("makespan");
   add(makespan_ >= 0);
+  free_makespan_ = options_.fixed.empty() ? makespan_ : new_int("free_makespan");
+  if (!options_.fixed.empty()) add(free_makespan_ >= 0 && makespan_ >= free_makespan_);
   goal_choices_.reserve(task_.goal.size());
   z3::expr_vector any(context_);
   for (std::size_t d = 0; d < task_.goal.size(); ++d) {
@@ -34,6 +37,61 @@ CausalEncoding::CausalEncoding(const ground::GroundTask& task, z3::context& cont
     any.push_back(goal_choices_.back());
   }
   add(any.empty() ? context_.bool_val(false) : z3::mk_or(any));
+  add_fixed_executions();
+}
+
+// The fixed executions as occurrences that are used at constant times, with their events filed
+// like the copies' and their conditions to be supported (by the producer that supports them in
+// the fixed part, or by a free copy).
+void CausalEncoding::add_fixed_executions() {
+  const EventId first_event = events_.next_id();
+  for (const FixedExecution& f : options_.fixed) {
+    const GroundAction& action = task_.action(f.action);
+    const std::int64_t end = action.durative ? f.start + f.duration : f.start;
+    const OccurrenceId id = occurrences_.next_id();
+    fixed_of_[f.action].push_back(id);
+    occurrences_.push_back({f.action, fixed_of_[f.action].size() - 1, context_.bool_val(true), context_.int_val(f.start),
+                            context_.int_val(end), std::make_pair(f.start, end)});
+    add(makespan_ >= context_.int_val(end));
+    events_.push_back({id, false});
+    if (action.durative) events_.push_back({id, true});
+  }
+  for (EventId e = first_event; e.index() < events_.size(); e = EventId{e.index() + 1}) register_event(e);
+  for (const OccurrenceId o : occurrences_.ids()) {
+    for (const ConditionTemplate& c : conditions_[occurrences_[o].action]) {
+      needs_.push_back({c.literal, o, &c, occurrences_[o].used, context_.bool_val(false), 0, false, {}, std::nullopt, true});
+    }
+  }
+}
+
+std::int64_t CausalEncoding::fixed_time(EventId event) const {
+  const Occurrence& o = occurrence_of(event);
+  return events_[event].is_end ? o.fixed->second : o.fixed->first;
+}
+
+// Of the fixed producers of a fixed condition's literal, the latest at or before its first read
+// that no fixed opposer undoes before its last read (or the initial state); nullopt if none.
+std::optional<CausalEncoding::Producer> CausalEncoding::fixed_support_of(const Need& need) const {
+  const Occurrence& o = occurrences_[*need.occurrence];
+  const std::int64_t from = need.condition->from_end ? o.fixed->second : o.fixed->first;
+  const std::int64_t until = need.condition->until_end ? o.fixed->second : o.fixed->first;
+  const LiteralUse& use = literals_[need.literal];
+  std::optional<Producer> best;
+  std::int64_t best_time = -1;
+  if (initially_[need.literal]) best = Producer{};
+  for (const EventId y : use.producers) {
+    if (!is_fixed(y) || !may_support(need, y)) continue;
+    const std::int64_t t = fixed_time(y);
+    if (t <= from && t > best_time) {
+      best = Producer{y};
+      best_time = t;
+    }
+  }
+  if (!best) return std::nullopt;
+  for (const EventId z : use.opposers) {
+    if (is_fixed(z) && fixed_time(z) > best_time && fixed_time(z) < until) return std::nullopt;
+  }
+  return best;
 }
 
 const z3::expr& CausalEncoding::time(EventId event) const {
@@ -70,7 +128,8 @@ void CausalEncoding::add_step() {
   std::vector<ActionId> all;
   for (const ActionId a : task_.actions.ids()) {
     const bool never = !options_.earliest.empty() && options_.earliest[task_.action(a).end] == INT64_MAX;
-    if (durations_[a].usable && !never) all.push_back(a);
+    const bool free = options_.free_actions.empty() || options_.free_actions[a];
+    if (durations_[a].usable && !never && free) all.push_back(a);
   }
   add_copies(all);
 }
@@ -114,7 +173,11 @@ z3::expr_vector CausalEncoding::plan_literals(const std::vector<PlannedAction>& 
     parts.push_back(occurrences_[o].used && occurrences_[o].start >= at && occurrences_[o].start <= at);
   }
   for (const OccurrenceId o : occurrences_.ids()) {
-    if (!when[o]) parts.push_back(!occurrences_[o].used);
+    if (occurrences_[o].fixed) {
+      when[o] = occurrences_[o].fixed;
+    } else if (!when[o]) {
+      parts.push_back(!occurrences_[o].used);
+    }
   }
   auto event_time = [&](const Producer& producer) -> std::optional<std::int64_t> {
     if (!producer) return -1;
@@ -154,14 +217,15 @@ void CausalEncoding::add_copies(const std::vector<ActionId>& actions) {
   for (OccurrenceId o = first_new_occurrence; o.index() < occurrences_.size(); o = OccurrenceId{o.index() + 1}) {
     const Occurrence& occurrence = occurrences_[o];
     for (const ConditionTemplate& c : conditions_[occurrence.action]) {
-      needs_.push_back({c.literal, o, &c, occurrence.used, context_.bool_val(false), 0, false, {}});
+      needs_.push_back({c.literal, o, &c, occurrence.used, context_.bool_val(false), 0, false, {}, std::nullopt, false});
     }
   }
   if (!goal_encoded_) {
     goal_encoded_ = true;
     for (std::size_t d = 0; d < task_.goal.size(); ++d) {
       for (const ground::Literal& l : task_.goal[d].literals) {
-        needs_.push_back({literal_of(l), std::nullopt, nullptr, goal_choices_[d], context_.bool_val(false), 0, false, {}});
+        needs_.push_back({literal_of(l), std::nullopt, nullptr, goal_choices_[d], context_.bool_val(false), 0, false, {},
+                          std::nullopt, false});
       }
     }
   }
@@ -191,14 +255,20 @@ void CausalEncoding::add_occurrence(ActionId a) {
     add(end >= context_.int_val(earliest(action.end)));
   }
   add(z3::implies(used, makespan_ >= end));
+  if (!options_.fixed.empty()) add(z3::implies(used, free_makespan_ >= end));
   if (!copies_of_[a].empty()) {
     // Copies are used in order and do not overlap: copy k starts an ε after copy k-1 ended.
     const Occurrence& previous = occurrences_[copies_of_[a].back()];
     add(z3::implies(used, previous.used && start >= previous.end + eps_));
   }
+  for (const OccurrenceId f : fixed_of_[a]) {
+    // Nor do they overlap a fixed execution of the action.
+    const auto [s, e] = *occurrences_[f].fixed;
+    add(z3::implies(used, end + eps_ <= context_.int_val(s) || start >= context_.int_val(e) + eps_));
+  }
   const OccurrenceId id = occurrences_.next_id();
   copies_of_[a].push_back(id);
-  occurrences_.push_back({a, copies_of_[a].size() - 1, used, start, end});
+  occurrences_.push_back({a, copies_of_[a].size() - 1, used, start, end, std::nullopt});
   size_.occurrences += 1;
   events_.push_back({id, false});
   if (!action.durative) return;
@@ -228,10 +298,10 @@ void CausalEncoding::register_event(EventId event) {
     const bool adds = (t.roles & ground::kAdd) != 0;
     LiteralUse& made_true = literals_[literal_of(t.atom, adds)];
     LiteralUse& made_false = literals_[literal_of(t.atom, !adds)];
-    for (const Window& w : made_true.windows) keep_out(w, w.last_from, event);
+    for (Window& w : made_true.windows) keep_out(w, Bound::kLastFrom, event);
     made_true.producers.push_back(event);
     made_false.opposers.push_back(event);
-    for (const Window& w : made_false.windows) keep_out(w, w.until, event);
+    for (Window& w : made_false.windows) keep_out(w, Bound::kUntil, event);
   }
 }
 
@@ -239,6 +309,7 @@ void CausalEncoding::register_event(EventId event) {
 // deleting it) are ε apart if both happen. Copies of one action are ordered already.
 void CausalEncoding::separate(EventId event, EventId other, std::uint8_t roles, std::uint8_t other_roles) {
   if (!ground::touches_interfere(roles, other_roles)) return;
+  if (is_fixed(event) && is_fixed(other)) return;  // the fixed part is separated already
   const Occurrence& a = occurrence_of(event);
   const Occurrence& b = occurrence_of(other);
   if (a.action == b.action) return;
@@ -255,21 +326,33 @@ const CausalEncoding::Window& CausalEncoding::window(LiteralId literal, Producer
       std::to_string(literal.index()) + "_" + (producer ? std::to_string(producer->index()) : std::string("init"));
   use.window_of[producer] = use.windows.size();
   use.windows.push_back({producer, new_int("until" + tag), new_int("from" + tag)});
-  for (const EventId z : use.opposers) keep_out(use.windows.back(), use.windows.back().until, z);
-  for (const EventId y : use.producers) keep_out(use.windows.back(), use.windows.back().last_from, y);
+  for (const EventId z : use.opposers) keep_out(use.windows.back(), Bound::kUntil, z);
+  for (const EventId y : use.producers) keep_out(use.windows.back(), Bound::kLastFrom, y);
   return use.windows.back();
 }
 
 // `event` does not happen after the window's producer and before `bound`: an opposer before its
-// `until`, another producer before its `last_from`.
-void CausalEncoding::keep_out(const Window& w, const z3::expr& bound, EventId event) {
+// `until`, another producer before its `last_from`. Between fixed events that is a constant
+// bound on the window, of which only the tightest is kept.
+void CausalEncoding::keep_out(Window& w, Bound which, EventId event) {
+  const z3::expr& bound = which == Bound::kUntil ? w.until : w.last_from;
+  if (w.producer && *w.producer == event) return;
+  const bool fixed_producer = !w.producer || is_fixed(*w.producer);
+  if (fixed_producer && is_fixed(event)) {
+    const std::int64_t tz = fixed_time(event);
+    if (w.producer && tz <= fixed_time(*w.producer)) return;
+    std::int64_t& tightest = which == Bound::kUntil ? w.fixed_until : w.fixed_from;
+    if (tz >= tightest) return;
+    tightest = tz;
+    add(bound <= context_.int_val(tz));
+    return;
+  }
   const Occurrence& z = occurrence_of(event);
   const z3::expr& tz = time(event);
   if (!w.producer) {
     add(z3::implies(z.used, tz >= bound));
     return;
   }
-  if (*w.producer == event) return;
   const Occurrence& y = occurrence_of(*w.producer);
   add(z3::implies(y.used && z.used, tz <= time(*w.producer) || tz >= bound));
 }
@@ -313,11 +396,18 @@ void CausalEncoding::extend_support(Need& need) {
     options.push_back(choice);
     need.choices.emplace_back(producer, choice);
   };
-  if (first && initially_[need.literal]) supported_by(std::nullopt);
+  if (first && need.of_fixed) need.fixed_support = fixed_support_of(need);
+  // A fixed condition offers, of the fixed producers, only its support in the fixed part.
+  auto offered = [&](const Producer& producer) {
+    if (!need.of_fixed) return true;
+    const bool fixed = !producer || is_fixed(*producer);
+    return !fixed || (need.fixed_support && *need.fixed_support == producer);
+  };
+  if (first && initially_[need.literal] && offered(std::nullopt)) supported_by(std::nullopt);
   need.initial_seen = true;
   for (; need.producers_seen < use.producers.size(); ++need.producers_seen) {
     const EventId p = use.producers[need.producers_seen];
-    if (may_support(need, p)) supported_by(p);
+    if (may_support(need, p) && offered(p)) supported_by(p);
   }
   if (!first && options.empty()) return;
   const z3::expr open = new_bool("open" + tag + "_" + std::to_string(++extensions_));
@@ -336,7 +426,9 @@ z3::expr CausalEncoding::horizon_literal() {
 
 z3::expr CausalEncoding::at_most_actions(std::size_t n) const {
   z3::expr_vector used(context_);
-  for (const Occurrence& o : occurrences_) used.push_back(o.used);
+  for (const Occurrence& o : occurrences_) {
+    if (!o.fixed) used.push_back(o.used);
+  }
   return z3::atmost(used, static_cast<unsigned>(n));
 }
 

@@ -27,8 +27,10 @@ class CausalEncoding : public CountedEncoding {
   static constexpr const char* kName = "causal";
   static constexpr const char* kSummary =
       "copies of actions with supports and windows, no steps (long chains: routes through passing loops)";
-  // Plain STRIPS with negative conditions and duration bounds; it takes a plan as a warm start.
-  static Capabilities capabilities() { return {{}, true}; }
+  // Plain STRIPS with negative conditions and duration bounds; it takes a plan as a warm start,
+  // and executions held fixed (large-neighbourhood search): those are occurrences whose use and
+  // times are constants, and only the free actions get copies.
+  static Capabilities capabilities() { return {{}, true, true}; }
 
   CausalEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver, const EncodingOptions& options);
 
@@ -40,6 +42,7 @@ class CausalEncoding : public CountedEncoding {
   // Adds copies where the plan uses an action more often than there are copies.
   z3::expr_vector plan_literals(const std::vector<PlannedAction>& plan) override;
   const z3::expr& makespan() const override { return makespan_; }
+  const z3::expr& free_makespan() const override { return free_makespan_; }
   std::vector<ScheduledHappening> schedule(const z3::model& model) const override;
   z3::expr at_most_actions(std::size_t n) const override;
 
@@ -57,6 +60,8 @@ class CausalEncoding : public CountedEncoding {
     z3::expr used;
     z3::expr start;
     z3::expr end;  // == start for an instantaneous action
+    // A fixed execution: used, at these times (units); nullopt for a copy to be chosen.
+    std::optional<std::pair<std::int64_t, std::int64_t>> fixed;
   };
   struct Event {
     OccurrenceId occurrence;
@@ -76,6 +81,10 @@ class CausalEncoding : public CountedEncoding {
     Producer producer;
     z3::expr until;
     z3::expr last_from;
+    // For a fixed producer (or the initial state): the tightest constant bounds put on `until`
+    // and `last_from` by fixed opposers and producers after it, so far.
+    std::int64_t fixed_until = INT64_MAX;
+    std::int64_t fixed_from = INT64_MAX;
   };
   struct LiteralUse {
     std::vector<EventId> producers;  // events making it true
@@ -93,6 +102,10 @@ class CausalEncoding : public CountedEncoding {
     std::size_t producers_seen = 0;
     bool initial_seen = false;
     std::vector<std::pair<Producer, z3::expr>> choices;  // (producer, its `by` literal)
+    // A fixed execution's condition takes, of the fixed producers, only the one that supports
+    // it in the fixed part (nullopt inside: the initial state); free producers are all offered.
+    std::optional<Producer> fixed_support;
+    bool of_fixed = false;
   };
 
   static LiteralId literal_of(ground::AtomId atom, bool positive) {
@@ -103,12 +116,17 @@ class CausalEncoding : public CountedEncoding {
   const Occurrence& occurrence_of(EventId event) const { return occurrences_[events_[event].occurrence]; }
 
   void prepare_conditions();
+  void add_fixed_executions();
+  std::optional<Producer> fixed_support_of(const Need& need) const;
+  bool is_fixed(EventId event) const { return occurrence_of(event).fixed.has_value(); }
+  std::int64_t fixed_time(EventId event) const;
   void add_copies(const std::vector<ground::ActionId>& actions);
   void add_occurrence(ground::ActionId action);
   void register_event(EventId event);
   void separate(EventId event, EventId other, std::uint8_t roles, std::uint8_t other_roles);
   const Window& window(LiteralId literal, Producer producer);
-  void keep_out(const Window& w, const z3::expr& bound, EventId event);
+  enum class Bound { kUntil, kLastFrom };
+  void keep_out(Window& w, Bound bound, EventId event);
   bool may_support(const Need& need, EventId producer) const;
   void extend_support(Need& need);
   std::optional<std::int64_t> read_time(const Need& need,
@@ -116,12 +134,14 @@ class CausalEncoding : public CountedEncoding {
 
   z3::expr eps_;
   z3::expr makespan_;
+  z3::expr free_makespan_;
 
   IdVector<ground::ActionId, ground::UnitDuration> durations_;
   IdVector<ground::HappeningId, std::vector<ground::AtomTouch>> touches_by_happening_;
   IdVector<ground::ActionId, std::vector<ConditionTemplate>> conditions_;
   IdVector<LiteralId, bool> initially_;
-  IdVector<ground::ActionId, std::vector<OccurrenceId>> copies_of_;  // in copy order
+  IdVector<ground::ActionId, std::vector<OccurrenceId>> copies_of_;  // free copies, in copy order
+  IdVector<ground::ActionId, std::vector<OccurrenceId>> fixed_of_;   // fixed executions
 
   std::size_t copies_ = 0;  // every action has at least this many copies
   bool goal_encoded_ = false;

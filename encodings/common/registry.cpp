@@ -58,6 +58,9 @@ std::unique_ptr<Encoding> make_encoding(const std::string& name, const ground::G
     throw std::invalid_argument("unknown encoding '" + name + "' (known: " + known + ")");
   }
   require_supported(*info, task);
+  if ((!options.fixed.empty() || !options.free_actions.empty()) && !info->capabilities.fixed_executions) {
+    throw std::invalid_argument("the " + name + " encoding cannot hold executions fixed");
+  }
   return info->make(task, context, solver, options);
 }
 

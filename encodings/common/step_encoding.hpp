@@ -26,7 +26,7 @@ class StepEncoding : public CountedEncoding {
   StepEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver, const EncodingOptions& options);
 
   // Conditional effects at start and at end; no timed literals, no numeric fluents.
-  static Capabilities capabilities() { return {{ground::TaskFeature::kConditionalEffects}, false}; }
+  static Capabilities capabilities() { return {{ground::TaskFeature::kConditionalEffects}, false, false}; }
 
   void add_step() override;
   std::size_t steps() const override { return steps_; }

@@ -42,6 +42,11 @@ void ProgressLog::on_part(std::size_t index, std::size_t parts, const solve::Sol
                         steps_text(result.stats.horizon), result.stats.checks));
 }
 
+void ProgressLog::on_neighbourhood(const std::string& neighbourhood, std::int64_t bound, const std::string& result,
+                                   double /*seconds*/) {
+  log_.info(fmt::format("neighbourhood {{{}}}, makespan <= {}: {}", neighbourhood, units_text(bound), result));
+}
+
 void ProgressLog::on_plan(const solve::TimedPlan& plan, std::size_t horizon) {
   log_.info(fmt::format("plan with makespan {} ({} actions, {}), validated", units_text(plan.makespan),
                         plan.steps.size(), steps_text(horizon)));

@@ -27,6 +27,8 @@ class ProgressLog : public solve::SolveObserver {
   void on_parts(std::size_t parts) override;
   void on_part(std::size_t index, std::size_t parts, const solve::SolveResult& result) override;
   void on_plan(const solve::TimedPlan& plan, std::size_t horizon) override;
+  void on_neighbourhood(const std::string& neighbourhood, std::int64_t bound, const std::string& result,
+                        double seconds) override;
 
  private:
   io::Logger& log_;

@@ -35,7 +35,7 @@ std::optional<std::string> Incumbent::offer_solved(TimedPlan plan, std::size_t h
 }
 
 void Incumbent::adopt_seed() {
-  if (seed_) solved_ = seed_;
+  if (seed_ && (!solved_ || seed_->makespan < solved_->makespan)) solved_ = seed_;
 }
 
 SolveResult Incumbent::finish(Stop stop) {

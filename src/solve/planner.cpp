@@ -5,6 +5,7 @@
 #include "dartplan/core/alarm.hpp"
 #include "dartplan/solve/bound_prover.hpp"
 #include "deadline.hpp"
+#include "improve/large_neighbourhood_search.hpp"
 #include "incumbent.hpp"
 #include "search_seed.hpp"
 #include "smt/horizon_loop.hpp"
@@ -87,7 +88,14 @@ SolveResult Planner::solve() {
     // by 90 s): at the limit an alarm interrupts it.
     z3::context& context = context_->get();
     const Alarm alarm(std::max(0.0, deadline.remaining()), [this] { context_->interrupt(); });
-    HorizonLoop loop(task_, options_, context, deadline, incumbent, observer_, {epsilon, bounds.earliest});
+    encodings::EncodingOptions encoding_options;
+    encoding_options.epsilon_units = epsilon;
+    encoding_options.earliest = bounds.earliest;
+    LargeNeighbourhoodSearch lns(task_, options_, context, deadline, incumbent, observer_, encoding_options);
+    if (options_.lns_share > 0 && lns.applicable()) {
+      if (auto rejected = lns.run(deadline.elapsed() + options_.lns_share * deadline.remaining())) return finish(*rejected);
+    }
+    HorizonLoop loop(task_, options_, context, deadline, incumbent, observer_, encoding_options);
     return finish(loop.run());
   } catch (const z3::exception&) {
     // After an interrupt, Z3 calls may fail ("canceled", "no current model"): keep what we have.

@@ -206,3 +206,64 @@ INSTANTIATE_TEST_SUITE_P(Conformance, EveryEncoding, ::testing::ValuesIn(names()
 
 }  // namespace
 }  // namespace dartplan::testing
+
+namespace dartplan::testing {
+namespace {
+
+// Where an encoding declares fixed executions: the executions given are in every model as they
+// are, and the free actions fit around them (one machine: a job fixed from 1.0 to 4.0 leaves the
+// other no room before it, so it runs after: 7.001).
+class FixedExecutions : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FixedExecutions, HoldsThemAndFitsTheRestAround) {
+  const encodings::EncodingInfo& info = *encodings::find_encoding(GetParam());
+  const Fixture& shop = temporal_fixture("shared_resource");
+  const pddl::Domain domain = pddl::parse_domain_text(shop.domain);
+  const pddl::Problem problem = pddl::parse_problem_text(domain, shop.problem);
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  std::optional<ground::ActionId> first, second;
+  for (const ground::ActionId a : task.actions.ids()) {
+    const std::string name = ground::action_name(task, task.action(a));
+    if (name == "(run j1)") first = a;
+    if (name == "(run j2)") second = a;
+  }
+  ASSERT_TRUE(first && second);
+  encodings::EncodingOptions options;
+  options.fixed = {{*first, 1000, 3000}};
+  options.free_actions.assign(task.actions.size(), false);
+  options.free_actions[*second] = true;
+  z3::context context;
+  z3::solver solver(context);
+  if (!info.capabilities.fixed_executions) {
+    EXPECT_THROW((void)encodings::make_encoding(GetParam(), task, context, solver, options), std::invalid_argument);
+    return;
+  }
+  const auto encoding = encodings::make_encoding(GetParam(), task, context, solver, options);
+  encoding->add_step();
+  const z3::expr horizon = encoding->horizon_literal();
+  auto at_most = [&](std::int64_t units) {
+    const z3::expr guard = context.bool_const(("at_most_" + std::to_string(units)).c_str());
+    solver.add(z3::implies(guard, encoding->makespan() <= context.int_val(units)));
+    z3::expr_vector assumptions(context);
+    assumptions.push_back(horizon);
+    assumptions.push_back(guard);
+    return solver.check(assumptions);
+  };
+  EXPECT_EQ(at_most(7000), z3::unsat) << "the free job cannot go before the fixed one";
+  ASSERT_EQ(at_most(7001), z3::sat);
+  std::vector<std::pair<std::int64_t, std::string>> starts;
+  for (const encodings::ScheduledHappening& h : encoding->schedule(solver.get_model())) {
+    if (task.happening(h.happening).kind == ground::Happening::Kind::kStart) {
+      starts.emplace_back(h.time, ground::action_name(task, task.action(task.happening(h.happening).action)));
+    }
+  }
+  std::sort(starts.begin(), starts.end());
+  const std::vector<std::pair<std::int64_t, std::string>> expected{{1000, "(run j1)"}, {4001, "(run j2)"}};
+  EXPECT_EQ(starts, expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(Conformance, FixedExecutions, ::testing::ValuesIn(names()),
+                         [](const auto& param) { return test_name(param.param); });
+
+}  // namespace
+}  // namespace dartplan::testing

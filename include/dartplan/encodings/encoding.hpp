@@ -26,10 +26,23 @@ class UnsupportedTask : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An execution held fixed, at its time and with its duration (units): the rest of a plan, while
+// large-neighbourhood search asks for a better plan of a part of it.
+struct FixedExecution {
+  ground::ActionId action;
+  std::int64_t start = 0;
+  std::int64_t duration = 0;
+};
+
 struct EncodingOptions {
   std::int64_t epsilon_units = 1;  // ε in units of the resolution (at least 1)
   // By happening: no occurrence is earlier than this (units), INT64_MAX: none; empty: no bounds.
   IdVector<ground::HappeningId, std::int64_t> earliest;
+  // Executions in every model as they are; only the actions marked in `free_actions` (all, if it
+  // is empty) are encoded to be chosen. Only encodings with Capabilities::fixed_executions take
+  // either.
+  std::vector<FixedExecution> fixed;
+  IdVector<ground::ActionId, bool> free_actions;
 };
 
 // What an encoding can do beyond the interface's minimum, declared by each encoding class as
@@ -37,6 +50,7 @@ struct EncodingOptions {
 struct Capabilities {
   std::vector<ground::TaskFeature> features;  // the constructs of task_features.hpp it expresses
   bool warm_start = false;                    // plan_literals() works
+  bool fixed_executions = false;              // EncodingOptions::fixed and free_actions are honoured
 };
 
 // One happening of the plan the model describes: which, when (in units), at which step.
@@ -83,6 +97,9 @@ class Encoding {
   virtual z3::expr_vector plan_literals(const std::vector<PlannedAction>& plan);
   // The makespan (in units): the time of the last happening.
   virtual const z3::expr& makespan() const = 0;
+  // The time of the last happening of the free actions (units): with executions held fixed,
+  // how late the freed part of a plan ends; the makespan where nothing is fixed.
+  virtual const z3::expr& free_makespan() const { return makespan(); }
   virtual std::vector<ScheduledHappening> schedule(const z3::model& model) const = 0;
   // A constraint: at most `n` actions are started (or happen, if instantaneous) in the plan.
   virtual z3::expr at_most_actions(std::size_t n) const = 0;

@@ -20,8 +20,11 @@ class SolveObserver {
   virtual void on_encoded(std::size_t /*horizon*/, const encodings::EncodingSize& /*size*/, double /*seconds*/) {}
   virtual void on_check(std::size_t /*horizon*/, std::optional<std::int64_t> /*bound*/, const std::string& /*result*/,
                         const encodings::EncodingSize& /*size*/, double /*seconds*/) {}
-  // A validated plan, better than every one reported before (horizon 0: the sequential search's).
+  // A validated plan (horizon 0: a search's).
   virtual void on_plan(const TimedPlan& /*plan*/, std::size_t /*horizon*/) {}
+  // A check of large-neighbourhood search: the groups' objects it freed, the makespan asked for.
+  virtual void on_neighbourhood(const std::string& /*neighbourhood*/, std::int64_t /*bound*/,
+                                const std::string& /*result*/, double /*seconds*/) {}
   virtual void on_parts(std::size_t /*parts*/) {}
   virtual void on_part(std::size_t /*index*/, std::size_t /*parts*/, const SolveResult& /*result*/) {}
 };

@@ -38,6 +38,10 @@ struct SolveOptions {
   // the bound is tight (the published instances) one check proves the plan optimal; where it is
   // loose (routes through passing loops) proving so can cost more than finding a plan.
   double bound_probe_share = 0.1;
+  // The share of the time left after the searches that large-neighbourhood search gets, where
+  // it applies (an encoding holding executions fixed takes the task, the goal falls into groups
+  // by object); 0: none. The horizon loop has the rest.
+  double lns_share = 0.8;
   std::vector<std::pair<std::string, std::string>> z3_params;  // set on every solver (research)
   std::string dump_smt2;  // if set: write the formula of the last check there, assumptions asserted
   std::size_t threads = 0;  // for independent parts: 0 = one per core

@@ -15,12 +15,7 @@ using ground::AtomId;
 namespace {
 
 // The atom must be written to `value` at a time ≤ `deadline`: a placed happening needs it.
-struct Obligation {
-  AtomId atom;
-  bool value;
-  std::int64_t deadline;
-  auto operator<=>(const Obligation&) const = default;
-};
+using Obligation = Debt;
 
 // The search's own path, as the timeline's sink: what its placed executions write, need and
 // touch, by atom.
@@ -364,18 +359,21 @@ class GroupSearch {
 
   // With helpful actions first; where that runs out of nodes (a train that must step aside
   // into a siding its relaxed plan does not need), again with every applicable action.
-  std::optional<std::vector<PlacedAction>> run(std::int64_t not_before, const TimedGroupLimits& limits) {
-    if (auto path = run_once(not_before, limits)) return path;
+  std::optional<std::vector<PlacedAction>> run(std::int64_t not_before, const std::vector<Debt>& owed,
+                                               const TimedGroupLimits& limits) {
+    if (auto path = run_once(not_before, owed, limits)) return path;
     if (!open_.empty() || out_of_limits(limits)) return std::nullopt;
     nodes_.clear();
     best_.clear();
+    open_ = {};
     every_successor_ = true;
-    return run_once(not_before, limits);
+    return run_once(not_before, owed, limits);
   }
 
  private:
-  std::optional<std::vector<PlacedAction>> run_once(std::int64_t not_before, const TimedGroupLimits& limits) {
-    nodes_.push_back({std::nullopt, ActionId{}, not_before, not_before, {}});
+  std::optional<std::vector<PlacedAction>> run_once(std::int64_t not_before, const std::vector<Debt>& owed,
+                                                    const TimedGroupLimits& limits) {
+    nodes_.push_back({std::nullopt, ActionId{}, not_before, not_before, owed});
     open_.emplace(not_before, 0, 0);
     for (std::size_t expanded = 0; !open_.empty() && expanded < limits.max_expansions; ++expanded) {
       const std::size_t n = std::get<2>(open_.top());
@@ -485,7 +483,19 @@ std::optional<std::vector<PlacedAction>> plan_group(const Timeline& timeline, co
                                                     RelaxedHeuristic& heuristic, RelaxedDuration& remaining,
                                                     const std::vector<ground::Literal>& goals, std::int64_t not_before,
                                                     const TimedGroupLimits& limits) {
-  return GroupSearch(timeline, macros, heuristic, remaining, goals).run(not_before, limits);
+  // The timeline's debts this group can pay (it has an action writing the atom that way).
+  std::vector<Debt> owed;
+  for (const Debt& d : timeline.debts()) {
+    const bool payable = std::any_of(macros.macros().begin(), macros.macros().end(), [&](const MacroAction& m) {
+      const ActionShape& shape = timeline.shape(m.action);
+      auto writes = [&](const std::vector<std::pair<AtomId, bool>>& list) {
+        return std::find(list.begin(), list.end(), std::make_pair(d.atom, d.value)) != list.end();
+      };
+      return writes(shape.start_writes) || writes(shape.end_writes);
+    });
+    if (payable) owed.push_back(d);
+  }
+  return GroupSearch(timeline, macros, heuristic, remaining, goals).run(not_before, owed, limits);
 }
 
 }  // namespace dartplan::solve::search

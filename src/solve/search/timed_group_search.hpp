@@ -36,6 +36,8 @@ struct TimedGroupLimits {
 // The group's actions with their start times, in order; nullopt if none found within the
 // limits. `macros` holds the actions the group may use; no action starts before `not_before`.
 // Nodes go by the time their path ends plus the relaxed time still needed, then by FF's count.
+// The timeline's debts (what it needs and lacks, timeline.hpp) that the group can pay are its
+// obligations from the start: it must pay them, too.
 std::optional<std::vector<PlacedAction>> plan_group(const Timeline& timeline, const MacroTask& macros,
                                                     RelaxedHeuristic& heuristic, RelaxedDuration& remaining,
                                                     const std::vector<ground::Literal>& goals, std::int64_t not_before,

@@ -87,6 +87,23 @@ bool Timeline::value(AtomId atom, std::int64_t x) const {
 
 bool Timeline::true_at_or_after(AtomId atom, std::int64_t x) const { return last_true_[atom] >= x; }
 
+std::vector<Debt> Timeline::debts() const {
+  std::vector<Debt> out;
+  for (const AtomId atom : task_.atoms.ids()) {
+    for (const AtomNeed& n : needs_[atom]) {
+      bool met = value(atom, n.from) == n.value;
+      const std::vector<AtomWrite>& list = writes_[atom];
+      auto it = std::upper_bound(list.begin(), list.end(), n.from, [](std::int64_t t, const AtomWrite& w) { return t < w.time; });
+      for (; met && it != list.end() && it->time <= n.to; ++it) met = it->value == n.value;
+      if (!met) out.push_back({atom, n.value, n.from});
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end(), [](const Debt& a, const Debt& b) { return a.atom == b.atom && a.value == b.value; }),
+            out.end());
+  return out;
+}
+
 TimedPlan Timeline::plan() const {
   TimedPlan plan;
   plan.steps = steps_;

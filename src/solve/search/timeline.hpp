@@ -66,6 +66,16 @@ void emit_execution(const ground::GroundTask& task, const ActionShape& shape,
   for (const ground::Literal& l : shape.invariant) sink.add_need(l.atom, AtomNeed{start, end - 1, l.positive});
 }
 
+// What the placed happenings need and do not have: the atom must be written to `value` at a
+// time ≤ `deadline` (an execution that was removed, a train that left a point, is to be
+// replaced by one that does the same in time).
+struct Debt {
+  ground::AtomId atom;
+  bool value;
+  std::int64_t deadline;
+  auto operator<=>(const Debt&) const = default;
+};
+
 class Timeline {
  public:
   Timeline(const ground::GroundTask& task, std::int64_t epsilon_units);
@@ -90,6 +100,8 @@ class Timeline {
   bool value(ground::AtomId atom, std::int64_t x) const;
   // Whether the atom is true in some state at a time ≥ x (for optimistic estimates).
   bool true_at_or_after(ground::AtomId atom, std::int64_t x) const;
+  // The needs the placed writes do not meet (the first of each atom and value).
+  std::vector<Debt> debts() const;
   // The latest time of a placed happening (0 if none).
   std::int64_t end() const { return end_; }
 

@@ -33,11 +33,10 @@ Stop HorizonLoop::run() {
   }
   // Where the encoding can start from a given plan, the search's plan is the first answer, and
   // (assumed once) a model from which the solver's search goes on.
-  const std::optional<TimedPlan>& seed = incumbent_.seed();
-  if (seed && encodings::find_encoding(options_.encoding)->capabilities.warm_start) {
-    incumbent_.adopt_seed();
+  if (incumbent_.seed() && encodings::find_encoding(options_.encoding)->capabilities.warm_start) {
+    incumbent_.adopt_seed();  // unless large-neighbourhood search found better
     std::vector<encodings::PlannedAction> planned;
-    for (const TimedStep& step : seed->steps) planned.push_back({step.action, step.start});
+    for (const TimedStep& step : incumbent_.solved()->steps) planned.push_back({step.action, step.start});
     warm_start_ = encoding_->plan_literals(planned);
   }
   for (;;) {

@@ -75,7 +75,7 @@ std::string SolverSession::describe(z3::check_result result) const {
 StopReason SolverSession::unknown_reason() const {
   if (deadline_.interrupted()) return StopReason::kInterrupted;
   if (deadline_.passed() || last_unknown_ == "canceled" || last_unknown_ == "timeout") return StopReason::kTimeLimit;
-  if (last_unknown_.find("memory") != std::string::npos) return StopReason::kMemoryLimit;
+  if (last_unknown_.find("memory") != std::string::npos || last_unknown_ == "memout") return StopReason::kMemoryLimit;
   return StopReason::kSolverGaveUp;
 }
 

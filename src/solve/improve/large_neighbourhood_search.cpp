@@ -1,0 +1,185 @@
+#include "large_neighbourhood_search.hpp"
+
+#include <algorithm>
+
+#include "../smt/plan_extraction.hpp"
+#include "../smt/solver_session.hpp"
+#include "dartplan/encodings/registry.hpp"
+
+namespace dartplan::solve {
+
+namespace {
+
+// Whether the step is one of the fixed executions (a shared action may be both fixed and free).
+bool is_fixed_step(const std::vector<encodings::FixedExecution>& fixed, const TimedStep& step) {
+  return std::any_of(fixed.begin(), fixed.end(),
+                     [&](const encodings::FixedExecution& f) { return f.action == step.action && f.start == step.start; });
+}
+
+}  // namespace
+
+LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::unknown(const SolverSession& session) {
+  return session.unknown_reason() == StopReason::kMemoryLimit ? Result::kOutOfMemory : Result::kUnknown;
+}
+
+LargeNeighbourhoodSearch::LargeNeighbourhoodSearch(const ground::GroundTask& task, const SolveOptions& options,
+                                                   z3::context& context, const Deadline& deadline, Incumbent& incumbent,
+                                                   SolveObserver& observer, encodings::EncodingOptions base)
+    : task_(task), options_(options), context_(context), deadline_(deadline), incumbent_(incumbent), observer_(observer),
+      base_(std::move(base)), neighbourhoods_(task) {
+  for (const encodings::EncodingInfo& info : encodings::registered_encodings()) {
+    if (!info.capabilities.fixed_executions) continue;
+    try {
+      encodings::require_supported(info, task);
+    } catch (const encodings::UnsupportedTask&) {
+      continue;
+    }
+    encoding_ = &info;
+    break;
+  }
+}
+
+bool LargeNeighbourhoodSearch::applicable() const {
+  return encoding_ != nullptr && neighbourhoods_.groups() >= 2 && (incumbent_.seed() || incumbent_.solved());
+}
+
+const TimedPlan& LargeNeighbourhoodSearch::best() const {
+  const auto& seed = incumbent_.seed();
+  const auto& solved = incumbent_.solved();
+  if (seed && (!solved || seed->makespan < solved->makespan)) return *seed;
+  return *solved;
+}
+
+std::string LargeNeighbourhoodSearch::describe(const std::set<std::size_t>& neighbourhood) const {
+  std::string text;
+  for (const std::size_t g : neighbourhood) {
+    text += (text.empty() ? "" : " ") + task_.problem->objects[neighbourhoods_.objects()[g].index()].name;
+  }
+  return text;
+}
+
+std::optional<Stop> LargeNeighbourhoodSearch::run(double until) {
+  // A size starts with calls of 2 s; a call that times out doubles them (up to 16 s, then the
+  // size shrinks); a neighbourhood that holds nothing better is not tried again for this
+  // incumbent, and two of them in a row make the neighbourhoods bigger.
+  constexpr double kFirstCallSeconds = 2;
+  constexpr double kMaxCallSeconds = 16;
+  const std::size_t groups = neighbourhoods_.groups();
+  std::vector<double> call_seconds(groups + 1, kFirstCallSeconds);
+  std::size_t size = 1;
+  std::size_t no_better = 0;
+  std::set<std::set<std::size_t>> tabu;  // holding nothing better than the incumbent
+  std::optional<Stop> rejected;
+  while (deadline_.elapsed() < until && !deadline_.passed()) {
+    std::optional<std::set<std::size_t>> neighbourhood;
+    for (int attempt = 0; attempt < 20 && !neighbourhood; ++attempt) {
+      std::set<std::size_t> candidate = neighbourhoods_.choose(best(), size, random_);
+      if (tabu.count(candidate) == 0) neighbourhood = std::move(candidate);
+    }
+    if (!neighbourhood) {
+      if (size == groups) break;  // every neighbourhood of every size holds nothing better
+      ++size;
+      continue;
+    }
+    const double seconds = std::min(call_seconds[size], until - deadline_.elapsed());
+    const Result result = improve(*neighbourhood, seconds, rejected);
+    if (rejected) return rejected;
+    if (result == Result::kOutOfMemory) break;  // a smaller call would not fit either; the horizon loop says so
+    if (result == Result::kImproved) {
+      tabu.clear();
+      no_better = 0;
+    } else if (result == Result::kUnknown) {
+      if (call_seconds[size] < kMaxCallSeconds) {
+        call_seconds[size] *= 2;
+      } else if (size > 1) {
+        --size;
+      }
+    } else {
+      tabu.insert(*neighbourhood);
+      if (++no_better >= 2 && size < groups) {
+        ++size;
+        no_better = 0;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::set<std::size_t>& neighbourhood,
+                                                                   double seconds, std::optional<Stop>& rejected) {
+  const TimedPlan plan = best();
+  const std::vector<std::optional<std::size_t>> owner = neighbourhoods_.owners(plan);
+  encodings::EncodingOptions options = base_;
+  options.free_actions.assign(task_.actions.size(), false);
+  for (const ground::ActionId a : task_.actions.ids()) options.free_actions[a] = neighbourhoods_.usable(a, neighbourhood);
+  std::vector<encodings::PlannedAction> freed;
+  std::int64_t fixed_end = 0;
+  std::int64_t freed_end = 0;
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    const TimedStep& step = plan.steps[i];
+    if (owner[i] && neighbourhood.count(*owner[i]) != 0) {
+      freed.push_back({step.action, step.start});
+      freed_end = std::max(freed_end, step.start + step.duration);
+    } else {
+      options.fixed.push_back({step.action, step.start, step.duration});
+      fixed_end = std::max(fixed_end, step.start + step.duration);
+    }
+  }
+  const double call_start = deadline_.elapsed();
+  SolverSession session(context_, options_, deadline_, incumbent_.stats().checks);
+  const std::unique_ptr<encodings::Encoding> encoding =
+      encodings::make_encoding(encoding_->name, task_, context_, session.solver(), options);
+  encoding->add_step();
+  std::optional<z3::expr_vector> warm;
+  if (encoding_->capabilities.warm_start) warm = encoding->plan_literals(freed);  // adds copies for repeats
+  const z3::expr horizon = encoding->horizon_literal();
+  // The makespan may not grow; the freed part is asked to end earlier. Where it ends last and
+  // the fixed part earlier, that lowers the makespan; where not, it leaves room for the groups
+  // that do end last, in a later neighbourhood.
+  const z3::expr keep = session.guard(encoding->makespan() <= context_.int_val(plan.makespan), "keep");
+  const std::string what = describe(neighbourhood) + (freed_end < plan.makespan ? " (making room)" : "");
+  if (warm) {
+    // The incumbent as the first model: Z3's saved phases then start the search from it.
+    z3::expr_vector assumptions = *warm;
+    assumptions.push_back(horizon);
+    if (session.check(assumptions, seconds) != z3::sat) return unknown(session);
+  }
+  // Bisection between what the freed part cannot beat (the lower bound where it ends last) and
+  // its end now: the first check asks for any improvement.
+  std::int64_t low = freed_end == plan.makespan ? std::max(fixed_end, incumbent_.lower_bound().value_or(0)) : 0;
+  std::int64_t best = freed_end;
+  Result result = Result::kNoBetter;
+  for (bool first = true; low < best; first = false) {
+    const std::int64_t ask = first ? best - 1 : low + (best - 1 - low) / 2;
+    z3::expr_vector assumptions(context_);
+    assumptions.push_back(horizon);
+    assumptions.push_back(keep);
+    assumptions.push_back(session.guard(encoding->free_makespan() <= context_.int_val(ask), "bound"));
+    const double left = seconds - (deadline_.elapsed() - call_start);
+    if (left <= 0) return result == Result::kImproved ? result : Result::kUnknown;
+    const z3::check_result r = session.check(assumptions, left);
+    observer_.on_neighbourhood(what, ask, session.describe(r), deadline_.elapsed());
+    if (r == z3::unknown) return result == Result::kImproved ? result : unknown(session);
+    if (r == z3::unsat) {
+      if (first) return result;
+      low = ask + 1;
+      continue;
+    }
+    TimedPlan better = extract_plan(task_, session.solver().get_model(), *encoding);
+    if (auto problem = incumbent_.offer_solved(better, encoding->steps(), encoding->size())) {
+      rejected = Stop::rejected("a plan of large-neighbourhood search (" + what + "): " + *problem);
+      return result;
+    }
+    result = Result::kImproved;
+    std::int64_t end = 0;
+    for (const TimedStep& step : better.steps) {
+      if (neighbourhoods_.usable(step.action, neighbourhood) && !is_fixed_step(options.fixed, step)) {
+        end = std::max(end, step.start + step.duration);
+      }
+    }
+    best = std::min(best - 1, end);
+  }
+  return result;
+}
+
+}  // namespace dartplan::solve

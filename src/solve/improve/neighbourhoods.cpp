@@ -1,0 +1,114 @@
+#include "neighbourhoods.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "dartplan/ground/interference.hpp"
+
+namespace dartplan::solve {
+
+Neighbourhoods::Neighbourhoods(const ground::GroundTask& task) : task_(task) {
+  if (task.goal.size() != 1) return;
+  for (const ground::Literal& l : task.goal.front().literals) {
+    const ground::GroundAtom& atom = task.atom(l.atom);
+    if (atom.args.empty()) continue;
+    if (std::find(objects_.begin(), objects_.end(), atom.args.front()) == objects_.end()) objects_.push_back(atom.args.front());
+  }
+  if (objects_.size() < 2) {
+    objects_.clear();
+    return;
+  }
+  group_of_object_.assign(task.problem->objects.size(), std::nullopt);
+  for (std::size_t g = 0; g < objects_.size(); ++g) group_of_object_[objects_[g].index()] = g;
+}
+
+std::optional<std::size_t> Neighbourhoods::group_of(ground::ActionId action) const {
+  for (const pddl::ObjectId o : task_.action(action).args) {
+    if (group_of_object_[o.index()]) return group_of_object_[o.index()];
+  }
+  return std::nullopt;
+}
+
+bool Neighbourhoods::usable(ground::ActionId action, const std::set<std::size_t>& neighbourhood) const {
+  const std::optional<std::size_t> g = group_of(action);
+  return !g || neighbourhood.count(*g) != 0;
+}
+
+std::vector<std::optional<std::size_t>> Neighbourhoods::owners(const TimedPlan& plan) const {
+  std::vector<std::optional<std::size_t>> owner(plan.steps.size());
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) owner[i] = group_of(plan.steps[i].action);
+  // A shared step belongs to the group whose step is the first after it to read an atom it adds.
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    if (owner[i]) continue;
+    const ground::GroundAction& action = task_.action(plan.steps[i].action);
+    std::set<ground::AtomId> adds;
+    for (const ground::HappeningId h : {action.start, action.end}) {
+      for (const ground::AtomId a : task_.happening(h).effects.adds) adds.insert(a);
+    }
+    for (std::size_t j = i + 1; j < plan.steps.size() && !owner[i]; ++j) {
+      const std::optional<std::size_t> g = group_of(plan.steps[j].action);
+      if (!g) continue;
+      const ground::GroundAction& reader = task_.action(plan.steps[j].action);
+      auto reads = [&](const ground::Conjunction& c) {
+        return std::any_of(c.literals.begin(), c.literals.end(), [&](const ground::Literal& l) { return adds.count(l.atom) != 0; });
+      };
+      if (reads(task_.happening(reader.start).condition) || reads(reader.invariant) ||
+          reads(task_.happening(reader.end).condition)) {
+        owner[i] = g;
+      }
+    }
+  }
+  return owner;
+}
+
+std::set<std::size_t> Neighbourhoods::choose(const TimedPlan& plan, std::size_t size, std::mt19937_64& random) const {
+  const std::vector<std::optional<std::size_t>> owner = owners(plan);
+  // The groups that finish last: one of them, at random.
+  std::vector<std::size_t> last;
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    if (owner[i] && plan.steps[i].start + plan.steps[i].duration == plan.makespan) last.push_back(*owner[i]);
+  }
+  std::set<std::size_t> chosen;
+  std::optional<std::size_t> critical;
+  if (!last.empty()) critical = last[random() % last.size()];
+  // Half the time the neighbourhood holds a group that ends last; else one that shares atoms
+  // with it (which may make room for it).
+  if (critical && random() % 2 == 0) chosen.insert(*critical);
+  // Others weighted by how many atoms they touch that the chosen touch.
+  std::vector<std::set<ground::AtomId>> touched(objects_.size());
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    if (!owner[i]) continue;
+    const ground::GroundAction& action = task_.action(plan.steps[i].action);
+    for (const ground::HappeningId h : {action.start, action.end}) {
+      for (const ground::Literal& l : task_.happening(h).condition.literals) touched[*owner[i]].insert(l.atom);
+      for (const ground::AtomId a : task_.happening(h).effects.adds) touched[*owner[i]].insert(a);
+      for (const ground::AtomId a : task_.happening(h).effects.deletes) touched[*owner[i]].insert(a);
+    }
+  }
+  while (chosen.size() < std::min(size, objects_.size())) {
+    std::vector<std::pair<std::size_t, std::size_t>> weights;  // (group, shared atoms + 1)
+    std::size_t total = 0;
+    std::set<std::size_t> near = chosen;
+    if (near.empty() && critical) near.insert(*critical);
+    for (std::size_t g = 0; g < objects_.size(); ++g) {
+      if (chosen.count(g) != 0 || (chosen.empty() && critical && g == *critical)) continue;
+      std::size_t shared = 1;
+      for (const std::size_t c : near) {
+        for (const ground::AtomId a : touched[g]) shared += touched[c].count(a);
+      }
+      weights.emplace_back(g, shared);
+      total += shared;
+    }
+    std::size_t pick = random() % total;
+    for (const auto& [g, w] : weights) {
+      if (pick < w) {
+        chosen.insert(g);
+        break;
+      }
+      pick -= w;
+    }
+  }
+  return chosen;
+}
+
+}  // namespace dartplan::solve
