@@ -50,6 +50,8 @@ po::options_description solve_options() {
       "share of the time limit for the sequential search (at least a quarter of the limit up to 5 s, at most 30 s: on 8 loops x 8 trains its first phase needs about 2.5 s)")(
       "warm-start-max-assertions", po::value<std::size_t>()->default_value(defaults.warm_start_max_assertions),
       "no warm start from the search's plan above this formula size (propagating it took over a minute at 217 k assertions, 14 s at 94 k)")(
+      "lns-share", po::value<double>()->default_value(defaults.lns_share),
+      "share of the time left after the search for large-neighbourhood search, before the horizon loop (0: none; on 4 loops x 4 trains it took 546.6 to 415.5 in 40 s, where the horizon loop improved nothing)")(
       "bound-probe-share", po::value<double>()->default_value(defaults.bound_probe_share),
       "share of the time limit for the first check, at the lower bound (where the bound is loose, routes, proving so can cost more than finding a plan)")(
       "z3-param", po::value<std::vector<std::string>>()->composing(), "NAME=VALUE set on every Z3 solver (for experiments; repeatable)")(
@@ -88,6 +90,8 @@ solve::SolveOptions read_options(const po::variables_map& vm) {
   options.search_first = vm.count("no-search") == 0U;
   options.search_share = share(vm, "search-share");
   options.bound_probe_share = share(vm, "bound-probe-share");
+  options.lns_share = vm["lns-share"].as<double>();
+  if (!(options.lns_share >= 0 && options.lns_share <= 1)) throw UsageError("--lns-share must be in [0, 1]");
   options.warm_start_max_assertions = vm["warm-start-max-assertions"].as<std::size_t>();
   if (vm.count("horizon") != 0U) {
     options.horizon = vm["horizon"].as<std::size_t>();

@@ -19,6 +19,7 @@ class Deadline {
   double limit() const { return limit_; }
   double remaining() const { return limit_ - elapsed(); }
   bool interrupted() const { return interrupted_.load(); }
+  const std::atomic<bool>& interrupt_flag() const { return interrupted_; }
   bool passed() const { return interrupted() || elapsed() >= limit_; }
   // Why work stops once passed(): an interrupt, or the time limit.
   StopReason reason() const { return interrupted() ? StopReason::kInterrupted : StopReason::kTimeLimit; }

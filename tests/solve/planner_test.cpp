@@ -14,6 +14,9 @@
 #include "dartplan/solve/lower_bound.hpp"
 #include "dartplan/solve/plan_validation.hpp"
 #include "dartplan/solve/planner.hpp"
+#include "dartplan/solve/sequential_search.hpp"
+#include "dartplan/railway/generator.hpp"
+#include "dartplan/railway/pddl_writer.hpp"
 #include "support/pddl_fixtures.hpp"
 #include "support/solving.hpp"
 #include "support/temporal_fixtures.hpp"
@@ -79,6 +82,48 @@ TEST(Planner, TheCausalEncodingSolvesARouteThroughPassingLoops) {
   ASSERT_EQ(s->result.outcome, solve::Outcome::kPlan) << s->result.reason;  // validated as printed
   EXPECT_GE(s->result.plan.makespan, *s->result.lower_bound);
   EXPECT_GE(s->result.plan.steps.size(), 18U) << s->text;  // 14 drives and 4 boardings at least
+}
+
+// Watches large-neighbourhood search: counts its calls, and stops the planner once a plan is at
+// most `target` (so that the test does not wait for the time limit).
+class StopAtTarget : public solve::SolveObserver {
+ public:
+  explicit StopAtTarget(std::int64_t target) : target_(target) {}
+  void watch(solve::Planner& planner) { planner_ = &planner; }
+  void on_plan(const solve::TimedPlan& plan, std::size_t) override {
+    if (plan.makespan <= target_ && planner_) planner_->interrupt();
+  }
+  void on_neighbourhood(const std::string&, std::int64_t, const std::string&, double) override { ++calls; }
+  std::size_t calls = 0;
+
+ private:
+  std::int64_t target_;
+  solve::Planner* planner_ = nullptr;
+};
+
+// Two trains head-on through three loops: the interleaving search's plan (303.437) has the
+// second train wait longer than it must; large-neighbourhood search, with one train held fixed
+// at a time, brings it to 214.977 (lower bound 200.925) in about 3 s. Stops at 80 %.
+TEST(Planner, LargeNeighbourhoodSearchImprovesOnTheSearchPlan) {
+  railway::RouteParams params;
+  params.loops = 3;
+  params.trains = 2;
+  auto s = std::make_unique<Solved>();
+  s->domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  s->problem = pddl::parse_problem_text(s->domain, railway::write_problem(railway::generate_route(params)));
+  s->task = ground::simplify(ground::ground(s->domain, s->problem));
+  const std::optional<solve::TimedPlan> woven = solve::find_interleaved_plan(s->task, 1, {600, 2'000'000, nullptr});
+  ASSERT_TRUE(woven);
+  solve::SolveOptions options;
+  options.time_limit_seconds = 40;
+  options.lns_share = 1;
+  StopAtTarget observer(woven->makespan * 4 / 5);
+  solve::Planner planner(s->task, options, observer, solve::validating_checker(s->domain, s->problem, s->task, options.epsilon));
+  observer.watch(planner);
+  const solve::SolveResult result = planner.solve();
+  ASSERT_EQ(result.outcome, solve::Outcome::kPlan) << result.reason;  // validated as printed
+  EXPECT_LE(result.plan.makespan * 5, woven->makespan * 4) << result.plan.makespan << " vs " << woven->makespan;
+  EXPECT_GT(observer.calls, 0U);
 }
 
 TEST(Planner, SolvesPublishedInstanceP1Optimally) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "../search/interleaved_planner.hpp"
 #include "../smt/plan_extraction.hpp"
 #include "../smt/solver_session.hpp"
 #include "dartplan/encodings/registry.hpp"
@@ -37,17 +38,73 @@ LargeNeighbourhoodSearch::LargeNeighbourhoodSearch(const ground::GroundTask& tas
     encoding_ = &info;
     break;
   }
+  for (const pddl::ObjectId object : neighbourhoods_.objects()) groups_.push_back({object, {}});
+  if (task.goal.size() == 1) {
+    for (const ground::Literal& l : task.goal.front().literals) {
+      const ground::GroundAtom& atom = task.atom(l.atom);
+      for (std::size_t g = 0; g < groups_.size(); ++g) {
+        if (!atom.args.empty() && atom.args.front() == neighbourhoods_.objects()[g]) groups_[g].goals.push_back(l);
+      }
+    }
+  }
 }
 
 bool LargeNeighbourhoodSearch::applicable() const {
   return encoding_ != nullptr && neighbourhoods_.groups() >= 2 && (incumbent_.seed() || incumbent_.solved());
 }
 
-const TimedPlan& LargeNeighbourhoodSearch::best() const {
-  const auto& seed = incumbent_.seed();
-  const auto& solved = incumbent_.solved();
-  if (seed && (!solved || seed->makespan < solved->makespan)) return *seed;
-  return *solved;
+std::pair<std::int64_t, std::int64_t> LargeNeighbourhoodSearch::score(const TimedPlan& plan) const {
+  const std::vector<std::optional<std::size_t>> owner = neighbourhoods_.owners(plan);
+  std::vector<std::int64_t> finish(groups_.size(), 0);
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    if (owner[i]) finish[*owner[i]] = std::max(finish[*owner[i]], plan.steps[i].start + plan.steps[i].duration);
+  }
+  std::int64_t sum = 0;
+  for (const std::int64_t f : finish) sum += f;
+  return {plan.makespan, sum};
+}
+
+std::optional<Stop> LargeNeighbourhoodSearch::adopt(TimedPlan plan, const std::string& what) {
+  const std::int64_t before = current_.makespan;
+  if (auto problem = incumbent_.offer_seed(plan)) {
+    return Stop::rejected("a plan of large-neighbourhood search (" + what + "): " + *problem);
+  }
+  if (plan.makespan < before) observer_.on_neighbourhood(what, plan.makespan, "improved", deadline_.elapsed());
+  current_ = std::move(plan);
+  return std::nullopt;
+}
+
+LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::repair(const std::set<std::size_t>& neighbourhood,
+                                                                  std::optional<Stop>& rejected) {
+  const std::vector<std::optional<std::size_t>> owner = neighbourhoods_.owners(current_);
+  std::vector<TimedStep> kept;
+  for (std::size_t i = 0; i < current_.steps.size(); ++i) {
+    if (!owner[i] || neighbourhood.count(*owner[i]) == 0) kept.push_back(current_.steps[i]);
+  }
+  std::vector<std::size_t> order(neighbourhood.begin(), neighbourhood.end());
+  std::shuffle(order.begin(), order.end(), random_);
+  constexpr double kRepairSeconds = 0.25;
+  const search::InterleaveLimits limits{std::min(kRepairSeconds, std::max(0.0, deadline_.remaining())), 5000,
+                                        &deadline_.interrupt_flag()};
+  std::optional<TimedPlan> repaired = search::repaired_plan(task_, groups_, kept, order, base_.epsilon_units, limits);
+  if (!repaired || score(*repaired) >= score(current_)) return Result::kNoBetter;
+  std::string what = "repair of";
+  for (const std::size_t g : order) what += " " + task_.problem->objects[neighbourhoods_.objects()[g].index()].name;
+  rejected = adopt(std::move(*repaired), what);
+  return Result::kImproved;
+}
+
+std::optional<Stop> LargeNeighbourhoodSearch::repair_until_stalled(std::size_t stall, double until) {
+  constexpr std::size_t kMaxRepairSize = 4;
+  const std::size_t largest = std::min(kMaxRepairSize, groups_.size());
+  std::optional<Stop> rejected;
+  for (std::size_t failed = 0; failed < stall && deadline_.elapsed() < until && !deadline_.passed();) {
+    const std::size_t size = 1 + random_() % largest;
+    const Result result = repair(neighbourhoods_.choose(current_, size, random_), rejected);
+    if (rejected) return rejected;
+    failed = result == Result::kImproved ? 0 : failed + 1;
+  }
+  return std::nullopt;
 }
 
 std::string LargeNeighbourhoodSearch::describe(const std::set<std::size_t>& neighbourhood) const {
@@ -69,11 +126,23 @@ std::optional<Stop> LargeNeighbourhoodSearch::run(double until) {
   std::size_t size = 1;
   std::size_t no_better = 0;
   std::set<std::set<std::size_t>> tabu;  // holding nothing better than the incumbent
+  // Cheap repairs first and between Z3 calls, for as long as they keep finding better.
+  constexpr std::size_t kFirstStall = 200;
+  constexpr std::size_t kLaterStall = 30;
+  const auto& seed = incumbent_.seed();
+  const auto& solved = incumbent_.solved();
+  current_ = seed && (!solved || seed->makespan < solved->makespan) ? *seed : *solved;
   std::optional<Stop> rejected;
-  while (deadline_.elapsed() < until && !deadline_.passed()) {
+  for (bool first = true; deadline_.elapsed() < until && !deadline_.passed(); first = false) {
+    const std::int64_t before = current_.makespan;
+    // At most a quarter of what is left at a time, so that Z3 gets its turns.
+    const double repairs_until = deadline_.elapsed() + 0.25 * (until - deadline_.elapsed());
+    if (auto stop = repair_until_stalled(first ? kFirstStall : kLaterStall, repairs_until)) return stop;
+    if (current_.makespan < before) tabu.clear();
+    if (deadline_.elapsed() >= until || deadline_.passed()) break;
     std::optional<std::set<std::size_t>> neighbourhood;
     for (int attempt = 0; attempt < 20 && !neighbourhood; ++attempt) {
-      std::set<std::size_t> candidate = neighbourhoods_.choose(best(), size, random_);
+      std::set<std::size_t> candidate = neighbourhoods_.choose(current_, size, random_);
       if (tabu.count(candidate) == 0) neighbourhood = std::move(candidate);
     }
     if (!neighbourhood) {
@@ -107,7 +176,7 @@ std::optional<Stop> LargeNeighbourhoodSearch::run(double until) {
 
 LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::set<std::size_t>& neighbourhood,
                                                                    double seconds, std::optional<Stop>& rejected) {
-  const TimedPlan plan = best();
+  const TimedPlan plan = current_;
   const std::vector<std::optional<std::size_t>> owner = neighbourhoods_.owners(plan);
   encodings::EncodingOptions options = base_;
   options.free_actions.assign(task_.actions.size(), false);
@@ -142,7 +211,11 @@ LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::se
     // The incumbent as the first model: Z3's saved phases then start the search from it.
     z3::expr_vector assumptions = *warm;
     assumptions.push_back(horizon);
-    if (session.check(assumptions, seconds) != z3::sat) return unknown(session);
+    const z3::check_result r = session.check(assumptions, seconds);
+    if (r != z3::sat) {
+      observer_.on_neighbourhood(what + " from the current plan", plan.makespan, session.describe(r), deadline_.elapsed());
+      return unknown(session);
+    }
   }
   // Bisection between what the freed part cannot beat (the lower bound where it ends last) and
   // its end now: the first check asks for any improvement.
@@ -170,6 +243,7 @@ LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::se
       rejected = Stop::rejected("a plan of large-neighbourhood search (" + what + "): " + *problem);
       return result;
     }
+    current_ = better;
     result = Result::kImproved;
     std::int64_t end = 0;
     for (const TimedStep& step : better.steps) {

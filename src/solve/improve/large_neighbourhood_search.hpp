@@ -1,11 +1,14 @@
 #pragma once
 
-// Large-neighbourhood search with Z3: from the best plan so far, a few goal groups around the one
-// that finishes last are freed, everything else stays as it is (fixed executions, constants in
-// the formula, so it is small), and Z3 is asked, under a short limit per call, for a plan of the
-// freed part that lowers the makespan. Each improvement is validated and becomes the incumbent.
-// The neighbourhood grows when calls prove there is nothing better in it and shrinks when they
-// time out, as MAPF-LNS does.
+// Large-neighbourhood search: from the current plan, a few goal groups (trains) around the one
+// that finishes last are freed and everything else stays as it is. Two ways to fill the hole:
+// cheap repairs by prioritized planning (the freed groups planned again one after another
+// around the rest, in random order, as MAPF-LNS does), kept when they lower the makespan or,
+// at the same makespan, the sum of the groups' finishing times; and Z3 (the rest as fixed
+// executions, constants in the formula, so it is small), asked under a short limit per call for
+// a plan of the freed part that lowers the makespan or ends earlier. Every plan kept is
+// validated. The Z3 neighbourhood grows when calls prove there is nothing better in it and
+// shrinks when they time out.
 
 #include <z3++.h>
 
@@ -21,6 +24,7 @@
 #include "dartplan/solve/solve_observer.hpp"
 #include "dartplan/solve/solve_options.hpp"
 #include "../smt/solver_session.hpp"
+#include "../search/goal_groups.hpp"
 #include "neighbourhoods.hpp"
 
 namespace dartplan::solve {
@@ -41,9 +45,16 @@ class LargeNeighbourhoodSearch {
  private:
   enum class Result { kImproved, kNoBetter, kUnknown, kOutOfMemory };
   static Result unknown(const SolverSession& session);
-  // One neighbourhood, within `seconds`.
+  // One neighbourhood by Z3, within `seconds`.
   Result improve(const std::set<std::size_t>& neighbourhood, double seconds, std::optional<Stop>& rejected);
-  const TimedPlan& best() const;
+  // One neighbourhood by prioritized planning.
+  Result repair(const std::set<std::size_t>& neighbourhood, std::optional<Stop>& rejected);
+  // Repairs until `stall` in a row keep nothing.
+  std::optional<Stop> repair_until_stalled(std::size_t stall, double until);
+  // Makes `plan` the current plan if it validates; the incumbent keeps it if shorter.
+  std::optional<Stop> adopt(TimedPlan plan, const std::string& what);
+  // The makespan, then the sum of the groups' finishing times: what a repair must lower.
+  std::pair<std::int64_t, std::int64_t> score(const TimedPlan& plan) const;
   std::string describe(const std::set<std::size_t>& neighbourhood) const;
 
   const ground::GroundTask& task_;
@@ -54,6 +65,8 @@ class LargeNeighbourhoodSearch {
   SolveObserver& observer_;
   encodings::EncodingOptions base_;
   Neighbourhoods neighbourhoods_;
+  std::vector<search::ObjectGroup> groups_;  // by neighbourhood group
+  TimedPlan current_;
   const encodings::EncodingInfo* encoding_ = nullptr;  // the first registered that fixes executions
   std::mt19937_64 random_{1};
 };

@@ -28,4 +28,13 @@ struct InterleaveLimits {
 std::optional<TimedPlan> interleaved_plan(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
                                           std::int64_t epsilon_units, const InterleaveLimits& limits);
 
+// A plan repaired the way MAPF-LNS repairs one: the `kept` steps (of a plan of this task) stay
+// where they are, the goals of every group not in `replan` are required, and the groups
+// `replan` (indices into `groups`, in that order) are planned again around them; nullopt if one
+// finds no plan within the limits. What a kept step needs and no kept step gives (a point a
+// replanned train held) the replanned groups must give in time.
+std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
+                                       const std::vector<TimedStep>& kept, const std::vector<std::size_t>& replan,
+                                       std::int64_t epsilon_units, const InterleaveLimits& limits);
+
 }  // namespace dartplan::solve::search
