@@ -3,8 +3,11 @@
 #include <boost/program_options.hpp>
 
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include "commands.hpp"
 
 namespace dartplan::cli {
 
@@ -21,5 +24,17 @@ struct CommandLine {
 std::optional<boost::program_options::variables_map> parse_command_line(
     const std::vector<std::string>& args, const boost::program_options::options_description& options,
     const CommandLine& line);
+
+// A numeric option's value, checked against [low, high] when the command line is read: a
+// usage error otherwise (Boost reads "-1" as a huge unsigned number, which this refuses too).
+template <class T>
+boost::program_options::typed_value<T>* ranged(const char* name, T low, T high) {
+  return boost::program_options::value<T>()->notifier([name, low, high](const T& value) {
+    if (value >= low && value <= high) return;
+    std::ostringstream text;
+    text << "--" << name << " must be between " << low << " and " << high;
+    throw UsageError(text.str());
+  });
+}
 
 }  // namespace dartplan::cli

@@ -116,17 +116,17 @@ ExitCode run_generate(const std::vector<std::string>& args) {
       "mode", po::value<std::string>()->default_value("nominal"), "nominal (the paper's generator) or route")(
       "seed", po::value<std::uint64_t>()->default_value(1), "random seed; the same seed gives the same instance everywhere")(
       "name", po::value<std::string>(), "the problem's name (default: from the mode and seed)")(
-      "trains", po::value<std::size_t>(), "trains (nominal default 3, route default 6)")(
-      "stations", po::value<std::size_t>()->default_value(5), "nominal: stations")(
-      "points", po::value<std::size_t>()->default_value(50), "nominal: track points before disruptions")(
-      "junctions", po::value<std::size_t>()->default_value(2), "nominal: junctions (turnouts; two per passing loop)")(
-      "blocked-trains", po::value<std::size_t>()->default_value(0), "trains blocked at their origin")(
-      "blocked-tracks", po::value<std::size_t>()->default_value(0), "blocked segments (never cutting a route)")(
-      "slowdowns", po::value<std::size_t>()->default_value(0), "segments with a slowdown")(
-      "engine-failures", po::value<std::size_t>()->default_value(0), "trains with a failed engine (one rescue engine each)")(
-      "loops", po::value<std::size_t>()->default_value(6), "route: passing loops (a station at each)")(
-      "stops", po::value<std::size_t>()->default_value(2), "route: boarding stations per train")(
-      "segment-points", po::value<std::size_t>()->default_value(1), "route: plain points between loops (line length)")(
+      "trains", ranged<std::size_t>("trains", 1, 10000), "trains (nominal default 3, route default 6)")(
+      "stations", ranged<std::size_t>("stations", 1, 10000)->default_value(5), "nominal: stations")(
+      "points", ranged<std::size_t>("points", 1, 1000000)->default_value(50), "nominal: track points before disruptions")(
+      "junctions", ranged<std::size_t>("junctions", 0, 10000)->default_value(2), "nominal: junctions (turnouts; two per passing loop)")(
+      "blocked-trains", ranged<std::size_t>("blocked-trains", 0, 10000)->default_value(0), "trains blocked at their origin")(
+      "blocked-tracks", ranged<std::size_t>("blocked-tracks", 0, 10000)->default_value(0), "blocked segments (never cutting a route)")(
+      "slowdowns", ranged<std::size_t>("slowdowns", 0, 100000)->default_value(0), "segments with a slowdown")(
+      "engine-failures", ranged<std::size_t>("engine-failures", 0, 10000)->default_value(0), "trains with a failed engine (one rescue engine each)")(
+      "loops", ranged<std::size_t>("loops", 1, 10000)->default_value(6), "route: passing loops (a station at each)")(
+      "stops", ranged<std::size_t>("stops", 0, 10000)->default_value(2), "route: boarding stations per train")(
+      "segment-points", ranged<std::size_t>("segment-points", 0, 10000)->default_value(1), "route: plain points between loops (line length)")(
       "infeasible", po::value<std::string>(),
       "make the instance unsolvable: cut-route (a train's only way out blocked, not clearable) or wrong-gauge-rescue")(
       "suite", po::value<std::string>(), "paper: write the 200-instance suite p1..p200 into --out DIR")(

@@ -15,17 +15,26 @@ namespace dartplan::cli {
 
 namespace {
 
+// A time as a JSON number: the double nearest to its exact decimal.
+double seconds(std::int64_t units) { return std::stod(units_text(units)); }
+
+// The answer as JSON; without a plan, "plan" and "makespan" are null and "status" says why
+// ("unsolvable" or "no plan").
 nlohmann::json to_json(const ground::GroundTask& task, const solve::SolveResult& result) {
-  nlohmann::json plan = nlohmann::json::array();
-  for (const solve::TimedStep& step : result.plan.steps) {
-    nlohmann::json s{{"time", units_text(step.start)}, {"action", ground::action_name(task, task.action(step.action))}};
-    if (task.action(step.action).durative) s["duration"] = units_text(step.duration);
+  const bool planned = result.outcome == solve::Outcome::kPlan;
+  nlohmann::json plan = planned ? nlohmann::json::array() : nlohmann::json();
+  for (const solve::TimedStep& step : planned ? result.plan.steps : std::vector<solve::TimedStep>{}) {
+    nlohmann::json s{{"time", seconds(step.start)}, {"action", ground::action_name(task, task.action(step.action))}};
+    if (task.action(step.action).durative) s["duration"] = seconds(step.duration);
     plan.push_back(std::move(s));
   }
+  const char* status = planned                                             ? solve::to_string(result.status)
+                       : result.outcome == solve::Outcome::kUnsolvable ? "unsolvable"
+                                                                           : "no plan";
   return {{"plan", plan},
-          {"makespan", units_text(result.plan.makespan)},
-          {"status", solve::to_string(result.status)},
-          {"lower_bound", result.lower_bound ? nlohmann::json(units_text(*result.lower_bound)) : nlohmann::json()},
+          {"makespan", planned ? nlohmann::json(seconds(result.plan.makespan)) : nlohmann::json()},
+          {"status", status},
+          {"lower_bound", result.lower_bound ? nlohmann::json(seconds(*result.lower_bound)) : nlohmann::json()},
           {"horizon", result.stats.horizon},
           {"proven_horizon", result.stats.proven_horizon},
           {"reason", result.reason},
@@ -55,6 +64,17 @@ void require_writable(const std::string& path) {
 
 PlanOutput::PlanOutput(bool json, std::optional<std::string> out) : json_(json), out_(std::move(out)) {
   if (out_) require_writable(*out_);
+}
+
+void PlanOutput::write_no_plan(const ground::GroundTask& task, const solve::SolveResult& result) const {
+  if (!json_) return;
+  const std::string text = to_json(task, result).dump(2) + "\n";
+  if (!out_) {
+    std::cout << text << std::flush;
+    return;
+  }
+  std::ofstream out(*out_);
+  out << text;
 }
 
 void PlanOutput::write(const ground::GroundTask& task, const solve::SolveResult& result) const {

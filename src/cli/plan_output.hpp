@@ -17,6 +17,9 @@ class PlanOutput {
   PlanOutput(bool json, std::optional<std::string> out);
   // Writes the result's plan; throws pddl::FileError if that fails.
   void write(const ground::GroundTask& task, const solve::SolveResult& result) const;
+  // Without a plan (unsolvable, none within the limits): with --json, the status object (plan
+  // and makespan null, status, reason, bound, statistics); in IPC format, nothing.
+  void write_no_plan(const ground::GroundTask& task, const solve::SolveResult& result) const;
 
  private:
   bool json_;

@@ -39,16 +39,16 @@ po::options_description solve_options() {
   const solve::SolveOptions defaults;
   po::options_description options("Options");
   options.add_options()("help,h", "show this help")(
-      "time-limit", po::value<double>()->default_value(300), "stop after this many seconds with the best plan found")(
-      "memory-limit", po::value<std::size_t>(), "megabytes for Z3 (the process may use a little more)")(
-      "horizon", po::value<std::size_t>(), "solve with exactly this many steps")(
+      "time-limit", ranged<double>("time-limit", 0.001, 1e7)->default_value(300), "stop after this many seconds with the best plan found")(
+      "memory-limit", ranged<std::size_t>("memory-limit", 1, std::size_t{1} << 22), "megabytes for Z3 (the process may use a little more)")(
+      "horizon", ranged<std::size_t>("horizon", 1, 100000), "solve with exactly this many steps")(
       "epsilon", po::value<std::string>()->default_value("0.001"), "separation of interfering happenings")(
       "encoding", po::value<std::string>()->default_value(defaults.encoding), encoding_help().c_str())(
       "anytime", "after the best makespan for a horizon, try longer horizons while time remains")(
       "no-search", "skip the quick sequential search run before the solver (its plan is the answer when it meets the lower bound, a fallback otherwise, and the causal encoding starts from it)")(
       "search-share", po::value<double>()->default_value(defaults.search_share),
       "share of the time limit for the sequential search (at least a quarter of the limit up to 5 s, at most 30 s: on 8 loops x 8 trains its first phase needs about 2.5 s)")(
-      "warm-start-max-assertions", po::value<std::size_t>()->default_value(defaults.warm_start_max_assertions),
+      "warm-start-max-assertions", ranged<std::size_t>("warm-start-max-assertions", 0, 1000000000)->default_value(defaults.warm_start_max_assertions),
       "no warm start from the search's plan above this formula size (propagating it took over a minute at 217 k assertions, 14 s at 94 k)")(
       "lns-share", po::value<double>()->default_value(defaults.lns_share),
       "share of the time left after the search for large-neighbourhood search, before the horizon loop (0: none; on 4 loops x 4 trains it took 546.6 to 415.5 in 40 s, where the horizon loop improved nothing)")(
@@ -164,9 +164,11 @@ ExitCode print_best(const SolveJob& job, const PlanOutput& output, const std::st
 ExitCode report(const SolveJob& job, const PlanOutput& output, const solve::SolveResult& result, io::Logger& log) {
   switch (result.outcome) {
     case solve::Outcome::kUnsolvable:
+      output.write_no_plan(job.task, result);
       std::cerr << "unsolvable: " << result.reason << "\n";
       return ExitCode::kUnsolvable;
     case solve::Outcome::kNoPlan:
+      output.write_no_plan(job.task, result);
       std::cerr << "no plan: " << result.reason << "\n";
       return ExitCode::kNoPlanInLimits;
     case solve::Outcome::kRejectedPlan:

@@ -31,13 +31,16 @@ ExitCode run_validate(const std::vector<std::string>& args) {
       ("tolerance", po::value<std::string>()->default_value("0.001"),
        "a duration may differ from the required one by strictly less than this")
       ("float-durations", "compare durations in IEEE double arithmetic, as VAL does (default: exactly)")
+      ("planner-log", "PLAN is a planner's log (POPF's, OPTIC's): its last block of step lines is the plan, other lines are skipped")
       ("verbose,v", "print every happening and the state changes it makes");
   const auto parsed = parse_command_line(
       args, options,
       {"validate", "DOMAIN PROBLEM PLAN",
-       "Checks a temporal plan (IPC format, or a POPF/OPTIC log: its last plan) against PDDL 2.1\n"
-       "semantics with epsilon-separation. Prints VALID and exits 0, or INVALID with the reason\n"
-       "and exits 6.",
+       "Checks a temporal plan (IPC format: every line a step, blank or a ';' comment; with\n"
+       "--planner-log, a POPF/OPTIC log's last plan) against PDDL 2.1 semantics with\n"
+       "epsilon-separation. Prints VALID and exits 0, or INVALID with the reason and exits 6; a\n"
+       "line that is not a step is an input error at its line and column (exit 1). '-' reads\n"
+       "the plan from standard input.",
        {"domain", "problem", "plan"}});
   if (!parsed) return ExitCode::kOk;
   const po::variables_map& vm = *parsed;
@@ -50,7 +53,9 @@ ExitCode run_validate(const std::vector<std::string>& args) {
 
   const pddl::Domain domain = pddl::parse_domain_file(vm["domain"].as<std::string>());
   const pddl::Problem problem = pddl::parse_problem_file(domain, vm["problem"].as<std::string>());
-  const validate::Plan plan = validate::parse_plan_file(domain, problem, vm["plan"].as<std::string>());
+  const validate::Plan plan =
+      validate::parse_plan_file(domain, problem, vm["plan"].as<std::string>(),
+                                vm.count("planner-log") != 0U ? validate::PlanText::kPlannerLog : validate::PlanText::kPlanOnly);
   const validate::ValidationReport report = validate::validate_plan(domain, problem, plan, settings);
   for (const std::string& line : report.trace) std::cout << line << "\n";
   if (report.valid()) {

@@ -1,23 +1,45 @@
 #include "dartplan/pddl/source.hpp"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "dartplan/pddl/errors.hpp"
 
 namespace dartplan::pddl {
 
-std::shared_ptr<const SourceFile> SourceFile::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw FileError(path, std::string("cannot open file: ") + std::strerror(errno));
+namespace {
+
+// Reads at most kMaxInputBytes (and one more, to see that there is more).
+std::string read_capped(std::istream& in, const std::string& path) {
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > SourceFile::kMaxInputBytes) {
+      throw FileError(path, "larger than the input limit of " + std::to_string(SourceFile::kMaxInputBytes >> 20) + " MB");
+    }
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw FileError(path, "cannot read file");
-  return from_string(path, buffer.str());
+  if (in.bad()) throw FileError(path, std::string("cannot read file: ") + std::strerror(errno));
+  return text;
+}
+
+}  // namespace
+
+std::shared_ptr<const SourceFile> SourceFile::load(const std::string& path) {
+  if (path == "-") return from_string("<stdin>", read_capped(std::cin, "<stdin>"));
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) throw FileError(path, std::string("cannot open file: ") + std::strerror(errno));
+  // A pipe (`<(command)`) is read like a file; a directory or a device (/dev/zero) is not.
+  if (S_ISDIR(info.st_mode)) throw FileError(path, "is a directory, not a file");
+  if (!S_ISREG(info.st_mode) && !S_ISFIFO(info.st_mode)) throw FileError(path, "not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileError(path, std::string("cannot open file: ") + std::strerror(errno));
+  return from_string(path, read_capped(in, path));
 }
 
 std::shared_ptr<const SourceFile> SourceFile::from_string(std::string path, std::string text) {

@@ -3,6 +3,7 @@
 namespace dartplan::solve {
 
 std::string plan_text(const ground::GroundTask& task, const TimedPlan& plan) {
+  if (plan.steps.empty()) return "; empty plan\n";  // an empty file is not a plan
   std::string text;
   for (const TimedStep& step : plan.steps) {
     const ground::GroundAction& action = task.action(step.action);

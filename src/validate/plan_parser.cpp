@@ -91,7 +91,8 @@ class StepReader {
   PlanStep read(LineReader& in) {
     PlanStep step;
     step.loc = in.here();
-    step.time = in.number("a time");
+    step.time = in.number("a plan step 'time: (action args) [duration]'");
+    if (step.time < Rational(0)) throw SyntaxError(step.loc, "a step's time must not be negative");
     in.expect(':', "':' after the time");
     in.expect('(', "'(' and an action");
     const SourceLoc name_loc = in.here();
@@ -126,7 +127,9 @@ class StepReader {
     if (in.peek() == '[') {
       const SourceLoc at = in.here();
       in.expect('[', "'['");
+      const SourceLoc duration_at = in.here();
       step.duration = in.number("a duration", &step.duration_text);
+      if (*step.duration < Rational(0)) throw SyntaxError(duration_at, "a duration must not be negative");
       in.expect(']', "']' after the duration");
       if (!schema.durative) throw SyntaxError(at, "'" + name + "' is not a durative action and takes no duration");
     } else if (schema.durative) {
@@ -144,8 +147,11 @@ class StepReader {
 
 }  // namespace
 
-Plan parse_plan(const pddl::Domain& domain, const pddl::Problem& problem,
-                std::shared_ptr<const pddl::SourceFile> file) {
+Plan parse_plan(const pddl::Domain& domain, const pddl::Problem& problem, std::shared_ptr<const pddl::SourceFile> file,
+                PlanText form) {
+  if (is_blank_or_comment(file->text) && file->text.find(';') == std::string::npos) {
+    throw SyntaxError(SourceLoc{file.get(), 1, 1}, "the plan file is empty (an empty plan is a comment line, '; empty plan')");
+  }
   Plan plan;
   plan.source = file;
   StepReader reader(domain, problem);
@@ -157,7 +163,10 @@ Plan parse_plan(const pddl::Domain& domain, const pddl::Problem& problem,
     const auto newline = rest.find('\n');
     const std::string_view line = rest.substr(0, newline);
     rest = newline == std::string_view::npos ? std::string_view() : rest.substr(newline + 1);
-    if (looks_like_step(line)) {
+    if (form == PlanText::kPlanOnly && !is_blank_or_comment(line)) {
+      LineReader in(*file, line, number);
+      block.push_back(reader.read(in));
+    } else if (looks_like_step(line)) {
       LineReader in(*file, line, number);
       block.push_back(reader.read(in));
     } else if (!is_blank_or_comment(line)) {
@@ -170,13 +179,13 @@ Plan parse_plan(const pddl::Domain& domain, const pddl::Problem& problem,
   return plan;
 }
 
-Plan parse_plan_file(const pddl::Domain& domain, const pddl::Problem& problem, const std::string& path) {
-  return parse_plan(domain, problem, pddl::SourceFile::load(path));
+Plan parse_plan_file(const pddl::Domain& domain, const pddl::Problem& problem, const std::string& path, PlanText form) {
+  return parse_plan(domain, problem, pddl::SourceFile::load(path), form);
 }
 
 Plan parse_plan_text(const pddl::Domain& domain, const pddl::Problem& problem, const std::string& text,
-                     const std::string& name) {
-  return parse_plan(domain, problem, pddl::SourceFile::from_string(name, text));
+                     const std::string& name, PlanText form) {
+  return parse_plan(domain, problem, pddl::SourceFile::from_string(name, text), form);
 }
 
 std::string step_name(const pddl::Domain& domain, const pddl::Problem& problem, const PlanStep& step) {

@@ -183,7 +183,7 @@ TEST(Cli, SolveJsonCarriesMakespanStatusAndStatistics) {
   EXPECT_TRUE(r.out.empty());
   std::ifstream in(out);
   const std::string json((std::istreambuf_iterator<char>(in)), {});
-  for (const char* part : {"\"makespan\": \"134.640\"", "\"status\": \"optimal for horizon\"", "\"lower_bound\"",
+  for (const char* part : {"\"makespan\": 134.64", "\"status\": \"optimal for horizon\"", "\"lower_bound\"",
                            "\"assertions\"", "\"action\": \"(turnout e d c)\""}) {
     EXPECT_NE(json.find(part), std::string::npos) << part << " in " << json;
   }
@@ -197,6 +197,15 @@ TEST(Cli, SolveExitsThreeWhenTheRelaxationProvesNoPlan) {
   EXPECT_NE(r.err.find("unsolvable: the goal is unreachable"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("(train-at t1 c)"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
+  // With --json the answer is still an object: no plan, the status and the reason.
+  const CommandResult j =
+      run("solve " + kDomain + " " + testing::source_dir() + "/tests/fixtures/grounding/unreachable-problem.pddl -q --json");
+  EXPECT_EQ(j.exit_code, 3);
+  const nlohmann::json answer = nlohmann::json::parse(j.out);
+  EXPECT_TRUE(answer["plan"].is_null());
+  EXPECT_TRUE(answer["makespan"].is_null());
+  EXPECT_EQ(answer["status"], "unsolvable");
+  EXPECT_NE(answer["reason"].get<std::string>().find("unreachable"), std::string::npos) << j.out;
 }
 
 TEST(Cli, SolveExitsFourWithoutAPlanWithinTheHorizon) {
@@ -243,6 +252,13 @@ TEST(Cli, SolveRejectsBadOptions) {
   EXPECT_EQ(run("solve " + kDomain + " " + kExample + " --epsilon -1").exit_code, 2);
   EXPECT_EQ(run("solve " + kDomain + " " + kExample + " --time-limit 0").exit_code, 2);
   EXPECT_EQ(run("solve " + kDomain).exit_code, 2);
+  // Negative or huge counts are refused by name (Boost read "-1" as 2^64 - 1 and it hung).
+  for (const char* option : {"--horizon -1", "--horizon 99999999999", "--memory-limit -5", "--time-limit -3"}) {
+    const CommandResult r = run("solve " + kDomain + " " + kExample + " " + option);
+    EXPECT_EQ(r.exit_code, 2) << option;
+    EXPECT_NE(r.err.find("must be between"), std::string::npos) << option << ": " << r.err;
+  }
+  EXPECT_EQ(run("generate --trains -1").exit_code, 2);
 }
 
 TEST(Cli, SolveDumpsTheLastFormulaAsSmtLib) {
@@ -284,6 +300,22 @@ TEST(Cli, ValidateReportsPlanFileErrorsWithTheirPosition) {
   EXPECT_NE(r.err.find(plan + ":1:9: error: unknown action 'drive-trian'"), std::string::npos) << r.err;
   EXPECT_EQ(run("validate " + kDomain + " " + kExample).exit_code, 2);
   EXPECT_EQ(run("validate --epsilon zero " + kDomain + " " + kExample + " " + plan).exit_code, 2);
+  // Junk before a good plan, a directory, a device, an empty file, JSON: input errors, never
+  // VALID or INVALID (goal).
+  const std::string good = run("solve " + kDomain + " " + kExample + " -q").out;
+  const std::string junk = write_temp("junk.plan", "junk\n" + good);
+  const CommandResult j = run("validate " + kDomain + " " + kExample + " " + junk);
+  EXPECT_EQ(j.exit_code, 1) << j.out;
+  EXPECT_NE(j.err.find(junk + ":1:1: error: expected a plan step"), std::string::npos) << j.err;
+  EXPECT_EQ(run("validate " + kDomain + " " + kExample + " --planner-log " + junk).exit_code, 0);
+  for (const std::string& bad : {testing::source_dir(), std::string("/dev/zero"), write_temp("empty.plan", ""),
+                                 write_temp("answer.json", run("solve " + kDomain + " " + kExample + " -q --json").out)}) {
+    const CommandResult r = run("validate " + kDomain + " " + kExample + " " + bad);
+    EXPECT_EQ(r.exit_code, 1) << bad << ": " << r.out;
+    EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+  }
+  // Through the same parser, gantt refuses garbage too.
+  EXPECT_EQ(run("gantt " + kDomain + " " + kExample + " " + junk + " --out " + write_temp("junk.png", "")).exit_code, 1);
 }
 
 }  // namespace

@@ -195,17 +195,31 @@ TEST_F(InvalidPlans, PlanFormErrorsPointAtTheLine) {
   error_at("0.000: (move p c1 q) [5.000]\n", 1, 14, "argument 1 of 'move' is 'p' of type place");
   error_at("0.000: (move c1 p q)\n", 1, 21, "needs a duration");
   error_at("0.000: (switch-on) [1.0]\n", 1, 20, "takes no duration");
-  // Without the colon the line is not a step but planner chatter: there is no plan.
-  EXPECT_TRUE(parse_plan_text(domain_, problem_, "0.000 (move c1 p q) [5]\n").steps.empty());
-  error_at("1.5.2: (switch-on)\n", 1, 1, "expected a time");
+  error_at("0.000 (move c1 p q) [5]\n", 1, 7, "expected ':' after the time");
+  error_at("1.5.2: (switch-on)\n", 1, 1, "expected a plan step");
   EXPECT_THROW(parse_plan_text(domain_, problem_, "0.000: (switch-on) junk\n"), pddl::SyntaxError);
+  // Every line that is not blank or a comment is a step: junk, JSON, bad numbers are errors
+  // at their line (they were skipped, and the error blamed another line).
+  error_at("junk\n0.000: (switch-on)\n", 1, 1, "expected a plan step");
+  error_at("0.000: (switch-on)\n{\"makespan\": 1}\n", 2, 1, "expected a plan step");
+  error_at("-1.000: (switch-on)\n", 1, 1, "must not be negative");
+  error_at("0,000: (switch-on)\n", 1, 1, "expected a plan step");
+  error_at("nan: (switch-on)\n", 1, 1, "expected a plan step");
+  error_at("1e400: (switch-on)\n", 1, 1, "expected a plan step");
+  error_at("0.000: (move c1 p q) [-5]\n", 1, 23, "must not be negative");
+  error_at("", 1, 1, "the plan file is empty");
+  error_at("\n  \n", 1, 1, "the plan file is empty");
+  EXPECT_TRUE(parse_plan_text(domain_, problem_, "; empty plan\n").steps.empty());
+  // A planner's log is read only when asked for.
+  EXPECT_TRUE(parse_plan_text(domain_, problem_, "0.000 (move c1 p q) [5]\n", "log", PlanText::kPlannerLog).steps.empty());
 }
 
 TEST_F(InvalidPlans, PlannerLogsYieldTheirLastPlan) {
   const Plan plan = parse_plan_text(domain_, problem_,
                                     "Number of literals: 12\n; Plan found with metric 20\n"
                                     "0.000: (move c1 p q) [5.000]\n\nb (3.000 | 5.000)\n; Plan found with metric 9.001\n"
-                                    "0.000: (move c1 p q) [5.000]\n5.001: (move c1 q r) [4.000]\n; States evaluated: 9\n");
+                                    "0.000: (move c1 p q) [5.000]\n5.001: (move c1 q r) [4.000]\n; States evaluated: 9\n",
+                                    "log", PlanText::kPlannerLog);
   ASSERT_EQ(plan.steps.size(), 2U);
   EXPECT_EQ(plan.steps[1].loc.line, 8U);
   EXPECT_TRUE(validate_plan(domain_, problem_, plan).valid());

@@ -13,7 +13,11 @@ struct SourceFile {
   std::string path;
   std::string text;
 
-  // Reads a file; throws InputError (no location) if it cannot be read.
+  // Inputs larger than this are refused (a railway problem of 1000 trains is about 3 MB).
+  static constexpr std::size_t kMaxInputBytes = std::size_t{64} << 20;
+
+  // Reads a file, or standard input for "-"; throws InputError (no location) if it cannot be
+  // read, is a directory or a device, or is larger than kMaxInputBytes.
   static std::shared_ptr<const SourceFile> load(const std::string& path);
   static std::shared_ptr<const SourceFile> from_string(std::string path, std::string text);
 

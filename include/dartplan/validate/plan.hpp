@@ -26,16 +26,21 @@ struct Plan {
   std::vector<PlanStep> steps;
 };
 
-// Reads an IPC plan, or the output of a planner such as POPF or OPTIC: lines that are neither
-// plan steps nor `;` comments separate blocks, and the last block of steps is the plan.
-// A line that starts like a step (`12.5:`) but is malformed, names an unknown action or
-// object, has the wrong number or types of arguments, or lacks (or has a needless) duration
-// is an InputError at its position.
-Plan parse_plan(const pddl::Domain& domain, const pddl::Problem& problem,
-                std::shared_ptr<const pddl::SourceFile> file);
-Plan parse_plan_file(const pddl::Domain& domain, const pddl::Problem& problem, const std::string& path);
+// What a plan file holds: only the plan (blank lines and `;` comments aside: every other line
+// is a step, as VAL reads it), or a planner's log (POPF's, OPTIC's): lines that are neither
+// steps nor comments separate blocks, and the last block of steps is the plan.
+enum class PlanText { kPlanOnly, kPlannerLog };
+
+// Reads a plan. A step line (in a log: a line that starts like one, `12.5:`) that is
+// malformed, has a negative time or duration, names an unknown action or object, has the
+// wrong number or types of arguments, or lacks (or has a needless) duration is an InputError
+// at its position; so is an empty file (the empty plan is a file with only a comment).
+Plan parse_plan(const pddl::Domain& domain, const pddl::Problem& problem, std::shared_ptr<const pddl::SourceFile> file,
+                PlanText form = PlanText::kPlanOnly);
+Plan parse_plan_file(const pddl::Domain& domain, const pddl::Problem& problem, const std::string& path,
+                     PlanText form = PlanText::kPlanOnly);
 Plan parse_plan_text(const pddl::Domain& domain, const pddl::Problem& problem, const std::string& text,
-                     const std::string& name = "plan.txt");
+                     const std::string& name = "plan.txt", PlanText form = PlanText::kPlanOnly);
 
 // `(drive-train t1 a b broad)`.
 std::string step_name(const pddl::Domain& domain, const pddl::Problem& problem, const PlanStep& step);
