@@ -8,6 +8,7 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "dartplan/core/time_units.hpp"
 #include "dartplan/encodings/registry.hpp"
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/simplifier.hpp"
@@ -81,6 +82,10 @@ solve::SolveOptions read_options(const po::variables_map& vm) {
   if (!(options.time_limit_seconds > 0)) throw UsageError("--time-limit must be positive");
   const auto epsilon = Rational::parse_decimal(vm["epsilon"].as<std::string>());
   if (!epsilon || *epsilon <= Rational(0)) throw UsageError("--epsilon must be a positive decimal number");
+  // Plans are timed in whole units: a finer ε would be rounded up, silently.
+  if (!to_units(*epsilon, Rounding::kUp) || to_units(*epsilon, Rounding::kUp) != to_units(*epsilon, Rounding::kDown)) {
+    throw UsageError("--epsilon must be a multiple of 0.001 (the time unit of plans), not " + vm["epsilon"].as<std::string>());
+  }
   options.epsilon = *epsilon;
   options.encoding = vm["encoding"].as<std::string>();
   if (encodings::find_encoding(options.encoding) == nullptr) {
@@ -124,10 +129,16 @@ struct SolveJob {
     log.info(fmt::format("grounded: {} atoms, {} actions, {} happenings", grounded.atoms.size(), grounded.actions.size(),
                          grounded.happenings.size()));
     ground::SimplifyStats simplified;
-    task = ground::simplify(grounded, &simplified);
-    log.info(fmt::format("simplified: {} atoms, {} actions ({} impossible, {} irrelevant removed), {} happenings",
+    const Rational epsilon = *Rational::parse_decimal(vm["epsilon"].as<std::string>());  // checked by read_options
+    task = ground::simplify(grounded, &simplified, to_units(epsilon, Rounding::kUp).value_or(1));
+    log.info(fmt::format("simplified: {} atoms, {} actions ({} impossible, {} irrelevant removed{}), {} happenings",
                          task.atoms.size(), task.actions.size(), simplified.actions_impossible,
-                         simplified.actions_irrelevant, task.happenings.size()));
+                         simplified.actions_irrelevant,
+                         simplified.actions_too_short == 0
+                             ? std::string()
+                             : fmt::format(", {} shorter than epsilon with interfering start and end",
+                                           simplified.actions_too_short),
+                         task.happenings.size()));
   }
   void make_planner(solve::SolveOptions options, bool validate) {
     solve::PlanChecker checker = validate ? solve::validating_checker(domain, problem, task, options.epsilon)

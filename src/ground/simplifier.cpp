@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "dartplan/ground/interference.hpp"
+#include "dartplan/ground/unit_durations.hpp"
 #include "id_visitor.hpp"
 #include "task_assembly.hpp"
 
@@ -157,14 +159,38 @@ GroundTask rebuild(const GroundTask& task, const ActionFlags& alive) {
   return out;
 }
 
+// Kills the durative actions whose start and end touch an atom in interfering ways but that
+// cannot last `epsilon` units; returns how many.
+std::size_t kill_too_short(const GroundTask& task, ActionFlags& alive, std::int64_t epsilon) {
+  const IdVector<ActionId, UnitDuration> durations = unit_durations(task);
+  const IdVector<HappeningId, std::vector<AtomTouch>> touches = atom_touches(task);
+  std::size_t killed = 0;
+  for (const ActionId a : task.actions.ids()) {
+    const GroundAction& action = task.action(a);
+    if (!action.durative || durations[a].upper >= epsilon) continue;
+    const std::vector<AtomTouch>& start = touches[action.start];
+    const std::vector<AtomTouch>& end = touches[action.end];
+    const bool interfere = std::any_of(start.begin(), start.end(), [&](const AtomTouch& s) {
+      return std::any_of(end.begin(), end.end(),
+                         [&](const AtomTouch& e) { return e.atom == s.atom && touches_interfere(s.roles, e.roles); });
+    });
+    if (interfere && alive[a]) {
+      alive[a] = false;
+      ++killed;
+    }
+  }
+  return killed;
+}
+
 }  // namespace
 
-GroundTask simplify(const GroundTask& input, SimplifyStats* stats_out) {
+GroundTask simplify(const GroundTask& input, SimplifyStats* stats_out, std::int64_t epsilon_units) {
   SimplifyStats stats;
   GroundTask task = input;
   AtomFlags initial(task.atoms.size(), false);
   for (const AtomId a : task.initial_atoms) initial[a] = true;
   ActionFlags alive(task.actions.size(), true);
+  if (epsilon_units > 1) stats.actions_too_short = kill_too_short(task, alive, epsilon_units);
 
   // Folding kills actions, which makes more atoms unchanging and fewer actions relevant: until
   // nothing changes.

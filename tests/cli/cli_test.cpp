@@ -259,6 +259,20 @@ TEST(Cli, SolveRejectsBadOptions) {
     EXPECT_NE(r.err.find("must be between"), std::string::npos) << option << ": " << r.err;
   }
   EXPECT_EQ(run("generate --trains -1").exit_code, 2);
+  // Plans are timed in thousandths: a finer epsilon was rounded up to 0.001 silently.
+  const CommandResult fine = run("solve " + kDomain + " " + kExample + " --epsilon 0.0005");
+  EXPECT_EQ(fine.exit_code, 2);
+  EXPECT_NE(fine.err.find("multiple of 0.001"), std::string::npos) << fine.err;
+}
+
+// An epsilon longer than a turnout (1 min) is legal PDDL: a turnout's start and end interfere,
+// so none can run, and no train gets through. That is a reasoned "unsolvable", not the
+// internal error (a search plan failing validation) it was.
+TEST(Cli, SolveWithAnEpsilonLongerThanSomeActions) {
+  const CommandResult r = run("solve " + kDomain + " " + kExample + " --epsilon 100 --time-limit 20");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("shorter than epsilon with interfering start and end"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
 }
 
 TEST(Cli, SolveDumpsTheLastFormulaAsSmtLib) {

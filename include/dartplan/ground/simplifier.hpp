@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "dartplan/ground/ground_task.hpp"
 
@@ -10,6 +11,7 @@ struct SimplifyStats {
   std::size_t atoms_folded = 0;        // atoms no remaining happening changes: they keep their initial value
   std::size_t actions_impossible = 0;  // a condition on such an atom is false for ever
   std::size_t actions_irrelevant = 0;  // nothing they do can matter to the goal
+  std::size_t actions_too_short = 0;   // start and end interfere, but it cannot last ε
 };
 
 // Simplifies a ground task for the encoder, keeping exactly its plans (up to leaving out
@@ -19,6 +21,8 @@ struct SimplifyStats {
 // relevance runs backwards from the goal (an action is relevant if it adds an atom a relevant
 // condition needs true, or deletes one it needs false; its conditions are then relevant too).
 // Repeats until nothing changes; renumbers atoms and happenings and rebuilds the indexes.
-GroundTask simplify(const GroundTask& task, SimplifyStats* stats = nullptr);
+// With the plan's ε (in time units; 0: not known), a durative action whose start and end
+// interfere (so must be ε apart) but whose longest duration is shorter than ε is removed too.
+GroundTask simplify(const GroundTask& task, SimplifyStats* stats = nullptr, std::int64_t epsilon_units = 0);
 
 }  // namespace dartplan::ground
