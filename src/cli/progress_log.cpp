@@ -4,8 +4,8 @@
 
 namespace dartplan::cli {
 
-std::string steps_text(std::size_t horizon) {
-  return horizon == 0 ? std::string("by sequential search") : fmt::format("{} steps", horizon);
+std::string steps_text(std::size_t horizon, const std::string& found_by) {
+  return horizon == 0 ? "by " + (found_by.empty() ? std::string("search") : found_by) : fmt::format("{} steps", horizon);
 }
 
 std::optional<solve::SolveResult> ProgressLog::best() const {
@@ -39,7 +39,7 @@ void ProgressLog::on_parts(std::size_t parts) { log_.info(fmt::format("the task 
 void ProgressLog::on_part(std::size_t index, std::size_t parts, const solve::SolveResult& result) {
   log_.info(fmt::format("part {}/{}: makespan {} ({}), {} actions, {}, {} checks", index + 1, parts,
                         units_text(result.plan.makespan), solve::to_string(result.status), result.plan.steps.size(),
-                        steps_text(result.stats.horizon), result.stats.checks));
+                        steps_text(result.stats.horizon, result.stats.found_by), result.stats.checks));
 }
 
 void ProgressLog::on_neighbourhood(const std::string& neighbourhood, std::int64_t bound, const std::string& result,
@@ -47,9 +47,9 @@ void ProgressLog::on_neighbourhood(const std::string& neighbourhood, std::int64_
   log_.info(fmt::format("neighbourhood {{{}}}, makespan <= {}: {}", neighbourhood, units_text(bound), result));
 }
 
-void ProgressLog::on_plan(const solve::TimedPlan& plan, std::size_t horizon) {
+void ProgressLog::on_plan(const solve::TimedPlan& plan, std::size_t horizon, const std::string& found_by) {
   log_.info(fmt::format("plan with makespan {} ({} actions, {}), validated", units_text(plan.makespan),
-                        plan.steps.size(), steps_text(horizon)));
+                        plan.steps.size(), steps_text(horizon, found_by)));
   const std::lock_guard<std::mutex> lock(mutex_);
   // The sequential search's plan comes first and the solver's first one may be longer.
   if (best_ && best_->plan.makespan <= plan.makespan) return;
@@ -57,6 +57,7 @@ void ProgressLog::on_plan(const solve::TimedPlan& plan, std::size_t horizon) {
   best_->outcome = solve::Outcome::kPlan;
   best_->plan = plan;
   best_->stats.horizon = horizon;
+  best_->stats.found_by = found_by;
   best_->reason = "the last plan reported";
 }
 

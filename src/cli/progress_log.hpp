@@ -12,7 +12,7 @@
 namespace dartplan::cli {
 
 // Horizon 0: the plan came from the sequential search, not from an encoding's steps.
-std::string steps_text(std::size_t horizon);
+std::string steps_text(std::size_t horizon, const std::string& found_by);
 
 class ProgressLog : public solve::SolveObserver {
  public:
@@ -26,7 +26,7 @@ class ProgressLog : public solve::SolveObserver {
                 const encodings::EncodingSize& size, double seconds) override;
   void on_parts(std::size_t parts) override;
   void on_part(std::size_t index, std::size_t parts, const solve::SolveResult& result) override;
-  void on_plan(const solve::TimedPlan& plan, std::size_t horizon) override;
+  void on_plan(const solve::TimedPlan& plan, std::size_t horizon, const std::string& found_by) override;
   void on_neighbourhood(const std::string& neighbourhood, std::int64_t bound, const std::string& result,
                         double seconds) override;
 

@@ -191,7 +191,7 @@ ExitCode report(const SolveJob& job, const PlanOutput& output, const solve::Solv
   output.write(job.task, result);
   log.info(fmt::format("makespan {} ({}; lower bound {}), {} actions, {}, {} checks; {}", units_text(result.plan.makespan),
                        status_text(result), result.lower_bound ? units_text(*result.lower_bound) : "none",
-                       result.plan.steps.size(), steps_text(result.stats.horizon), result.stats.checks, result.reason));
+                       result.plan.steps.size(), steps_text(result.stats.horizon, result.stats.found_by), result.stats.checks, result.reason));
   return ExitCode::kOk;
 }
 

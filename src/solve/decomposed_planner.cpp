@@ -139,7 +139,7 @@ SolveResult DecomposedPlanner::merge(const std::vector<ground::TaskPart>& parts,
     whole.reason = problem;
     return whole;
   }
-  observer_.on_plan(whole.plan, whole.stats.horizon);
+  observer_.on_plan(whole.plan, whole.stats.horizon, whole.stats.found_by);
   whole.reason = std::to_string(parts.size()) + " independent parts; " +
                  (whole.status == MakespanStatus::kOptimal ? "the longest equals its lower bound" : "see the longest part");
   return whole;

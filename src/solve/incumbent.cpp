@@ -14,11 +14,12 @@ std::optional<std::string> Incumbent::validate(const TimedPlan& plan) const {
   return std::nullopt;
 }
 
-std::optional<std::string> Incumbent::offer_seed(TimedPlan plan) {
+std::optional<std::string> Incumbent::offer_seed(TimedPlan plan, SeedSource source) {
   if (auto problem = validate(plan)) return problem;
   if (seed_ && seed_->makespan <= plan.makespan) return std::nullopt;
-  observer_.on_plan(plan, 0);
+  observer_.on_plan(plan, 0, to_string(source));
   seed_ = std::move(plan);
+  seed_source_ = source;
   return std::nullopt;
 }
 
@@ -30,12 +31,15 @@ std::optional<std::string> Incumbent::offer_solved(TimedPlan plan, std::size_t h
   solved_ = std::move(plan);
   stats_.horizon = horizon;
   stats_.size = size;
-  observer_.on_plan(*solved_, horizon);
+  observer_.on_plan(*solved_, horizon, "");
   return std::nullopt;
 }
 
 void Incumbent::adopt_seed() {
-  if (seed_ && (!solved_ || seed_->makespan < solved_->makespan)) solved_ = seed_;
+  if (seed_ && (!solved_ || seed_->makespan < solved_->makespan)) {
+    solved_ = seed_;
+    if (stats_.horizon == 0) stats_.found_by = to_string(seed_source_);
+  }
 }
 
 SolveResult Incumbent::finish(Stop stop) {
@@ -56,7 +60,8 @@ SolveResult Incumbent::finish(Stop stop) {
     result.plan = *seed_;
     result.status = MakespanStatus::kBestFound;
     result.stats.horizon = 0;
-    result.reason = "the sequential search's plan (" +
+    result.stats.found_by = to_string(seed_source_);
+    result.reason = "the " + result.stats.found_by + "'s plan (" +
                     std::string(solver_had_plan ? "shorter than the solver's" : "the solver found none") + "); " +
                     result.reason;
   }

@@ -12,6 +12,7 @@
 
 #include "dartplan/solve/solve_observer.hpp"
 #include "dartplan/solve/solve_result.hpp"
+#include "search_seed.hpp"
 #include "stop.hpp"
 
 namespace dartplan::solve {
@@ -25,7 +26,7 @@ class Incumbent {
 
   // Each returns the validator's words if the plan is invalid (and keeps nothing), else nullopt.
   // A seed is kept if it is shorter than the one before.
-  std::optional<std::string> offer_seed(TimedPlan plan);
+  std::optional<std::string> offer_seed(TimedPlan plan, SeedSource source);
   // A plan of the solver at `horizon` steps, kept unless longer than its best so far.
   std::optional<std::string> offer_solved(TimedPlan plan, std::size_t horizon, const encodings::EncodingSize& size);
   // The solver starts from the seed (a warm start): the seed is its first plan.
@@ -48,6 +49,7 @@ class Incumbent {
   SolveObserver& observer_;
   std::optional<std::int64_t> lower_bound_;
   std::optional<TimedPlan> seed_;
+  SeedSource seed_source_ = SeedSource::kSequential;
   std::optional<TimedPlan> solved_;
   SolveStats stats_;
 };

@@ -73,11 +73,11 @@ SolveResult Planner::solve() {
       std::optional<Stop> stop;
       search_seeds(task_, options_, epsilon, interrupted_, [&](SeedSource source, TimedPlan seed) {
         const bool meets = incumbent.meets_lower_bound(seed);
-        if (auto problem = incumbent.offer_seed(std::move(seed))) {
-          stop = Stop::rejected("the plan of " + std::string(to_string(source)) + ": " + *problem);
+        if (auto problem = incumbent.offer_seed(std::move(seed), source)) {
+          stop = Stop::rejected("the plan of the " + std::string(to_string(source)) + ": " + *problem);
         } else if (meets) {
           incumbent.adopt_seed();
-          stop = Stop::plan(StopReason::kMeetsLowerBound, std::string(to_string(source)) + "'s plan meets the lower bound",
+          stop = Stop::plan(StopReason::kMeetsLowerBound, "the " + std::string(to_string(source)) + "'s plan meets the lower bound",
                             MakespanStatus::kOptimal);
         }
         return !stop;

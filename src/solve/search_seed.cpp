@@ -15,7 +15,12 @@ double search_seconds(const SolveOptions& options) {
 }
 
 const char* to_string(SeedSource source) {
-  return source == SeedSource::kSequential ? "the sequential search" : "the interleaving search";
+  switch (source) {
+    case SeedSource::kSequential: return "sequential search";
+    case SeedSource::kInterleaved: return "interleaving search";
+    case SeedSource::kNeighbourhood: return "large-neighbourhood search";
+  }
+  return "search";
 }
 
 void search_seeds(const ground::GroundTask& task, const SolveOptions& options, std::int64_t epsilon_units,

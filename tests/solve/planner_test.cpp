@@ -90,7 +90,7 @@ class StopAtTarget : public solve::SolveObserver {
  public:
   explicit StopAtTarget(std::int64_t target) : target_(target) {}
   void watch(solve::Planner& planner) { planner_ = &planner; }
-  void on_plan(const solve::TimedPlan& plan, std::size_t) override {
+  void on_plan(const solve::TimedPlan& plan, std::size_t, const std::string&) override {
     if (plan.makespan <= target_ && planner_) planner_->interrupt();
   }
   void on_neighbourhood(const std::string&, std::int64_t, const std::string&, double) override { ++calls; }

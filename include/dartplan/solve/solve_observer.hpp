@@ -20,8 +20,9 @@ class SolveObserver {
   virtual void on_encoded(std::size_t /*horizon*/, const encodings::EncodingSize& /*size*/, double /*seconds*/) {}
   virtual void on_check(std::size_t /*horizon*/, std::optional<std::int64_t> /*bound*/, const std::string& /*result*/,
                         const encodings::EncodingSize& /*size*/, double /*seconds*/) {}
-  // A validated plan (horizon 0: a search's).
-  virtual void on_plan(const TimedPlan& /*plan*/, std::size_t /*horizon*/) {}
+  // A validated plan: the solver's at `horizon` steps, or (horizon 0) one a search found
+  // (`found_by` names it).
+  virtual void on_plan(const TimedPlan& /*plan*/, std::size_t /*horizon*/, const std::string& /*found_by*/) {}
   // A check of large-neighbourhood search: the groups' objects it freed, the makespan asked for.
   virtual void on_neighbourhood(const std::string& /*neighbourhood*/, std::int64_t /*bound*/,
                                 const std::string& /*result*/, double /*seconds*/) {}

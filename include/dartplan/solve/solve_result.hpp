@@ -43,7 +43,8 @@ enum class StopReason {
 const char* to_string(StopReason reason);
 
 struct SolveStats {
-  std::size_t horizon = 0;         // steps of the encoding that gave the best plan; 0: the sequential search did
+  std::size_t horizon = 0;         // steps of the encoding that gave the best plan; 0: a search did
+  std::string found_by;            // with horizon 0: which ("sequential search", "large-neighbourhood search")
   std::size_t proven_horizon = 0;  // the largest horizon at which no shorter plan exists
   encodings::EncodingSize size;
   std::size_t checks = 0;

@@ -66,7 +66,7 @@ std::pair<std::int64_t, std::int64_t> LargeNeighbourhoodSearch::score(const Time
 
 std::optional<Stop> LargeNeighbourhoodSearch::adopt(TimedPlan plan, const std::string& what) {
   const std::int64_t before = current_.makespan;
-  if (auto problem = incumbent_.offer_seed(plan)) {
+  if (auto problem = incumbent_.offer_seed(plan, SeedSource::kNeighbourhood)) {
     return Stop::rejected("a plan of large-neighbourhood search (" + what + "): " + *problem);
   }
   if (plan.makespan < before) observer_.on_neighbourhood(what, plan.makespan, "improved", deadline_.elapsed());
@@ -239,7 +239,9 @@ LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::se
       continue;
     }
     TimedPlan better = extract_plan(task_, session.solver().get_model(), *encoding);
-    if (auto problem = incumbent_.offer_solved(better, encoding->steps(), encoding->size())) {
+    // A seed, not the solver's own plan: the horizon loop's "no shorter plan with K steps" is
+    // about plans its encoding finds at K steps.
+    if (auto problem = incumbent_.offer_seed(better, SeedSource::kNeighbourhood)) {
       rejected = Stop::rejected("a plan of large-neighbourhood search (" + what + "): " + *problem);
       return result;
     }
