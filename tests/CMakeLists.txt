@@ -68,3 +68,8 @@ gtest_discover_tests(railway_tests DISCOVERY_TIMEOUT 60)
 
 # The benchmark runner and report scripts (tools/bench, tools/report) on a tiny generated suite.
 add_test(NAME tools.bench_and_report COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/bench_report_test.sh $<TARGET_FILE:dartplan>)
+
+# The command line under faults and bad input (signals, memory limits, garbled plans, options out
+# of range, edge numbers), through the binary CMake built.
+add_test(NAME faults.command_line COMMAND ${PROJECT_SOURCE_DIR}/tests/faults/faults_test.sh $<TARGET_FILE:dartplan>)
+set_tests_properties(faults.command_line PROPERTIES LABELS faults TIMEOUT 300)

@@ -1,6 +1,7 @@
 #include "instantiator.hpp"
 
 #include <algorithm>
+#include <functional>
 
 #include "dartplan/pddl/errors.hpp"
 #include "term_binding.hpp"
@@ -102,6 +103,28 @@ bool Instantiator::fold(const NormalLiteral& literal, std::span<const std::uint3
   return false;
 }
 
+namespace {
+
+// Plans are timed in thousandths in 64-bit integers (core/time_units.hpp): a duration beyond
+// 10^12 s leaves no room for a plan's sums, and a fixed one below half a thousandth would be
+// printed as 0.001, which VAL's doubles reject. Both are named, with the constraint's position.
+void check_time_range(const pddl::DurationConstraint& constraint, const Rational& v,
+                      const std::function<std::string()>& name) {
+  const Rational largest(1'000'000'000'000LL);
+  if (largest < v) {
+    throw pddl::UnsupportedFeature(constraint.loc, "the duration of " + name() + " is " + v.to_decimal(3) +
+                                                       ", beyond the planner's time range of 10^12 (plans are timed "
+                                                       "in thousandths, in 64-bit integers)");
+  }
+  if (constraint.comparison == pddl::Comparison::kEqual && Rational(0) < v && v < Rational(1, 2000)) {
+    throw pddl::UnsupportedFeature(constraint.loc, "the duration of " + name() + " is " + v.numerator() + "/" +
+                                                       v.denominator() +
+                                                       ", shorter than half the planner's time unit 0.001");
+  }
+}
+
+}  // namespace
+
 std::optional<DurationBounds> Instantiator::duration(const JoinPlan& plan,
                                                              std::span<const std::uint32_t> binding) {
   DurationBounds bounds;
@@ -133,6 +156,7 @@ std::optional<DurationBounds> Instantiator::duration(const JoinPlan& plan,
       throw pddl::UnsupportedFeature(constraint.loc, "the duration of " + name() + " refers to ?duration itself");
     }
     const Rational& v = value.expr->constant;
+    check_time_range(constraint, v, name);
     if (constraint.comparison != pddl::Comparison::kLessEqual && (!bounds.lower || *bounds.lower < v)) bounds.lower = v;
     if (constraint.comparison != pddl::Comparison::kGreaterEqual && (!bounds.upper || v < *bounds.upper)) bounds.upper = v;
     if (bounds.upper && *bounds.upper <= Rational(0)) {

@@ -1,6 +1,7 @@
 #include "dartplan/solve/planner.hpp"
 
 #include <algorithm>
+#include <string_view>
 
 #include "dartplan/core/alarm.hpp"
 #include "dartplan/solve/bound_prover.hpp"
@@ -97,7 +98,14 @@ SolveResult Planner::solve() {
     }
     HorizonLoop loop(task_, options_, context, deadline, incumbent, observer_, encoding_options);
     return finish(loop.run());
-  } catch (const z3::exception&) {
+  } catch (const z3::exception& error) {
+    // Z3 out of memory (past --memory-limit) is the memory limit, not a failure.
+    if (std::string_view(error.msg()).find("memory") != std::string_view::npos) {
+      if (incumbent.solved() || incumbent.seed()) {
+        return finish(Stop::plan(StopReason::kMemoryLimit, "memory limit", MakespanStatus::kBestFound));
+      }
+      return finish(Stop::no_plan(StopReason::kMemoryLimit, "memory limit before a plan was found"));
+    }
     // After an interrupt, Z3 calls may fail ("canceled", "no current model"): keep what we have.
     if (!deadline.passed()) throw;
     if (incumbent.solved()) return finish(Stop::plan(deadline.reason(), deadline.reason_text(), MakespanStatus::kBestFound));

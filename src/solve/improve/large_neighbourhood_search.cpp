@@ -132,12 +132,18 @@ std::optional<Stop> LargeNeighbourhoodSearch::run(double until) {
   const auto& seed = incumbent_.seed();
   const auto& solved = incumbent_.solved();
   current_ = seed && (!solved || seed->makespan < solved->makespan) ? *seed : *solved;
+  // Repairs get at most a share of what is left at a time, so that Z3 gets its turns; a
+  // share that kept nothing halves for the next round (on 6 x 6 routes they mostly fail).
+  constexpr double kRepairShare = 0.25;
+  constexpr double kLeastRepairShare = 0.02;
+  double repair_share = kRepairShare;
   std::optional<Stop> rejected;
   for (bool first = true; deadline_.elapsed() < until && !deadline_.passed(); first = false) {
     const std::int64_t before = current_.makespan;
-    // At most a quarter of what is left at a time, so that Z3 gets its turns.
-    const double repairs_until = deadline_.elapsed() + 0.25 * (until - deadline_.elapsed());
+    const auto score_before = score(current_);
+    const double repairs_until = deadline_.elapsed() + repair_share * (until - deadline_.elapsed());
     if (auto stop = repair_until_stalled(first ? kFirstStall : kLaterStall, repairs_until)) return stop;
+    repair_share = score(current_) < score_before ? kRepairShare : std::max(kLeastRepairShare, repair_share / 2);
     if (current_.makespan < before) tabu.clear();
     if (deadline_.elapsed() >= until || deadline_.passed()) break;
     std::optional<std::set<std::size_t>> neighbourhood;
@@ -174,16 +180,12 @@ std::optional<Stop> LargeNeighbourhoodSearch::run(double until) {
   return std::nullopt;
 }
 
-LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::set<std::size_t>& neighbourhood,
-                                                                   double seconds, std::optional<Stop>& rejected) {
-  const TimedPlan plan = current_;
+void LargeNeighbourhoodSearch::split(const TimedPlan& plan, const std::set<std::size_t>& neighbourhood,
+                                     encodings::EncodingOptions& options, std::vector<encodings::PlannedAction>& freed,
+                                     std::int64_t& fixed_end, std::int64_t& freed_end) const {
   const std::vector<std::optional<std::size_t>> owner = neighbourhoods_.owners(plan);
-  encodings::EncodingOptions options = base_;
   options.free_actions.assign(task_.actions.size(), false);
   for (const ground::ActionId a : task_.actions.ids()) options.free_actions[a] = neighbourhoods_.usable(a, neighbourhood);
-  std::vector<encodings::PlannedAction> freed;
-  std::int64_t fixed_end = 0;
-  std::int64_t freed_end = 0;
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
     const TimedStep& step = plan.steps[i];
     if (owner[i] && neighbourhood.count(*owner[i]) != 0) {
@@ -194,6 +196,16 @@ LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::se
       fixed_end = std::max(fixed_end, step.start + step.duration);
     }
   }
+}
+
+LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::set<std::size_t>& neighbourhood,
+                                                                   double seconds, std::optional<Stop>& rejected) {
+  const TimedPlan plan = current_;
+  encodings::EncodingOptions options = base_;
+  std::vector<encodings::PlannedAction> freed;
+  std::int64_t fixed_end = 0;
+  std::int64_t freed_end = 0;
+  split(plan, neighbourhood, options, freed, fixed_end, freed_end);
   const double call_start = deadline_.elapsed();
   SolverSession session(context_, options_, deadline_, incumbent_.stats().checks);
   const std::unique_ptr<encodings::Encoding> encoding =

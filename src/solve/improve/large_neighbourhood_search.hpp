@@ -47,6 +47,10 @@ class LargeNeighbourhoodSearch {
   static Result unknown(const SolverSession& session);
   // One neighbourhood by Z3, within `seconds`.
   Result improve(const std::set<std::size_t>& neighbourhood, double seconds, std::optional<Stop>& rejected);
+  // The plan's steps into the freed (the neighbourhood's, for the warm start) and the fixed
+  // (into `options`, with the actions the freed part may use), and where each part ends.
+  void split(const TimedPlan& plan, const std::set<std::size_t>& neighbourhood, encodings::EncodingOptions& options,
+             std::vector<encodings::PlannedAction>& freed, std::int64_t& fixed_end, std::int64_t& freed_end) const;
   // One neighbourhood by prioritized planning.
   Result repair(const std::set<std::size_t>& neighbourhood, std::optional<Stop>& rejected);
   // Repairs until `stall` in a row keep nothing.
