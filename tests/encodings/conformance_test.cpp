@@ -165,6 +165,24 @@ TEST_P(EveryEncoding, AgreesWithTheParallelEncodingOnRandomJobShops) {
   }
 }
 
+// Two broad-gauge trains facing each other through two loops whose sidings are meter gauge only,
+// each train's goal beyond the other (tests/fixtures/solve/no-pass-2-2.pddl): no plan exists.
+// No encoding may answer sat at any horizon it reaches (the parallel encoding once did, on a
+// twin of this, and the model then failed to decode or validate).
+TEST_P(EveryEncoding, NeverClaimsAPlanWhereTrainsCannotPass) {
+  solve::SolveOptions options;
+  options.encoding = GetParam();
+  options.time_limit_seconds = 60;
+  options.search_first = false;
+  // Every horizon up to these is checked, unsat (the step encodings start at 14, the relaxed
+  // layer of the goal; a causal step is one more copy of every action, and the second costs 10 s).
+  options.max_horizon = GetParam() == "causal" ? 1 : 20;
+  const auto s = solve_problem(pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl"), "",
+                               source_dir() + "/tests/fixtures/solve/no-pass-2-2.pddl", options);
+  EXPECT_EQ(s->result.outcome, solve::Outcome::kNoPlan) << s->result.reason << "\n" << s->text;
+  EXPECT_EQ(s->result.stop, solve::StopReason::kHorizonLimit) << s->result.reason;
+}
+
 // A warm start makes the given plan the model: the plan the solver reports is the given one. An
 // encoding that declares none says so when asked.
 TEST_P(EveryEncoding, TakesAPlanAsItsModelWhereItDeclaresWarmStarts) {
