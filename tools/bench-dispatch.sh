@@ -28,7 +28,7 @@ first_binary="${first_binary#*=}"
 
 if [ -z "${SUMMARIZE:-}" ]; then
 mkdir -p "$(dirname "$out")"
-echo "solver,loops,trains,seed,exit,status,makespan,lower_bound,wall_s,first_plan_s,actions" > "$out"
+echo "solver,loops,trains,seed,exit,status,makespan,lower_bound,wall_s,first_plan_s,actions,found_by" > "$out"
 for size in ${SIZES:-3x2 4x4 5x4 6x6 8x8}; do
   loops=${size%x*}
   trains=${size#*x}
@@ -47,7 +47,7 @@ for size in ${SIZES:-3x2 4x4 5x4 6x6 8x8}; do
       # The first "plan with makespan" line of the progress log: when a first plan existed.
       first=$(grep -m1 'plan with makespan' "$dir/log" | sed -n 's/^\[t=\([0-9.]*\)s.*/\1/p')
       actions=$(grep -c '"action":' <<<"$result" || true)
-      echo "$label,$loops,$trains,$seed,$code,$(json status "$result" | tr ' ' '-'),$(json makespan "$result"),$(json lower_bound "$result"),$wall,${first:-},$actions" >> "$out"
+      echo "$label,$loops,$trains,$seed,$code,$(json status "$result" | tr ' ' '-'),$(json makespan "$result"),$(json lower_bound "$result"),$wall,${first:-},$actions,$(json found_by "$result" | tr ' ' '-')" >> "$out"
     done
   done
 done

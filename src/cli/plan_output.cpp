@@ -36,6 +36,7 @@ nlohmann::json to_json(const ground::GroundTask& task, const solve::SolveResult&
           {"status", status},
           {"lower_bound", result.lower_bound ? nlohmann::json(seconds(*result.lower_bound)) : nlohmann::json()},
           {"horizon", result.stats.horizon},
+          {"found_by", planned && result.stats.horizon == 0 ? nlohmann::json(result.stats.found_by) : nlohmann::json()},
           {"proven_horizon", result.stats.proven_horizon},
           {"reason", result.reason},
           {"stats",

@@ -61,7 +61,7 @@ SolveResult Incumbent::finish(Stop stop) {
     result.status = MakespanStatus::kBestFound;
     result.stats.horizon = 0;
     result.stats.found_by = to_string(seed_source_);
-    result.reason = "the " + result.stats.found_by + "'s plan (" +
+    result.reason = "the plan of the " + result.stats.found_by + " (" +
                     std::string(solver_had_plan ? "shorter than the solver's" : "the solver found none") + "); " +
                     result.reason;
   }

@@ -35,6 +35,10 @@ class Incumbent {
   const std::optional<TimedPlan>& seed() const { return seed_; }
   // The solver's best plan (the seed, once adopted).
   const std::optional<TimedPlan>& solved() const { return solved_; }
+  // The shorter of the seed and the solver's plan (the solver's at equal makespans).
+  const std::optional<TimedPlan>& best() const {
+    return seed_ && (!solved_ || seed_->makespan < solved_->makespan) ? seed_ : solved_;
+  }
   bool meets_lower_bound(const TimedPlan& plan) const { return lower_bound_ && plan.makespan == *lower_bound_; }
 
   SolveStats& stats() { return stats_; }

@@ -18,7 +18,8 @@ const char* to_string(SeedSource source) {
   switch (source) {
     case SeedSource::kSequential: return "sequential search";
     case SeedSource::kInterleaved: return "interleaving search";
-    case SeedSource::kNeighbourhood: return "large-neighbourhood search";
+    case SeedSource::kNeighbourhoodRepair: return "large-neighbourhood search (repair)";
+    case SeedSource::kNeighbourhoodSolver: return "large-neighbourhood search (Z3)";
   }
   return "search";
 }

@@ -19,7 +19,7 @@ namespace dartplan::solve {
 
 double search_seconds(const SolveOptions& options);
 
-enum class SeedSource { kSequential, kInterleaved, kNeighbourhood };
+enum class SeedSource { kSequential, kInterleaved, kNeighbourhoodRepair, kNeighbourhoodSolver };
 const char* to_string(SeedSource source);
 
 // Runs the searches in turn, handing each plan found to `take` (which may validate and keep it)

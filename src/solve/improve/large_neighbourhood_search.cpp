@@ -38,24 +38,15 @@ LargeNeighbourhoodSearch::LargeNeighbourhoodSearch(const ground::GroundTask& tas
     encoding_ = &info;
     break;
   }
-  for (const pddl::ObjectId object : neighbourhoods_.objects()) groups_.push_back({object, {}});
-  if (task.goal.size() == 1) {
-    for (const ground::Literal& l : task.goal.front().literals) {
-      const ground::GroundAtom& atom = task.atom(l.atom);
-      for (std::size_t g = 0; g < groups_.size(); ++g) {
-        if (!atom.args.empty() && atom.args.front() == neighbourhoods_.objects()[g]) groups_[g].goals.push_back(l);
-      }
-    }
-  }
 }
 
 bool LargeNeighbourhoodSearch::applicable() const {
-  return encoding_ != nullptr && neighbourhoods_.groups() >= 2 && (incumbent_.seed() || incumbent_.solved());
+  return encoding_ != nullptr && neighbourhoods_.groups() >= 2 && incumbent_.best().has_value();
 }
 
 std::pair<std::int64_t, std::int64_t> LargeNeighbourhoodSearch::score(const TimedPlan& plan) const {
   const std::vector<std::optional<std::size_t>> owner = neighbourhoods_.owners(plan);
-  std::vector<std::int64_t> finish(groups_.size(), 0);
+  std::vector<std::int64_t> finish(neighbourhoods_.groups(), 0);
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
     if (owner[i]) finish[*owner[i]] = std::max(finish[*owner[i]], plan.steps[i].start + plan.steps[i].duration);
   }
@@ -64,14 +55,19 @@ std::pair<std::int64_t, std::int64_t> LargeNeighbourhoodSearch::score(const Time
   return {plan.makespan, sum};
 }
 
-std::optional<Stop> LargeNeighbourhoodSearch::adopt(TimedPlan plan, const std::string& what) {
-  const std::int64_t before = current_.makespan;
-  if (auto problem = incumbent_.offer_seed(plan, SeedSource::kNeighbourhood)) {
+std::optional<Stop> LargeNeighbourhoodSearch::adopt(TimedPlan plan, const std::string& what, SeedSource source) {
+  // A seed, not the solver's own plan: the horizon loop's "no shorter plan with K steps" is
+  // about plans its encoding finds at K steps.
+  if (auto problem = incumbent_.offer_seed(plan, source)) {
     return Stop::rejected("a plan of large-neighbourhood search (" + what + "): " + *problem);
   }
-  if (plan.makespan < before) observer_.on_neighbourhood(what, plan.makespan, "improved", deadline_.elapsed());
-  current_ = std::move(plan);
+  set_current(std::move(plan));
   return std::nullopt;
+}
+
+void LargeNeighbourhoodSearch::set_current(TimedPlan plan) {
+  current_ = std::move(plan);
+  current_score_ = score(current_);
 }
 
 LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::repair(const std::set<std::size_t>& neighbourhood,
@@ -86,17 +82,17 @@ LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::repair(const std::set
   constexpr double kRepairSeconds = 0.25;
   const search::InterleaveLimits limits{std::min(kRepairSeconds, std::max(0.0, deadline_.remaining())), 5000,
                                         &deadline_.interrupt_flag()};
-  std::optional<TimedPlan> repaired = search::repaired_plan(task_, groups_, kept, order, base_.epsilon_units, limits);
-  if (!repaired || score(*repaired) >= score(current_)) return Result::kNoBetter;
-  std::string what = "repair of";
-  for (const std::size_t g : order) what += " " + task_.problem->objects[neighbourhoods_.objects()[g].index()].name;
-  rejected = adopt(std::move(*repaired), what);
+  // Every goal group, so that the goals of those kept (and of atoms without arguments) stay required.
+  std::optional<TimedPlan> repaired =
+      search::repaired_plan(task_, neighbourhoods_.goal_groups(), kept, order, base_.epsilon_units, limits);
+  if (!repaired || score(*repaired) >= current_score_) return Result::kNoBetter;
+  rejected = adopt(std::move(*repaired), "repair of " + describe(order), SeedSource::kNeighbourhoodRepair);
   return Result::kImproved;
 }
 
 std::optional<Stop> LargeNeighbourhoodSearch::repair_until_stalled(std::size_t stall, double until) {
   constexpr std::size_t kMaxRepairSize = 4;
-  const std::size_t largest = std::min(kMaxRepairSize, groups_.size());
+  const std::size_t largest = std::min(kMaxRepairSize, neighbourhoods_.groups());
   std::optional<Stop> rejected;
   for (std::size_t failed = 0; failed < stall && deadline_.elapsed() < until && !deadline_.passed();) {
     const std::size_t size = 1 + random_() % largest;
@@ -107,9 +103,9 @@ std::optional<Stop> LargeNeighbourhoodSearch::repair_until_stalled(std::size_t s
   return std::nullopt;
 }
 
-std::string LargeNeighbourhoodSearch::describe(const std::set<std::size_t>& neighbourhood) const {
+std::string LargeNeighbourhoodSearch::describe(const std::vector<std::size_t>& groups) const {
   std::string text;
-  for (const std::size_t g : neighbourhood) {
+  for (const std::size_t g : groups) {
     text += (text.empty() ? "" : " ") + task_.problem->objects[neighbourhoods_.objects()[g].index()].name;
   }
   return text;
@@ -129,9 +125,7 @@ std::optional<Stop> LargeNeighbourhoodSearch::run(double until) {
   // Cheap repairs first and between Z3 calls, for as long as they keep finding better.
   constexpr std::size_t kFirstStall = 200;
   constexpr std::size_t kLaterStall = 30;
-  const auto& seed = incumbent_.seed();
-  const auto& solved = incumbent_.solved();
-  current_ = seed && (!solved || seed->makespan < solved->makespan) ? *seed : *solved;
+  set_current(*incumbent_.best());
   // Repairs get at most a share of what is left at a time, so that Z3 gets its turns; a
   // share that kept nothing halves for the next round (on 6 x 6 routes they mostly fail).
   constexpr double kRepairShare = 0.25;
@@ -140,10 +134,10 @@ std::optional<Stop> LargeNeighbourhoodSearch::run(double until) {
   std::optional<Stop> rejected;
   for (bool first = true; deadline_.elapsed() < until && !deadline_.passed(); first = false) {
     const std::int64_t before = current_.makespan;
-    const auto score_before = score(current_);
+    const auto score_before = current_score_;
     const double repairs_until = deadline_.elapsed() + repair_share * (until - deadline_.elapsed());
     if (auto stop = repair_until_stalled(first ? kFirstStall : kLaterStall, repairs_until)) return stop;
-    repair_share = score(current_) < score_before ? kRepairShare : std::max(kLeastRepairShare, repair_share / 2);
+    repair_share = current_score_ < score_before ? kRepairShare : std::max(kLeastRepairShare, repair_share / 2);
     if (current_.makespan < before) tabu.clear();
     if (deadline_.elapsed() >= until || deadline_.passed()) break;
     std::optional<std::set<std::size_t>> neighbourhood;
@@ -218,7 +212,7 @@ LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::se
   // the fixed part earlier, that lowers the makespan; where not, it leaves room for the groups
   // that do end last, in a later neighbourhood.
   const z3::expr keep = session.guard(encoding->makespan() <= context_.int_val(plan.makespan), "keep");
-  const std::string what = describe(neighbourhood) + (freed_end < plan.makespan ? " (making room)" : "");
+  const std::string what = describe({neighbourhood.begin(), neighbourhood.end()}) + (freed_end < plan.makespan ? " (making room)" : "");
   if (warm) {
     // The incumbent as the first model: Z3's saved phases then start the search from it.
     z3::expr_vector assumptions = *warm;
@@ -251,20 +245,15 @@ LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::se
       continue;
     }
     TimedPlan better = extract_plan(task_, session.solver().get_model(), *encoding);
-    // A seed, not the solver's own plan: the horizon loop's "no shorter plan with K steps" is
-    // about plans its encoding finds at K steps.
-    if (auto problem = incumbent_.offer_seed(better, SeedSource::kNeighbourhood)) {
-      rejected = Stop::rejected("a plan of large-neighbourhood search (" + what + "): " + *problem);
-      return result;
-    }
-    current_ = better;
-    result = Result::kImproved;
     std::int64_t end = 0;
     for (const TimedStep& step : better.steps) {
       if (neighbourhoods_.usable(step.action, neighbourhood) && !is_fixed_step(options.fixed, step)) {
         end = std::max(end, step.start + step.duration);
       }
     }
+    rejected = adopt(std::move(better), what, SeedSource::kNeighbourhoodSolver);
+    if (rejected) return result;
+    result = Result::kImproved;
     best = std::min(best - 1, end);
   }
   return result;

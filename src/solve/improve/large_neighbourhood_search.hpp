@@ -56,10 +56,11 @@ class LargeNeighbourhoodSearch {
   // Repairs until `stall` in a row keep nothing.
   std::optional<Stop> repair_until_stalled(std::size_t stall, double until);
   // Makes `plan` the current plan if it validates; the incumbent keeps it if shorter.
-  std::optional<Stop> adopt(TimedPlan plan, const std::string& what);
+  std::optional<Stop> adopt(TimedPlan plan, const std::string& what, SeedSource source);
+  void set_current(TimedPlan plan);
   // The makespan, then the sum of the groups' finishing times: what a repair must lower.
   std::pair<std::int64_t, std::int64_t> score(const TimedPlan& plan) const;
-  std::string describe(const std::set<std::size_t>& neighbourhood) const;
+  std::string describe(const std::vector<std::size_t>& groups) const;
 
   const ground::GroundTask& task_;
   const SolveOptions& options_;
@@ -69,8 +70,8 @@ class LargeNeighbourhoodSearch {
   SolveObserver& observer_;
   encodings::EncodingOptions base_;
   Neighbourhoods neighbourhoods_;
-  std::vector<search::ObjectGroup> groups_;  // by neighbourhood group
   TimedPlan current_;
+  std::pair<std::int64_t, std::int64_t> current_score_;  // score(current_)
   const encodings::EncodingInfo* encoding_ = nullptr;  // the first registered that fixes executions
   std::mt19937_64 random_{1};
 };

@@ -9,15 +9,21 @@ namespace dartplan::solve {
 
 Neighbourhoods::Neighbourhoods(const ground::GroundTask& task) : task_(task) {
   if (task.goal.size() != 1) return;
-  for (const ground::Literal& l : task.goal.front().literals) {
-    const ground::GroundAtom& atom = task.atom(l.atom);
-    if (atom.args.empty()) continue;
-    if (std::find(objects_.begin(), objects_.end(), atom.args.front()) == objects_.end()) objects_.push_back(atom.args.front());
+  std::optional<search::ObjectGroup> without_object;
+  for (search::ObjectGroup& g : search::goal_groups(task, task.goal.front())) {
+    if (!g.object) {
+      without_object = std::move(g);
+      continue;
+    }
+    objects_.push_back(*g.object);
+    goal_groups_.push_back(std::move(g));
   }
   if (objects_.size() < 2) {
     objects_.clear();
+    goal_groups_.clear();
     return;
   }
+  if (without_object) goal_groups_.push_back(std::move(*without_object));
   group_of_object_.assign(task.problem->objects.size(), std::nullopt);
   for (std::size_t g = 0; g < objects_.size(); ++g) group_of_object_[objects_[g].index()] = g;
 }

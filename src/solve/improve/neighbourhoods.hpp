@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dartplan/ground/ground_task.hpp"
+#include "../search/goal_groups.hpp"
 #include "dartplan/solve/timed_plan.hpp"
 
 namespace dartplan::solve {
@@ -25,6 +26,9 @@ class Neighbourhoods {
 
   std::size_t groups() const { return objects_.size(); }
   const std::vector<pddl::ObjectId>& objects() const { return objects_; }
+  // The goal's groups (search/goal_groups.hpp): those of objects(), in its order, then the one
+  // of the goal atoms without arguments, if any (no neighbourhood frees it).
+  const std::vector<search::ObjectGroup>& goal_groups() const { return goal_groups_; }
 
   // The group (index into objects()) of each step of the plan; nullopt for a shared step read
   // by none.
@@ -40,6 +44,7 @@ class Neighbourhoods {
 
   const ground::GroundTask& task_;
   std::vector<pddl::ObjectId> objects_;
+  std::vector<search::ObjectGroup> goal_groups_;
   std::vector<std::optional<std::size_t>> group_of_object_;  // by object index
 };
 
