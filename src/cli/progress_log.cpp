@@ -34,6 +34,11 @@ void ProgressLog::on_check(std::size_t horizon, std::optional<std::int64_t> boun
   log_.info(fmt::format("horizon {}{}: {}", horizon, bound ? ", makespan <= " + units_text(*bound) : "", result));
 }
 
+void ProgressLog::on_search_capped(double seconds) {
+  log_.info(fmt::format("the searches stopped at their time cap ({:.1f} s) before spending their work budget: "
+                        "on a faster machine they may find other plans", seconds));
+}
+
 void ProgressLog::on_parts(std::size_t parts) { log_.info(fmt::format("the task splits into {} independent parts", parts)); }
 
 void ProgressLog::on_part(std::size_t index, std::size_t parts, const solve::SolveResult& result) {

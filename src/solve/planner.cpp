@@ -72,7 +72,7 @@ SolveResult Planner::solve() {
     }
     if (options_.search_first && !options_.horizon) {
       std::optional<Stop> stop;
-      search_seeds(task_, options_, epsilon, interrupted_, [&](SeedSource source, TimedPlan seed) {
+      const bool capped = search_seeds(task_, options_, epsilon, interrupted_, [&](SeedSource source, TimedPlan seed) {
         const bool meets = incumbent.meets_lower_bound(seed);
         if (auto problem = incumbent.offer_seed(std::move(seed), source)) {
           stop = Stop::rejected("the plan of the " + std::string(to_string(source)) + ": " + *problem);
@@ -83,6 +83,7 @@ SolveResult Planner::solve() {
         }
         return !stop;
       });
+      if (capped) observer_.on_search_capped(deadline.elapsed());
       if (stop) return finish(std::move(*stop));
     }
     // Z3 does not always look at its timeout (a large formula's first check overran a 60 s limit

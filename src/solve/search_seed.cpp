@@ -24,16 +24,23 @@ const char* to_string(SeedSource source) {
   return "search";
 }
 
-void search_seeds(const ground::GroundTask& task, const SolveOptions& options, std::int64_t epsilon_units,
+bool search_seeds(const ground::GroundTask& task, const SolveOptions& options, std::int64_t epsilon_units,
                   const std::atomic<bool>& interrupted, const std::function<bool(SeedSource, TimedPlan)>& take) {
-  const SequentialSearchLimits limits{search_seconds(options), options.search_max_states, &interrupted};
+  // The work the searches' share of the limit buys on the reference machine; the clock caps
+  // them at twice that share, so a machine up to twice as slow gets the same plans.
+  constexpr double kWorkPerSecond = 40e6;
+  const double seconds = search_seconds(options);
+  bool cut_short = false;
+  const SequentialSearchLimits limits{std::min(options.time_limit_seconds, 2 * seconds), options.search_max_states,
+                                      &interrupted, static_cast<std::uint64_t>(seconds * kWorkPerSecond), &cut_short};
   if (const auto actions = find_sequential_plan(task, limits)) {
-    if (!take(SeedSource::kSequential, earliest_schedule(task, *actions, epsilon_units))) return;
+    if (!take(SeedSource::kSequential, earliest_schedule(task, *actions, epsilon_units))) return cut_short;
   }
-  if (interrupted) return;
+  if (interrupted) return cut_short;
   if (std::optional<TimedPlan> woven = find_interleaved_plan(task, epsilon_units, limits)) {
     (void)take(SeedSource::kInterleaved, std::move(*woven));
   }
+  return cut_short;
 }
 
 }  // namespace dartplan::solve

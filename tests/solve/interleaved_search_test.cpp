@@ -32,7 +32,7 @@ std::unique_ptr<Woven> load(const std::string& problem_text) {
 }
 
 // No time limit in effect (10 minutes): what the search finds does not depend on the machine.
-const solve::SequentialSearchLimits kGenerous{600, 2'000'000, nullptr};
+const solve::SequentialSearchLimits kGenerous{600, 2'000'000, nullptr, solve::SequentialSearchLimits::kDefaultSearchWork};
 
 // Random routes of 2-4 loops and 2-5 trains, some single-gauge loop tracks, every third with
 // disruptions (blocked trains, blocked tracks, slowdowns, an engine failure and its rescue):
@@ -70,6 +70,38 @@ TEST(InterleavedSearch, TrainsMeetingHeadOnPassAtALoop) {
   const std::optional<solve::TimedPlan> woven = solve::find_interleaved_plan(w->task, 1, kGenerous);
   ASSERT_TRUE(woven);
   EXPECT_LT(woven->makespan * 4, sequential.makespan * 3) << woven->makespan << " vs " << sequential.makespan;
+}
+
+// The searches stop by work, not by the clock: with ten minutes of cap, a tiny work budget ends
+// the search without the cap striking, the default budget gives the same plan twice, and only a
+// cap of zero reports that the clock decided.
+TEST(SearchBudget, WorkDecidesAndTheClockOnlyCaps) {
+  railway::RouteParams params;
+  params.loops = 4;
+  params.trains = 4;
+  params.seed = 2;
+  const auto w = load(railway::write_problem(railway::generate_route(params)));
+  bool cut_short = false;
+  solve::SequentialSearchLimits limits{600, 2'000'000, nullptr, solve::SequentialSearchLimits::kDefaultSearchWork, &cut_short};
+  const std::optional<solve::TimedPlan> first = solve::find_interleaved_plan(w->task, 1, limits);
+  const std::optional<solve::TimedPlan> second = solve::find_interleaved_plan(w->task, 1, limits);
+  ASSERT_TRUE(first && second);
+  EXPECT_FALSE(cut_short);
+  EXPECT_EQ(first->makespan, second->makespan);
+  ASSERT_EQ(first->steps.size(), second->steps.size());
+  for (std::size_t i = 0; i < first->steps.size(); ++i) {
+    EXPECT_EQ(first->steps[i].action, second->steps[i].action);
+    EXPECT_EQ(first->steps[i].start, second->steps[i].start);
+  }
+
+  limits.work = 1000;  // less than one state of this task
+  EXPECT_FALSE(solve::find_sequential_plan(w->task, limits));
+  EXPECT_FALSE(cut_short);
+
+  limits.work = solve::SequentialSearchLimits::kDefaultSearchWork;
+  limits.seconds = 0;
+  (void)solve::find_sequential_plan(w->task, limits);
+  EXPECT_TRUE(cut_short);
 }
 
 }  // namespace

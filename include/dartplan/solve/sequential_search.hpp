@@ -7,6 +7,7 @@
 // as a first answer and as a warm start for encodings that can take one.
 
 #include <atomic>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -15,10 +16,21 @@
 
 namespace dartplan::solve {
 
+// The searches spend a budget of work, not of time, so that the same task gets the same plan on
+// any machine: a state the greedy search generates costs the task's size (atoms plus actions,
+// what computing its estimate walks), and each phase gets a fixed part of `work`. The clock is
+// only a cap: if `seconds` pass first, the search returns what it has and says so in
+// `*cut_short` (where given), and only then may the answer depend on the machine.
 struct SequentialSearchLimits {
   double seconds = 10;
-  std::size_t max_states = 2'000'000;
+  std::size_t max_states = 2'000'000;  // per search, whatever the work budget: a memory bound
   const std::atomic<bool>* interrupted = nullptr;
+  std::uint64_t work = kDefaultSearchWork;
+  bool* cut_short = nullptr;
+
+  // About 4 s of the greedy search on this project's reference machine (2 cores, 2024): 8 loops
+  // x 8 trains, 2343 units a state, generated 17 k states a second (40 M units a second).
+  static constexpr std::uint64_t kDefaultSearchWork = 160'000'000;
 };
 
 // The actions of a plan in execution order, or nullopt if none was found within the limits.

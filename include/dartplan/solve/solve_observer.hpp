@@ -26,6 +26,8 @@ class SolveObserver {
   // A check of large-neighbourhood search: the groups' objects it freed, the makespan asked for.
   virtual void on_neighbourhood(const std::string& /*neighbourhood*/, std::int64_t /*bound*/,
                                 const std::string& /*result*/, double /*seconds*/) {}
+  // The searches stopped at their time cap before their work budget was spent.
+  virtual void on_search_capped(double /*seconds*/) {}
   virtual void on_parts(std::size_t /*parts*/) {}
   virtual void on_part(std::size_t /*index*/, std::size_t /*parts*/, const SolveResult& /*result*/) {}
 };

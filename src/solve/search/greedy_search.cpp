@@ -24,8 +24,10 @@ std::vector<MacroId> path_to(const std::vector<Node>& nodes, std::size_t n) {
 }
 
 bool out_of_limits(const GreedyLimits& limits) {
-  return std::chrono::steady_clock::now() > limits.deadline ||
-         (limits.interrupted != nullptr && limits.interrupted->load());
+  if (limits.interrupted != nullptr && limits.interrupted->load()) return true;
+  if (std::chrono::steady_clock::now() <= limits.deadline) return false;
+  if (limits.cut_short != nullptr) *limits.cut_short = true;
+  return true;
 }
 
 }  // namespace
@@ -62,7 +64,7 @@ std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, Relaxed
       const std::optional<std::uint64_t> hn =
           helpful_only ? heuristic.relaxed_plan(*next, goals, nullptr) : heuristic.h_add(*next, goals);
       if (!hn) continue;
-      if (states.size() >= limits.max_states) return std::nullopt;
+      if (states.size() >= limits.max_states || (limits.work != nullptr && !limits.work->spend())) return std::nullopt;
       const std::size_t id = states.size();
       seen.emplace(*next, id);
       states.push_back(std::move(*next));

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -14,10 +15,25 @@
 
 namespace dartplan::solve::search {
 
+// Work shared by the searches it is handed to in turn (sequential_search.hpp): each generated
+// state costs `per_state`.
+struct WorkBudget {
+  std::uint64_t left = UINT64_MAX;
+  std::uint64_t per_state = 1;
+
+  bool spend() {
+    if (left < per_state) return false;
+    left -= per_state;
+    return true;
+  }
+};
+
 struct GreedyLimits {
-  std::chrono::steady_clock::time_point deadline;
+  std::chrono::steady_clock::time_point deadline;  // a cap; sets *cut_short when it strikes
   std::size_t max_states = 2'000'000;
   const std::atomic<bool>* interrupted = nullptr;
+  WorkBudget* work = nullptr;  // none: only max_states
+  bool* cut_short = nullptr;
 };
 
 enum class Guidance {

@@ -27,7 +27,7 @@ std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std
   }
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(limits.seconds));
-  const TimedGroupLimits group_limits{deadline, limits.max_expansions_per_group, limits.interrupted};
+  const TimedGroupLimits group_limits{deadline, limits.max_expansions_per_group, limits.interrupted, limits.cut_short};
   Timeline timeline(task, epsilon_units);
   for (const TimedStep& step : kept) timeline.place(step.action, step.start);
   for (std::size_t g = 0; g < groups.size(); ++g) {

@@ -18,9 +18,10 @@
 namespace dartplan::solve::search {
 
 struct InterleaveLimits {
-  double seconds = 10;
+  double seconds = 10;  // a cap: the expansions decide where it does not strike
   std::size_t max_expansions_per_group = 20'000;
   const std::atomic<bool>* interrupted = nullptr;
+  bool* cut_short = nullptr;  // set when the cap struck
 };
 
 // The groups planned in this order; nullopt if one of them finds no plan within the limits

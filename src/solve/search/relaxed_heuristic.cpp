@@ -38,13 +38,26 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
     missing_[m] = static_cast<std::uint32_t>(macros[m].relaxed_needs.size());
     if (missing_[m] == 0) fire(m);
   }
+  // Once every goal atom has its final cost, the rest of the graph changes no estimate: the
+  // relaxed plan is read off supporters of atoms cheaper than the goal's, all final by then.
+  IdVector<AtomId, bool> wanted(task.atoms.size(), false);
+  std::size_t unsettled = 0;
+  for (const ground::Conjunction& g : goals) {
+    for (const ground::Literal& l : g.literals) {
+      if (l.positive && !wanted[l.atom]) {
+        wanted[l.atom] = true;
+        ++unsettled;
+      }
+    }
+  }
   IdVector<AtomId, bool> done(task.atoms.size(), false);
-  while (!queue.empty()) {
+  while (!queue.empty() && unsettled > 0) {
     const auto [c, index] = queue.top();
     queue.pop();
     const AtomId a{index};
     if (done[a] || c != cost_[a]) continue;
     done[a] = true;
+    if (wanted[a]) --unsettled;
     for (const MacroId m : task_.needing(a)) {
       accumulated_[m] += c;
       if (--missing_[m] == 0) fire(m);

@@ -1,5 +1,7 @@
 #include "dartplan/solve/sequential_search.hpp"
 
+#include <algorithm>
+#include <chrono>
 
 #include "goal_groups.hpp"
 #include "greedy_search.hpp"
@@ -19,18 +21,28 @@ namespace {
 // the groups that weave in do so within a few hundred; the others are planned after everything).
 constexpr std::size_t kExpansionsPerGroup = 3000;
 
-// All goals at once for half the time; then, where the goal is one conjunction, goal group
-// after goal group (goal_groups.hpp) in the rest.
+// What a generated state costs: computing its estimate walks the task's atoms and actions.
+search::WorkBudget work_share(const search::MacroTask& macros, std::uint64_t work) {
+  return {work, std::max<std::uint64_t>(1, macros.task().atoms.size() + macros.macros().size())};
+}
+
+std::chrono::steady_clock::time_point cap_of(const SequentialSearchLimits& limits) {
+  return std::chrono::steady_clock::now() +
+         std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(limits.seconds));
+}
+
+// All goals at once with half the work; then, where the goal is one conjunction, goal group
+// after goal group (goal_groups.hpp) with the rest.
 std::optional<std::vector<ground::ActionId>> run(const ground::GroundTask& task, const SequentialSearchLimits& limits) {
   const search::MacroTask macros(task);
   search::RelaxedHeuristic heuristic(macros);
-  const auto start = std::chrono::steady_clock::now();
-  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                    std::chrono::duration<double>(limits.seconds));
-  auto until = [&](std::chrono::steady_clock::time_point t) { return GreedyLimits{t, limits.max_states, limits.interrupted}; };
+  const auto cap = cap_of(limits);
+  search::WorkBudget all_goals = work_share(macros, limits.work / 2);
+  auto with = [&](search::WorkBudget& work) {
+    return GreedyLimits{cap, limits.max_states, limits.interrupted, &work, limits.cut_short};
+  };
   const search::State initial = macros.initial_state();
-  if (auto plan = search::greedy_search(macros, heuristic, initial, task.goal, Guidance::kAdditive,
-                                        until(start + (deadline - start) / 2))) {
+  if (auto plan = search::greedy_search(macros, heuristic, initial, task.goal, Guidance::kAdditive, with(all_goals))) {
     return macros.without_useless_actions(*plan);
   }
   if (task.goal.size() != 1) return std::nullopt;
@@ -40,14 +52,15 @@ std::optional<std::vector<ground::ActionId>> run(const ground::GroundTask& task,
   // way follow each other, once rescheduled) — where each group's plan on its own moves only
   // its own object (vehicles with depots of their own). Where they stand in each other's way
   // from the start (trains queued on one track), the goal's own order, which is usually the
-  // order they stand in, is kept. The solo plans get at most half of the time left.
-  const auto now = std::chrono::steady_clock::now();
-  if (const auto solo = search::separable_solo_plans(macros, heuristic, groups, initial, until(now + (deadline - now) / 2))) {
+  // order they stand in, is kept. The solo plans get half of the work left.
+  search::WorkBudget solo_work = work_share(macros, limits.work / 4);
+  if (const auto solo = search::separable_solo_plans(macros, heuristic, groups, initial, with(solo_work))) {
     std::vector<search::ObjectGroup> reordered;
     for (const std::size_t g : search::least_interfering_order(macros, *solo)) reordered.push_back(groups[g]);
     groups = std::move(reordered);
   }
-  const auto whole = search::group_after_group(macros, heuristic, groups, initial, until(deadline));
+  search::WorkBudget rest = work_share(macros, limits.work / 4 + solo_work.left);
+  const auto whole = search::group_after_group(macros, heuristic, groups, initial, with(rest));
   if (!whole || !macros.reaches(*whole, task.goal)) return std::nullopt;
   return macros.without_useless_actions(*whole);
 }
@@ -67,17 +80,18 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
   if (groups.size() < 2) return std::nullopt;
   // Which group goes first matters as in any prioritized planning: the goal's order, the
   // order in which the groups' solo plans get in each other's way least (followers together),
-  // and that one reversed; the shortest plan wins.
-  const auto start = std::chrono::steady_clock::now();
-  auto left = [&] { return limits.seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  // and that one reversed; the shortest plan wins. Each order is planned to its end (its
+  // expansions per group bound it), so the answer does not depend on the clock unless the cap
+  // strikes.
+  const auto cap = cap_of(limits);
+  auto left = [&] { return std::chrono::duration<double>(cap - std::chrono::steady_clock::now()).count(); };
   std::vector<std::vector<search::ObjectGroup>> orders{groups};
   {
     const search::MacroTask macros(task);
     search::RelaxedHeuristic heuristic(macros);
-    const auto until = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                   std::chrono::duration<double>(limits.seconds / 4));
+    search::WorkBudget solo_work = work_share(macros, limits.work / 4);
     if (const auto solo = search::separable_solo_plans(macros, heuristic, groups, macros.initial_state(),
-                                                       {until, limits.max_states, limits.interrupted})) {
+                                                       {cap, limits.max_states, limits.interrupted, &solo_work, limits.cut_short})) {
       std::vector<search::ObjectGroup>& ordered = orders.emplace_back();
       for (const std::size_t g : search::least_interfering_order(macros, *solo)) ordered.push_back(groups[g]);
       orders.emplace_back(ordered.rbegin(), ordered.rend());
@@ -85,9 +99,8 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
   }
   std::optional<TimedPlan> best;
   for (std::size_t i = 0; i < orders.size() && left() > 0; ++i) {
-    const double share = left() / static_cast<double>(orders.size() - i);
-    std::optional<TimedPlan> plan =
-        search::interleaved_plan(task, orders[i], epsilon_units, {share, kExpansionsPerGroup, limits.interrupted});
+    std::optional<TimedPlan> plan = search::interleaved_plan(
+        task, orders[i], epsilon_units, {left(), kExpansionsPerGroup, limits.interrupted, limits.cut_short});
     if (plan && (!best || plan->makespan < best->makespan)) best = std::move(plan);
   }
   return best;

@@ -28,9 +28,10 @@ struct PlacedAction {
 };
 
 struct TimedGroupLimits {
-  std::chrono::steady_clock::time_point deadline;
+  std::chrono::steady_clock::time_point deadline;  // a cap; sets *cut_short when it strikes
   std::size_t max_expansions = 20'000;
   const std::atomic<bool>* interrupted = nullptr;
+  bool* cut_short = nullptr;
 };
 
 // The group's actions with their start times, in order; nullopt if none found within the
