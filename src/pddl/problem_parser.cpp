@@ -1,4 +1,5 @@
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -20,14 +21,18 @@ std::string fluent_key(const FunctionTerm& fluent) {
   return key;
 }
 
-class ProblemReader {
+// Reads a problem. Where its sections come in the standard order (':domain', then perhaps
+// ':requirements', then ':objects', then ':init'), each is read as soon as it closes, and the
+// objects and ':init' facts one at a time as they end, so a large problem never exists as one
+// tree (a 48 MB problem took 1.3 GB with its tree); in any other order, from the tree.
+class ProblemReader : public SExprVisitor {
  public:
   ProblemReader(const Domain& domain, std::shared_ptr<const SourceFile> file) : domain_(domain) {
     problem_.source = std::move(file);
   }
 
   Problem read() {
-    const SExpr root = read_sexpr(*problem_.source);
+    const SExpr root = read_sexpr(*problem_.source, this);
     const Definition definition = read_definition(root, "problem");
     problem_.name = definition.name;
 
@@ -50,26 +55,96 @@ class ProblemReader {
       else throw SyntaxError(section->loc, "unknown problem section '" + key + "'");
     }
     if (domain_section == nullptr) throw SyntaxError(root.loc, "the problem has no '(:domain NAME)' section");
-    read_domain_name(*domain_section);
-    if (requirements != nullptr) read_requirements(*requirements, problem_.requirements);
-
-    for (std::size_t i = 0; i < domain_.constants.size(); ++i) {
-      problem_.objects.push_back(domain_.constants[i]);
-      problem_.object_index.insert(domain_.constants[i].name, ObjectId{i});
+    // A section read early is the first of its kind: a second one has been refused above.
+    if (!domain_read_) read_domain_name(*domain_section);
+    if (requirements != nullptr && !requirements_read_) read_requirements(*requirements, problem_.requirements);
+    if (!objects_declared_) declare_objects_of(objects);
+    if (init != nullptr) {
+      for (std::size_t i = 1; i < init->size(); ++i) read_init_item((*init)[i]);
     }
-    problem_.num_constants = domain_.constants.size();
-    if (objects != nullptr) {
-      declare_objects(domain_, forms::split_typed_list(*objects, 1), problem_.objects,
-                      problem_.object_index, "an object name");
-    }
-    if (init != nullptr) read_init(*init);
     if (goal == nullptr) throw SyntaxError(root.close_loc, "the problem has no ':goal'");
     read_goal(*goal);
     if (metric != nullptr) read_metric(*metric);
     return std::move(problem_);
   }
 
+  // The sections read while reading, where they come in the standard order (they stay in the
+  // tree, so that read() still sees a second one of a kind).
+  void section_done(const SExpr& top, const SExpr& section) override {
+    if (top.size() < 2) return;  // the '(problem NAME)' header itself
+    if (!streaming_ || !is_problem_header(top) || !section.is_list || section.items.empty()) {
+      streaming_ = false;
+      return;
+    }
+    const SExpr& head = section[0];
+    if (head.is_atom(":domain") && stage_ == Stage::kNone) {
+      read_domain_name(section);
+      domain_read_ = true;
+      stage_ = Stage::kDomain;
+    } else if (head.is_atom(":requirements") && stage_ == Stage::kDomain) {
+      read_requirements(section, problem_.requirements);
+      requirements_read_ = true;
+      stage_ = Stage::kRequirements;
+    } else if (head.is_atom(":objects") && (stage_ == Stage::kDomain || stage_ == Stage::kRequirements)) {
+      declare_constants();
+      declare_pending_objects(nullptr);
+      stage_ = Stage::kObjects;
+    } else if (head.is_atom(":objects") && stage_ == Stage::kObjectsOpen) {
+      if (dash_) throw SyntaxError(dash_->loc, "expected a type after '-'");
+      declare_pending_objects(nullptr);
+      stage_ = Stage::kObjects;
+    } else if (!(head.is_atom(":init") && stage_ == Stage::kObjects)) {
+      streaming_ = false;  // out of the standard order: the rest from the tree
+    }
+  }
+
+  bool take_item(const SExpr& top, const SExpr& section, SExpr& item) override {
+    if (!streaming_ || section.items.empty() || !is_problem_header(top)) return false;
+    if (section[0].is_atom(":objects") &&
+        (stage_ == Stage::kDomain || stage_ == Stage::kRequirements || stage_ == Stage::kObjectsOpen)) {
+      take_object(std::move(item));
+      return true;
+    }
+    if (section[0].is_atom(":init") && stage_ == Stage::kObjects) {
+      read_init_item(item);
+      return true;
+    }
+    return false;
+  }
+
  private:
+  enum class Stage { kNone, kDomain, kRequirements, kObjectsOpen, kObjects };
+
+  // An item of ':objects' as it comes (the typed list of forms::split_typed_list): names wait
+  // for their '- type'.
+  void take_object(SExpr item) {
+    if (stage_ != Stage::kObjectsOpen) {
+      declare_constants();
+      stage_ = Stage::kObjectsOpen;
+    }
+    if (dash_) {
+      dash_.reset();
+      declare_pending_objects(&item);
+    } else if (item.is_atom("-")) {
+      if (pending_objects_.empty()) throw SyntaxError(item.loc, "'-' with nothing before it to type");
+      dash_ = std::move(item);
+    } else {
+      pending_objects_.push_back(std::move(item));
+    }
+  }
+
+  void declare_pending_objects(const SExpr* type) {
+    std::vector<forms::TypedItem> items;
+    for (const SExpr& name : pending_objects_) items.push_back({&name, type});
+    declare_objects(domain_, items, problem_.objects, problem_.object_index, "an object name");
+    pending_objects_.clear();
+  }
+
+  static bool is_problem_header(const SExpr& top) {
+    return top.size() >= 2 && top[0].is_atom("define") && top[1].is_list && top[1].size() == 2 &&
+           top[1][0].is_atom("problem") && top[1][1].is_atom();
+  }
+
   void read_domain_name(const SExpr& section) {
     forms::expect_size(section, 2, "':domain'");
     problem_.domain_name = forms::expect_name(section[1], "a domain name");
@@ -80,46 +155,61 @@ class ProblemReader {
     }
   }
 
-  void read_init(const SExpr& section) {
-    std::vector<TypedName> no_variables;
-    FormulaParser parser(domain_, problem_.object_index, problem_.objects, no_variables, FormulaSite::kInit);
-    std::unordered_map<std::string, std::size_t> assigned;
-    for (std::size_t i = 1; i < section.size(); ++i) {
-      const SExpr& item = forms::expect_list(section[i], "an initial fact such as '(p a)'");
-      if (item.has_head("=")) {
-        forms::expect_size(item, 3, "'='");
-        NumericInit value;
-        value.loc = item.loc;
-        value.fluent = parser.function_term(item[1]);
-        if (item[2].is_atom() && forms::is_name(item[2].atom) && problem_.object_index.find(item[2].atom)) {
-          throw UnsupportedFeature(item[2].loc, "object fluents (PDDL 3.1) are not supported");
-        }
-        forms::expect_number(item[2], "a number");
-        value.value = Number{item[2].atom, std::strtod(item[2].atom.c_str(), nullptr)};
-        const auto [it, fresh] = assigned.emplace(fluent_key(value.fluent), problem_.init_values.size());
-        if (!fresh) {
-          throw DuplicateDeclaration(item.loc, "this fluent is given a value twice (first at line " +
-                                                   std::to_string(problem_.init_values[it->second].loc.line) + ")");
-        }
-        problem_.init_values.push_back(std::move(value));
-      } else if (item.has_head("at") && item.size() == 3 && item[1].is_atom() && forms::is_number(item[1].atom)) {
-        TimedLiteral literal;
-        literal.loc = item.loc;
-        literal.time = Number{item[1].atom, std::strtod(item[1].atom.c_str(), nullptr)};
-        if (literal.time.value < 0) throw SyntaxError(item[1].loc, "a timed initial literal cannot happen before time 0");
-        const SExpr* atom_form = &item[2];
-        if (atom_form->has_head("not")) {
-          forms::expect_size(*atom_form, 2, "'not'");
-          literal.positive = false;
-          atom_form = &(*atom_form)[1];
-        }
-        literal.atom = parser.atom(*atom_form);
-        problem_.timed_literals.push_back(std::move(literal));
-      } else if (item.has_head("not")) {
-        throw SyntaxError(item.loc, "a negative literal in ':init' (the initial state lists only what is true)");
-      } else {
-        problem_.init_facts.push_back(parser.atom(item));
+  void declare_constants() {
+    objects_declared_ = true;
+    for (std::size_t i = 0; i < domain_.constants.size(); ++i) {
+      problem_.objects.push_back(domain_.constants[i]);
+      problem_.object_index.insert(domain_.constants[i].name, ObjectId{i});
+    }
+    problem_.num_constants = domain_.constants.size();
+  }
+
+  // The domain's constants, then the section's objects (if any).
+  void declare_objects_of(const SExpr* objects) {
+    declare_constants();
+    if (objects != nullptr) {
+      declare_objects(domain_, forms::split_typed_list(*objects, 1), problem_.objects, problem_.object_index,
+                      "an object name");
+    }
+  }
+
+  void read_init_item(const SExpr& form) {
+    if (!init_parser_) init_parser_.emplace(domain_, problem_.object_index, problem_.objects, no_variables_, FormulaSite::kInit);
+    FormulaParser& parser = *init_parser_;
+    const SExpr& item = forms::expect_list(form, "an initial fact such as '(p a)'");
+    if (item.has_head("=")) {
+      forms::expect_size(item, 3, "'='");
+      NumericInit value;
+      value.loc = item.loc;
+      value.fluent = parser.function_term(item[1]);
+      if (item[2].is_atom() && forms::is_name(item[2].atom) && problem_.object_index.find(item[2].atom)) {
+        throw UnsupportedFeature(item[2].loc, "object fluents (PDDL 3.1) are not supported");
       }
+      forms::expect_number(item[2], "a number");
+      value.value = Number{item[2].atom, std::strtod(item[2].atom.c_str(), nullptr)};
+      const auto [it, fresh] = assigned_.emplace(fluent_key(value.fluent), problem_.init_values.size());
+      if (!fresh) {
+        throw DuplicateDeclaration(item.loc, "this fluent is given a value twice (first at line " +
+                                                 std::to_string(problem_.init_values[it->second].loc.line) + ")");
+      }
+      problem_.init_values.push_back(std::move(value));
+    } else if (item.has_head("at") && item.size() == 3 && item[1].is_atom() && forms::is_number(item[1].atom)) {
+      TimedLiteral literal;
+      literal.loc = item.loc;
+      literal.time = Number{item[1].atom, std::strtod(item[1].atom.c_str(), nullptr)};
+      if (literal.time.value < 0) throw SyntaxError(item[1].loc, "a timed initial literal cannot happen before time 0");
+      const SExpr* atom_form = &item[2];
+      if (atom_form->has_head("not")) {
+        forms::expect_size(*atom_form, 2, "'not'");
+        literal.positive = false;
+        atom_form = &(*atom_form)[1];
+      }
+      literal.atom = parser.atom(*atom_form);
+      problem_.timed_literals.push_back(std::move(literal));
+    } else if (item.has_head("not")) {
+      throw SyntaxError(item.loc, "a negative literal in ':init' (the initial state lists only what is true)");
+    } else {
+      problem_.init_facts.push_back(parser.atom(item));
     }
   }
 
@@ -147,6 +237,16 @@ class ProblemReader {
 
   const Domain& domain_;
   Problem problem_;
+  bool streaming_ = true;
+  Stage stage_ = Stage::kNone;
+  bool domain_read_ = false;
+  bool requirements_read_ = false;
+  bool objects_declared_ = false;
+  std::vector<SExpr> pending_objects_;  // names of ':objects' waiting for their type
+  std::optional<SExpr> dash_;           // a '-' waiting for its type
+  std::vector<TypedName> no_variables_;
+  std::optional<FormulaParser> init_parser_;
+  std::unordered_map<std::string, std::size_t> assigned_;  // fluents given a value, by fluent_key
 };
 
 }  // namespace

@@ -30,7 +30,7 @@ std::string position(const SourceLoc& loc) {
 
 }  // namespace
 
-SExpr read_sexpr(const SourceFile& file) {
+SExpr read_sexpr(const SourceFile& file, SExprVisitor* visitor) {
   Lexer lexer(file);
   Token token = lexer.next();
   if (token.kind == TokenKind::kEnd) throw UnexpectedEndOfFile(token.loc, "the file is empty");
@@ -52,9 +52,12 @@ SExpr read_sexpr(const SourceFile& file) {
         }
         open.push_back(open_list(token.loc));
         break;
-      case TokenKind::kAtom:
-        open.back().items.push_back(make_atom(std::move(token.text), token.loc));
+      case TokenKind::kAtom: {
+        SExpr atom = make_atom(std::move(token.text), token.loc);
+        if (visitor != nullptr && open.size() == 2 && visitor->take_item(open[0], open[1], atom)) break;
+        open.back().items.push_back(std::move(atom));
         break;
+      }
       case TokenKind::kClose: {
         open.back().close_loc = token.loc;
         if (open.size() == 1) {
@@ -70,6 +73,8 @@ SExpr read_sexpr(const SourceFile& file) {
         }
         SExpr done = std::move(open.back());
         open.pop_back();
+        if (visitor != nullptr && open.size() == 2 && visitor->take_item(open[0], open[1], done)) break;
+        if (visitor != nullptr && open.size() == 1) visitor->section_done(open[0], done);
         open.back().items.push_back(std::move(done));
         break;
       }

@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -15,8 +16,9 @@ namespace dartplan::pddl {
 namespace {
 
 // Reads at most kMaxInputBytes (and one more, to see that there is more).
-std::string read_capped(std::istream& in, const std::string& path) {
+std::string read_capped(std::istream& in, const std::string& path, std::size_t expected_size = 0) {
   std::string text;
+  text.reserve(std::min(expected_size, SourceFile::kMaxInputBytes) + 1);  // no doubling of a large file
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     text.append(chunk, static_cast<std::size_t>(in.gcount()));
@@ -39,7 +41,7 @@ std::shared_ptr<const SourceFile> SourceFile::load(const std::string& path) {
   if (!S_ISREG(info.st_mode) && !S_ISFIFO(info.st_mode)) throw FileError(path, "not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path, std::string("cannot open file: ") + std::strerror(errno));
-  return from_string(path, read_capped(in, path));
+  return from_string(path, read_capped(in, path, S_ISREG(info.st_mode) ? static_cast<std::size_t>(info.st_size) : 0));
 }
 
 std::shared_ptr<const SourceFile> SourceFile::from_string(std::string path, std::string text) {

@@ -324,9 +324,9 @@ TEST(Cli, ValidateReportsPlanFileErrorsWithTheirPosition) {
   EXPECT_EQ(run("validate " + kDomain + " " + kExample + " --planner-log " + junk).exit_code, 0);
   for (const std::string& bad : {testing::source_dir(), std::string("/dev/zero"), write_temp("empty.plan", ""),
                                  write_temp("answer.json", run("solve " + kDomain + " " + kExample + " -q --json").out)}) {
-    const CommandResult r = run("validate " + kDomain + " " + kExample + " " + bad);
-    EXPECT_EQ(r.exit_code, 1) << bad << ": " << r.out;
-    EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+    const CommandResult refused = run("validate " + kDomain + " " + kExample + " " + bad);
+    EXPECT_EQ(refused.exit_code, 1) << bad << ": " << refused.out;
+    EXPECT_NE(refused.err.find(bad), std::string::npos) << refused.err;
   }
   // Through the same parser, gantt refuses garbage too.
   EXPECT_EQ(run("gantt " + kDomain + " " + kExample + " " + junk + " --out " + write_temp("junk.png", "")).exit_code, 1);

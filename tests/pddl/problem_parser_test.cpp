@@ -91,5 +91,48 @@ TEST_F(ProblemParser, ProblemRequirementsAndObjectsWithTwoTypes) {
   EXPECT_EQ(problem.objects[0].types.size(), 2U);
 }
 
+// A problem in the standard section order is read section by section as it is lexed (so that
+// large ones never exist as one tree); out of that order, from the tree. Both readings agree,
+// and errors name the same places.
+TEST_F(ProblemParser, ReadWhileLexedOrFromTheTreeAlike) {
+  const std::string objects = "(:objects t1 t2 - truck p1 - package l1 l2 - location c)";
+  const std::string init = "(:init (at t1 l1) (at t2 hub) (link l1 l2) (ready) (= (speed t1) 2))";
+  const std::string goal = "(:goal (at t1 hub))";
+  const Problem in_order = parse("(:requirements :typing) " + objects + " " + init + " " + goal);
+  const Problem shuffled = parse_problem_text(
+      domain_, "(define (problem p) " + init + " " + goal + " " + objects + " (:domain logistics) (:requirements :typing))");
+  ASSERT_EQ(in_order.objects.size(), shuffled.objects.size());
+  for (std::size_t i = 0; i < in_order.objects.size(); ++i) {
+    EXPECT_EQ(in_order.objects[i].name, shuffled.objects[i].name);
+    EXPECT_EQ(in_order.objects[i].types, shuffled.objects[i].types);
+  }
+  EXPECT_EQ(domain_.type_name(in_order.objects.back().types), "object");
+  ASSERT_EQ(in_order.init_facts.size(), 4U);
+  ASSERT_EQ(shuffled.init_facts.size(), 4U);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(in_order.init_facts[i].predicate, shuffled.init_facts[i].predicate);
+    ASSERT_EQ(in_order.init_facts[i].args.size(), shuffled.init_facts[i].args.size());
+    for (std::size_t k = 0; k < in_order.init_facts[i].args.size(); ++k) {
+      EXPECT_EQ(in_order.init_facts[i].args[k].id, shuffled.init_facts[i].args[k].id);
+    }
+  }
+  EXPECT_EQ(in_order.init_values.size(), 1U);
+  EXPECT_EQ(shuffled.requirements.declared, in_order.requirements.declared);
+
+  // An undefined object in the init is found before the rest of the file is read, and named at
+  // its own place either way.
+  for (const std::string& text : {std::string("(define (problem p) (:domain logistics) (:objects t1 - truck) (:init (at t1 nowhere)) (:goal (ready)))"),
+                                  std::string("(define (problem p) (:init (at t1 nowhere)) (:objects t1 - truck) (:domain logistics) (:goal (ready)))")}) {
+    try {
+      (void)parse_problem_text(domain_, text);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const UndefinedObject& error) {
+      EXPECT_EQ(error.col(), text.find("nowhere") + 1) << error.what();
+    }
+  }
+  EXPECT_THROW((void)parse("(:objects t1 -) (:goal (ready))"), SyntaxError);
+  EXPECT_THROW((void)parse("(:objects - truck) (:goal (ready))"), SyntaxError);
+}
+
 }  // namespace
 }  // namespace dartplan::pddl

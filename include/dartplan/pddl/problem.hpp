@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -46,7 +47,7 @@ struct Problem {
   Requirements requirements;
   std::vector<TypedName> objects;  // domain constants first, then :objects
   std::size_t num_constants = 0;
-  std::vector<Atom> init_facts;
+  std::deque<Atom> init_facts;  // a deque: a million facts grow without a copy of them all
   std::vector<NumericInit> init_values;
   std::vector<TimedLiteral> timed_literals;
   std::vector<TypedName> goal_variables;  // variables quantified in the goal

@@ -30,8 +30,20 @@ struct SExpr {
 // recursive parser within its stack.
 inline constexpr std::size_t kMaxNesting = 512;
 
+// Lets a reader act on a definition while it is read, so that its largest section (a problem's
+// ':init' of a million facts) never exists as one tree: `section_done` sees each section (a
+// list directly inside the top-level form) when it closes, and `take_item` each complete item
+// of a section, which it may consume (return true: the item is not kept in the tree). Sections
+// and items are passed in file order; the top-level form so far is given to both.
+class SExprVisitor {
+ public:
+  virtual ~SExprVisitor() = default;
+  virtual void section_done(const SExpr& /*top*/, const SExpr& /*section*/) {}
+  virtual bool take_item(const SExpr& /*top*/, const SExpr& /*section*/, SExpr& /*item*/) { return false; }
+};
+
 // Reads the single top-level form of a file. Throws UnbalancedParenthesis for a ')' with no
 // '(', UnexpectedEndOfFile for a '(' never closed, SyntaxError for text after the form.
-SExpr read_sexpr(const SourceFile& file);
+SExpr read_sexpr(const SourceFile& file, SExprVisitor* visitor = nullptr);
 
 }  // namespace dartplan::pddl
