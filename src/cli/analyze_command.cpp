@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <iostream>
 
 #include "arguments.hpp"
@@ -18,7 +19,9 @@ namespace dartplan::cli {
 
 namespace {
 
-double minutes(const Rational& r) { return r.to_double(); }
+// As the text prints it: in thousandths, the plans' own resolution (a delay of 70/1.1 minutes
+// is 63.636, not 63.63636363636363).
+double minutes(const Rational& r) { return std::round(r.to_double() * 1000) / 1000; }
 
 // Extra actions against the nominal twin, as a fraction of its plan length.
 double recovery_overhead(const railway::PlanAnalysis& a, const railway::PlanAnalysis& nominal) {

@@ -301,6 +301,9 @@ TEST(Cli, AnalyzeReportsTheRailwayMetricsOfAValidPlanOnly) {
   EXPECT_EQ(j["plan_length"].get<int>(), 13);
   EXPECT_EQ(j["trains"].size(), 2U);
   EXPECT_DOUBLE_EQ(j["blockage_delay"].get<double>(), 0.0);
+  // In thousandths, as the text prints them (the total is a sum of 70/1.1-minute legs).
+  const std::string total = j["total_delay"].dump();
+  EXPECT_LE(total.size() - total.find('.'), 4U) << total;
   const CommandResult with_twin = run("analyze " + kDomain + " " + kExample + " " + plan + " --nominal " + kExample + " " + plan);
   EXPECT_NE(with_twin.out.find("recovery overhead     0.0%"), std::string::npos) << with_twin.out;
   const std::string bad = write_temp("bad.plan", "0.000: (drive-train t1 b d broad) [10.000]\n");
