@@ -1,11 +1,14 @@
 // What every registered encoding must do, whatever it is: find the optimal makespan of small
-// temporal fixtures (validated as printed), agree with the others on random job shops, refuse by
+// temporal fixtures (validated as printed), agree with the others on random job shops, turn every
+// model of hundreds of random temporal tasks into a valid plan, refuse by
 // name every construct it does not declare, solve the ones it declares, and, where it declares
 // warm starts, make a given plan its model. The suites iterate the registry, so a new encoding
 // (a folder under encodings/) is tested here without any edit.
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -282,6 +285,111 @@ TEST_P(FixedExecutions, HoldsThemAndFitsTheRestAround) {
 
 INSTANTIATE_TEST_SUITE_P(Conformance, FixedExecutions, ::testing::ValuesIn(names()),
                          [](const auto& param) { return test_name(param.param); });
+
+}  // namespace
+}  // namespace dartplan::testing
+
+namespace dartplan::testing {
+namespace {
+
+// A random small temporal task: 0-ary atoms, durative actions with random conditions at start,
+// over all and at end (positive or negative) and random effects at either end; a random initial
+// state and a goal of one or two atoms it lacks. Written as PDDL, so the front end, the grounder
+// and the validator see it as a user's file.
+struct RandomTask {
+  std::string domain;
+  std::string problem;
+};
+
+RandomTask random_task(std::mt19937& rng) {
+  const int atoms = 3 + static_cast<int>(rng() % 4);
+  const int actions = 2 + static_cast<int>(rng() % 4);
+  auto atom = [&] { return "(a" + std::to_string(rng() % atoms) + ")"; };
+  auto literal = [&] { return rng() % 4 == 0 ? "(not " + atom() + ")" : atom(); };
+  std::string init;
+  std::vector<std::string> absent;
+  for (int a = 0; a < atoms; ++a) {
+    const std::string name = "(a" + std::to_string(a) + ")";
+    if (a > 0 && rng() % 2 == 0) {
+      init += " " + name;
+    } else {
+      absent.push_back(name);
+    }
+  }
+  // The goal is something the first action gives, so that most tasks have a plan.
+  const std::string wanted = absent[rng() % absent.size()];
+  RandomTask task;
+  task.domain = "(define (domain random) (:requirements :durative-actions :negative-preconditions) (:predicates";
+  for (int a = 0; a < atoms; ++a) task.domain += " (a" + std::to_string(a) + ")";
+  task.domain += ")";
+  for (int d = 0; d < actions; ++d) {
+    std::string conditions;
+    for (const char* when : {"at start", "over all", "at end"}) {
+      if (rng() % (when[3] == 's' ? 2 : 3) == 0) conditions += std::string(" (") + when + " " + literal() + ")";
+    }
+    std::string effects;
+    for (const char* when : {"at start", "at end"}) {
+      std::vector<std::string> written{d == 0 && when[3] == 'e' ? wanted : ""};  // at most once per end
+      if (!written.front().empty()) effects += " (at end " + wanted + ")";
+      for (auto k = rng() % 3; k > 0; --k) {
+        const std::string a = atom();
+        if (std::find(written.begin(), written.end(), a) != written.end()) continue;
+        written.push_back(a);
+        effects += std::string(" (") + when + " " + (rng() % 3 == 0 ? "(not " + a + ")" : a) + ")";
+      }
+    }
+    if (effects.empty()) effects = " (at end " + atom() + ")";
+    task.domain += " (:durative-action d" + std::to_string(d) + " :parameters () :duration (= ?duration " +
+                   std::to_string(1 + rng() % 4) + (rng() % 2 == 0 ? ".5" : "") + ") :condition (and" + conditions +
+                   ") :effect (and" + effects + "))";
+  }
+  task.domain += ")";
+  const std::string goal = " " + wanted + (rng() % 2 == 0 ? " " + atom() : "");
+  task.problem = "(define (problem r) (:domain random) (:init" + init + ") (:goal (and" + goal + ")))";
+  return task;
+}
+
+// Every encoding on many random tasks: each plan it reports was validated as printed (a model
+// that does not decode into a valid plan ends the run as a rejected plan, which is what this
+// catches), no encoding calls a task unsolvable that another solves, and no plan is shorter
+// than a makespan another encoding proved optimal.
+TEST(AllEncodings, EveryModelOfRandomTasksIsAValidPlan) {
+  std::mt19937 rng(2026);
+  std::size_t planned = 0;
+  std::map<std::string, std::size_t> outcomes;
+  for (int round = 0; round < 400; ++round) {
+    const RandomTask task = random_task(rng);
+    std::optional<std::int64_t> proven;
+    std::optional<std::int64_t> shortest;
+    bool unsolvable = false;
+    bool solved = false;
+    for (const std::string& encoding : names()) {
+      solve::SolveOptions options;
+      options.encoding = encoding;
+      options.time_limit_seconds = 4;
+      options.search_first = false;
+      options.max_horizon = encoding == "causal" ? 3 : 12;
+      const auto s = solve_problem(pddl::parse_domain_text(task.domain), task.problem, "", options);
+      const solve::SolveResult& r = s->result;
+      ASSERT_NE(r.outcome, solve::Outcome::kRejectedPlan) << encoding << ": " << r.reason << "\n" << task.domain << "\n" << task.problem;
+      ++outcomes[encoding + " " + std::to_string(static_cast<int>(r.outcome)) + " " + solve::to_string(r.stop)];
+      if (r.outcome == solve::Outcome::kUnsolvable) unsolvable = true;
+      if (r.outcome != solve::Outcome::kPlan) continue;
+      solved = true;
+      shortest = std::min(shortest.value_or(r.plan.makespan), r.plan.makespan);
+      if (r.status == solve::MakespanStatus::kOptimal) proven = r.plan.makespan;
+    }
+    EXPECT_FALSE(unsolvable && solved) << task.domain << "\n" << task.problem;
+    if (proven) {
+      EXPECT_EQ(*shortest, *proven) << task.domain << "\n" << task.problem;
+    }
+    planned += solved ? 1 : 0;
+  }
+  std::string counts;
+  for (const auto& [what, n] : outcomes) counts += what + ": " + std::to_string(n) + "\n";
+  EXPECT_GE(planned, 200U) << counts;  // the tasks are not all trivially unsolvable
+  std::cout << counts;
+}
 
 }  // namespace
 }  // namespace dartplan::testing
