@@ -83,31 +83,50 @@ std::vector<TypeId> resolve_type(const Domain& domain, const SExpr* type_form) {
 
 void declare_objects(const Domain& domain, const std::vector<forms::TypedItem>& items,
                      std::vector<TypedName>& objects, NameIndex<ObjectId>& index, const char* what) {
+  ObjectDeclarations declarations(domain, objects, index, what);
   for (const forms::TypedItem& item : items) {
-    const std::string& name = forms::expect_name(*item.item, what);
-    std::vector<TypeId> types = resolve_type(domain, item.type);
-    const ObjectId id{objects.size()};
-    if (index.insert(name, id)) {
-      objects.push_back(TypedName{name, std::move(types), item.item->loc});
+    declarations.name(*item.item);
+    declarations.type(item.type);
+  }
+}
+
+void ObjectDeclarations::name(const SExpr& item) {
+  const std::string& name = forms::expect_name(item, what_);
+  if (const auto existing = index_.find(name)) {
+    pending_.push_back({*existing, true, item.loc});
+    return;
+  }
+  const ObjectId id{objects_.size()};
+  index_.insert(name, id);
+  objects_.push_back(TypedName{name, {}, item.loc});
+  pending_.push_back({id, false, item.loc});
+}
+
+void ObjectDeclarations::type(const SExpr* type_form) {
+  if (pending_.empty()) return;
+  const std::vector<TypeId> types = resolve_type(domain_, type_form);
+  for (const Pending& p : pending_) {
+    TypedName& object = objects_[p.id.index()];
+    if (!p.again) {
+      object.types = types;
       continue;
     }
     // Declared again with another type: the object has both (IPC 2011 machine shop does this).
-    TypedName& previous = objects[index.find(name)->index()];
     bool added = false;
     for (const TypeId type : types) {
-      if (std::find(previous.types.begin(), previous.types.end(), type) == previous.types.end()) {
-        previous.types.push_back(type);
+      if (std::find(object.types.begin(), object.types.end(), type) == object.types.end()) {
+        object.types.push_back(type);
         added = true;
       }
     }
     if (!added) {
-      const SourceLoc& where = previous.loc;
-      throw DuplicateDeclaration(item.item->loc, "'" + name + "' is declared twice with the same type (first at " +
-                                                     (where.file ? where.file->path + ":" : "") +
-                                                     std::to_string(where.line) + ":" +
-                                                     std::to_string(where.col) + ")");
+      const SourceLoc& where = object.loc;
+      throw DuplicateDeclaration(p.loc, "'" + object.name + "' is declared twice with the same type (first at " +
+                                            (where.file ? where.file->path + ":" : "") + std::to_string(where.line) +
+                                            ":" + std::to_string(where.col) + ")");
     }
   }
+  pending_.clear();
 }
 
 FormulaParser::FormulaParser(const Domain& domain, const NameIndex<ObjectId>& object_index,

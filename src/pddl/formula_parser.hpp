@@ -25,6 +25,31 @@ void declare_objects(const Domain& domain, const std::vector<forms::TypedItem>& 
                      std::vector<TypedName>& objects, NameIndex<ObjectId>& index,
                      const char* what);
 
+// The same in two steps, for a typed list read as it comes, whose names come before their type:
+// each name is declared (or found again) at once, and typed when its type arrives.
+class ObjectDeclarations {
+ public:
+  ObjectDeclarations(const Domain& domain, std::vector<TypedName>& objects, NameIndex<ObjectId>& index, const char* what)
+      : domain_(domain), objects_(objects), index_(index), what_(what) {}
+
+  void name(const SExpr& item);
+  // Types the names since the last call (nullptr: `object`).
+  void type(const SExpr* type_form);
+  bool untyped() const { return !pending_.empty(); }
+
+ private:
+  struct Pending {
+    ObjectId id;
+    bool again;  // declared before: the types are added, or it is a duplicate
+    SourceLoc loc;
+  };
+  const Domain& domain_;
+  std::vector<TypedName>& objects_;
+  NameIndex<ObjectId>& index_;
+  const char* what_;
+  std::vector<Pending> pending_;
+};
+
 // Where a formula stands decides what it may contain.
 enum class FormulaSite {
   kAction,          // :precondition and :effect of an :action

@@ -86,12 +86,11 @@ class ProblemReader : public SExprVisitor {
       requirements_read_ = true;
       stage_ = Stage::kRequirements;
     } else if (head.is_atom(":objects") && (stage_ == Stage::kDomain || stage_ == Stage::kRequirements)) {
-      declare_constants();
-      declare_pending_objects(nullptr);
+      declare_constants();  // an empty '(:objects)'
       stage_ = Stage::kObjects;
     } else if (head.is_atom(":objects") && stage_ == Stage::kObjectsOpen) {
       if (dash_) throw SyntaxError(dash_->loc, "expected a type after '-'");
-      declare_pending_objects(nullptr);
+      streamed_objects_->type(nullptr);  // the names after the last type are objects
       stage_ = Stage::kObjects;
     } else if (!(head.is_atom(":init") && stage_ == Stage::kObjects)) {
       streaming_ = false;  // out of the standard order: the rest from the tree
@@ -115,29 +114,23 @@ class ProblemReader : public SExprVisitor {
  private:
   enum class Stage { kNone, kDomain, kRequirements, kObjectsOpen, kObjects };
 
-  // An item of ':objects' as it comes (the typed list of forms::split_typed_list): names wait
-  // for their '- type'.
+  // An item of ':objects' as it comes (the typed list of forms::split_typed_list): names are
+  // declared at once and typed when their '- type' arrives.
   void take_object(SExpr item) {
-    if (stage_ != Stage::kObjectsOpen) {
+    if (!streamed_objects_) {
       declare_constants();
+      streamed_objects_.emplace(domain_, problem_.objects, problem_.object_index, "an object name");
       stage_ = Stage::kObjectsOpen;
     }
     if (dash_) {
       dash_.reset();
-      declare_pending_objects(&item);
+      streamed_objects_->type(&item);
     } else if (item.is_atom("-")) {
-      if (pending_objects_.empty()) throw SyntaxError(item.loc, "'-' with nothing before it to type");
+      if (!streamed_objects_->untyped()) throw SyntaxError(item.loc, "'-' with nothing before it to type");
       dash_ = std::move(item);
     } else {
-      pending_objects_.push_back(std::move(item));
+      streamed_objects_->name(item);
     }
-  }
-
-  void declare_pending_objects(const SExpr* type) {
-    std::vector<forms::TypedItem> items;
-    for (const SExpr& name : pending_objects_) items.push_back({&name, type});
-    declare_objects(domain_, items, problem_.objects, problem_.object_index, "an object name");
-    pending_objects_.clear();
   }
 
   static bool is_problem_header(const SExpr& top) {
@@ -242,8 +235,8 @@ class ProblemReader : public SExprVisitor {
   bool domain_read_ = false;
   bool requirements_read_ = false;
   bool objects_declared_ = false;
-  std::vector<SExpr> pending_objects_;  // names of ':objects' waiting for their type
-  std::optional<SExpr> dash_;           // a '-' waiting for its type
+  std::optional<ObjectDeclarations> streamed_objects_;  // ':objects' read as it comes
+  std::optional<SExpr> dash_;                          // a '-' waiting for its type
   std::vector<TypedName> no_variables_;
   std::optional<FormulaParser> init_parser_;
   std::unordered_map<std::string, std::size_t> assigned_;  // fluents given a value, by fluent_key
