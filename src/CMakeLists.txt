@@ -73,6 +73,7 @@ add_library(dartplan_solve
   solve/bounds/bound_prover.cpp
   solve/bounds/lower_bound.cpp
   solve/bounds/pair_lower_bound.cpp
+  solve/bounds/resource_lower_bound.cpp
   solve/decomposed_planner.cpp
   solve/improve/large_neighbourhood_search.cpp
   solve/improve/neighbourhoods.cpp

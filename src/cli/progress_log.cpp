@@ -15,6 +15,10 @@ std::optional<solve::SolveResult> ProgressLog::best() const {
   return out;
 }
 
+void ProgressLog::on_bound(std::int64_t lower_bound, const std::string& source) {
+  log_.info(fmt::format("lower bound {} ({})", units_text(lower_bound), source));
+}
+
 void ProgressLog::on_start(std::optional<std::int64_t> lower_bound, std::size_t first_horizon) {
   {
     const std::lock_guard<std::mutex> lock(mutex_);

@@ -20,6 +20,7 @@ class ProgressLog : public solve::SolveObserver {
   // The shortest plan reported (validated, of the whole task: parts report to a quiet observer).
   std::optional<solve::SolveResult> best() const;
 
+  void on_bound(std::int64_t lower_bound, const std::string& source) override;
   void on_start(std::optional<std::int64_t> lower_bound, std::size_t first_horizon) override;
   void on_encoded(std::size_t horizon, const encodings::EncodingSize& size, double seconds) override;
   void on_check(std::size_t horizon, std::optional<std::int64_t> bound, const std::string& result,

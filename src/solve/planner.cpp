@@ -66,6 +66,7 @@ SolveResult Planner::solve() {
     const BoundVerdict bounds = BoundProver(task_, epsilon).prove();
     if (bounds.unsolvable) return finish(Stop::unsolvable(bounds.unsolvable->explanation));
     incumbent.set_lower_bound(bounds.makespan);
+    observer_.on_bound(bounds.makespan, bounds.source);
     if (goal_holds_initially(task_)) {
       if (auto problem = incumbent.offer_solved({}, 0, {})) return finish(Stop::rejected(*problem));
       return finish(Stop::plan(StopReason::kGoalHoldsInitially, "the goal holds initially", MakespanStatus::kOptimal));

@@ -6,9 +6,12 @@
 
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/simplifier.hpp"
+#include "dartplan/railway/generator.hpp"
+#include "dartplan/railway/pddl_writer.hpp"
 #include "dartplan/solve/lower_bound.hpp"
 #include "dartplan/solve/plan_validation.hpp"
 #include "dartplan/solve/planner.hpp"
+#include "dartplan/solve/sequential_search.hpp"
 #include "support/pddl_fixtures.hpp"
 
 namespace dartplan::testing {
@@ -144,6 +147,66 @@ TEST(LowerBound, CountsTimedInitialLiteralsFromTheirTime) {
   solve::SolveObserver quiet;
   solve::Planner planner(task, {}, quiet, [](const solve::TimedPlan&) { return std::string(); });
   EXPECT_THROW((void)planner.solve(), encodings::UnsupportedTask);
+}
+
+// Three trucks must cross one bridge, one at a time: the one-machine bound is the optimum
+// (three crossings of 10 and two ε gaps), which h-max (one crossing) cannot see, and the plan
+// meets it, so it is proven optimal.
+TEST(OneMachine, TrucksCrossingOneBridgeWaitForEachOther) {
+  const char* domain = R"((define (domain bridge) (:requirements :typing :durative-actions)
+  (:types truck side)
+  (:predicates (at ?t - truck ?s - side) (bridge-free) (road ?a ?b - side))
+  (:durative-action cross :parameters (?t - truck ?a ?b - side) :duration (= ?duration 10)
+    :condition (and (at start (at ?t ?a)) (at start (road ?a ?b)) (at start (bridge-free)))
+    :effect (and (at start (not (at ?t ?a))) (at start (not (bridge-free)))
+                 (at end (at ?t ?b)) (at end (bridge-free))))))";
+  const Grounded g = ground_text(domain, R"((define (problem p) (:domain bridge)
+    (:objects t1 t2 t3 - truck west east - side)
+    (:init (at t1 west) (at t2 west) (at t3 east) (bridge-free) (road west east) (road east west))
+    (:goal (and (at t1 east) (at t2 east) (at t3 west)))))");
+  const solve::EarliestTimes earliest = solve::earliest_times(g.task, 1);
+  EXPECT_EQ(solve::makespan_lower_bound(g.task, earliest), std::optional<std::int64_t>(10000));
+  const std::optional<solve::ResourceBound> bound = solve::resource_lower_bound(g.task, earliest.happenings, 1);
+  ASSERT_TRUE(bound);
+  EXPECT_EQ(bound->makespan, 30002);
+  EXPECT_EQ(bound->jobs, 3U);
+  const solve::SolveResult r = solve_task(g);
+  ASSERT_EQ(r.outcome, solve::Outcome::kPlan) << r.reason;
+  EXPECT_EQ(r.plan.makespan, 30002);
+  EXPECT_EQ(r.status, solve::MakespanStatus::kOptimal) << r.reason;
+}
+
+// Random routes of 2-4 loops and 2-5 trains, some with disruptions: the one-machine bound is
+// never above a valid plan (the interleaving search's, validated here), and on most routes it
+// is above h-max (the single-track segments every train must cross).
+TEST(OneMachine, NeverExceedsAValidPlanOnRandomRoutes) {
+  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  std::size_t checked = 0;
+  std::size_t above_hmax = 0;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    railway::RouteParams params;
+    params.loops = 2 + seed % 3;
+    params.trains = 2 + (seed / 3) % 4;
+    params.stops = 1 + seed % 2;
+    params.seed = seed;
+    railway::Instance instance = railway::generate_route(params);
+    if (seed % 3 == 0) railway::add_disruptions(instance, {1, 1, 2, seed % 2}, seed);
+    const pddl::Problem problem = pddl::parse_problem_text(domain, railway::write_problem(instance));
+    const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+    const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(task, 1, {600, 2'000'000, nullptr});
+    if (!plan) continue;
+    ASSERT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << "seed " << seed;
+    const std::optional<ground::GroundTask> complemented = solve::complement_negations(task);
+    const ground::GroundTask& relaxed = complemented ? *complemented : task;
+    const solve::EarliestTimes earliest = solve::earliest_times(relaxed, 1);
+    const std::optional<solve::ResourceBound> bound = solve::resource_lower_bound(relaxed, earliest.happenings, 1);
+    ++checked;
+    if (!bound) continue;
+    EXPECT_LE(bound->makespan, plan->makespan) << "seed " << seed;
+    if (bound->makespan > solve::makespan_lower_bound(relaxed, earliest).value_or(0)) ++above_hmax;
+  }
+  EXPECT_GE(checked, 20U);
+  EXPECT_GE(above_hmax, checked / 2) << above_hmax << " of " << checked;
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // The proofs that come before any search: the goal unreachable in the delete relaxation, or once
 // durations count (temporal h-max), or two goal atoms no state holds together (temporal h²);
 // otherwise an admissible lower bound on the makespan and the earliest time of each happening,
-// the best of those bounds. See lower_bound.hpp for the relaxations.
+// the best of those bounds and of the one-machine bound over unary resources. See
+// lower_bound.hpp for the relaxations.
 
 #include <cstdint>
 #include <optional>
@@ -30,6 +31,7 @@ struct BoundVerdict {
   std::optional<Unsolvable> unsolvable;
   std::int64_t makespan = 0;                               // units; meaningful without a proof
   IdVector<ground::HappeningId, std::int64_t> earliest;    // units; kNever where it never happens
+  std::string source;                                      // which bound gives `makespan`
 };
 
 class BoundProver {
@@ -38,6 +40,8 @@ class BoundProver {
   BoundVerdict prove() const;
 
  private:
+  void add_resource_bound(const ground::GroundTask& relaxed, BoundVerdict& verdict) const;
+
   const ground::GroundTask& task_;
   std::int64_t epsilon_units_;
 };

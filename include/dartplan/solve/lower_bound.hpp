@@ -49,4 +49,24 @@ struct PairBound {
 std::optional<PairBound> pair_lower_bound(const ground::GroundTask& task, std::int64_t epsilon_units,
                                           std::uint64_t budget = 50'000'000);
 
+// A one-machine bound over unary resources: atoms that only the actions holding them write,
+// each taking them all at its start (needing one) and giving them all back at its end, so that
+// those actions run one at a time, an ε apart (a single-track segment both directions use).
+// Where an object's goal is a position (an atom of a predicate with the object first, of which
+// at most one holds: every action adding one needs and deletes another at its start), and every
+// way there in the graph of its moves uses a holder, the object has a job on the resource:
+// released at the earliest a holder can start (`earliest`: the h-max or h² times), lasting the
+// shortest holder, with the tail of the shortest way on from where a holder leads. The bound is
+// Jackson's: for the jobs released no earlier than one job and with tails no shorter than
+// another's, that release, their durations and ε gaps, and that tail; the best over resources.
+// nullopt where there is no resource with two such jobs, or the work would exceed `budget`.
+struct ResourceBound {
+  std::int64_t makespan = 0;
+  std::vector<ground::AtomId> resource;  // the atoms of the resource that gives it
+  std::size_t jobs = 0;
+};
+std::optional<ResourceBound> resource_lower_bound(const ground::GroundTask& task,
+                                                  const IdVector<ground::HappeningId, std::int64_t>& earliest,
+                                                  std::int64_t epsilon_units, std::uint64_t budget = 50'000'000);
+
 }  // namespace dartplan::solve

@@ -16,6 +16,8 @@ namespace dartplan::solve {
 class SolveObserver {
  public:
   virtual ~SolveObserver() = default;
+  // The lower bound proven before any search, and which bound gives it.
+  virtual void on_bound(std::int64_t /*lower_bound*/, const std::string& /*source*/) {}
   virtual void on_start(std::optional<std::int64_t> /*lower_bound*/, std::size_t /*first_horizon*/) {}
   virtual void on_encoded(std::size_t /*horizon*/, const encodings::EncodingSize& /*size*/, double /*seconds*/) {}
   virtual void on_check(std::size_t /*horizon*/, std::optional<std::int64_t> /*bound*/, const std::string& /*result*/,

@@ -6,6 +6,17 @@
 
 namespace dartplan::solve {
 
+// Trains that must all cross one single-track segment wait for each other: the one-machine
+// bound sees what no relaxation of atoms does.
+void BoundProver::add_resource_bound(const ground::GroundTask& relaxed, BoundVerdict& verdict) const {
+  const std::optional<ResourceBound> resource = resource_lower_bound(relaxed, verdict.earliest, epsilon_units_);
+  if (!resource || resource->makespan <= verdict.makespan) return;
+  verdict.makespan = resource->makespan;
+  std::string atoms;
+  for (const ground::AtomId a : resource->resource) atoms += (atoms.empty() ? "" : " ") + ground::atom_name(relaxed, relaxed.atom(a));
+  verdict.source = "one-machine bound: " + std::to_string(resource->jobs) + " jobs on " + atoms;
+}
+
 BoundVerdict BoundProver::prove() const {
   BoundVerdict verdict;
   if (!task_.solvable_in_relaxation()) {
@@ -25,10 +36,14 @@ BoundVerdict BoundProver::prove() const {
     return verdict;
   }
   verdict.makespan = *hmax;
+  verdict.source = "temporal h-max";
   verdict.earliest = std::move(earliest.happenings);
   // Pairs see what single atoms miss (a train rescued by an engine cannot also drive itself).
   const std::optional<PairBound> pairs = pair_lower_bound(relaxed, epsilon_units_);
-  if (!pairs) return verdict;
+  if (!pairs) {
+    add_resource_bound(relaxed, verdict);
+    return verdict;
+  }
   if (!pairs->makespan) {
     std::string why = "no state can hold all of the goal";
     if (pairs->never_together) {
@@ -43,10 +58,12 @@ BoundVerdict BoundProver::prove() const {
     verdict.unsolvable = {UnsolvableBy::kPairs, why + " (temporal h2, deletes counted)"};
     return verdict;
   }
+  if (*pairs->makespan > verdict.makespan) verdict.source = "temporal h2";
   verdict.makespan = std::max(verdict.makespan, *pairs->makespan);
   for (const ground::HappeningId h : verdict.earliest.ids()) {
     verdict.earliest[h] = std::max(verdict.earliest[h], pairs->happenings[h]);
   }
+  add_resource_bound(relaxed, verdict);
   return verdict;
 }
 

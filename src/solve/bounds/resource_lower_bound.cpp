@@ -1,0 +1,285 @@
+#include "dartplan/solve/lower_bound.hpp"
+
+#include <algorithm>
+#include <map>
+#include <queue>
+#include <set>
+#include <tuple>
+
+#include "dartplan/ground/unit_durations.hpp"
+
+namespace dartplan::solve {
+
+namespace {
+
+using ground::ActionId;
+using ground::AtomId;
+using ground::HappeningId;
+
+// Who writes an atom: the happenings that add it and those that delete it, sorted. An atom a
+// conditional effect or a timed literal writes is not read as a resource or a position.
+struct Writers {
+  std::vector<HappeningId> adders;
+  std::vector<HappeningId> deleters;
+  bool irregular = false;
+  bool operator<(const Writers& o) const { return std::tie(adders, deleters) < std::tie(o.adders, o.deleters); }
+};
+
+IdVector<AtomId, Writers> writers_of(const ground::GroundTask& task) {
+  IdVector<AtomId, Writers> out(task.atoms.size());
+  for (const HappeningId h : task.happenings.ids()) {
+    const ground::Happening& happening = task.happening(h);
+    for (const AtomId a : happening.effects.adds) out[a].adders.push_back(h);
+    for (const AtomId a : happening.effects.deletes) out[a].deleters.push_back(h);
+    for (const ground::ConditionalEffect& c : happening.conditional) {
+      for (const AtomId a : c.effects.adds) out[a].irregular = true;
+      for (const AtomId a : c.effects.deletes) out[a].irregular = true;
+    }
+  }
+  for (const ground::TimedInitialLiteral& til : task.timed_literals) out[til.literal.atom].irregular = true;
+  for (Writers& w : out) {
+    for (auto* list : {&w.adders, &w.deleters}) {
+      std::sort(list->begin(), list->end());
+      list->erase(std::unique(list->begin(), list->end()), list->end());
+    }
+  }
+  return out;
+}
+
+bool requires_at_start(const ground::Happening& start, AtomId atom) {
+  return std::any_of(start.condition.literals.begin(), start.condition.literals.end(),
+                     [&](const ground::Literal& l) { return l.positive && l.atom == atom; });
+}
+
+// A unary resource: atoms written as one (the same adders and deleters), where every deleter is
+// the start of a durative action that needs one of them there and whose end, the only kind of
+// adder, gives them all back. While such a holder runs, every holder's start condition is
+// false, so holders run one at a time, an ε apart (a segment of single track both directions
+// use).
+struct UnaryResource {
+  std::vector<AtomId> atoms;
+  std::vector<ActionId> holders;
+};
+
+std::vector<UnaryResource> unary_resources(const ground::GroundTask& task, const IdVector<AtomId, Writers>& writers) {
+  std::map<Writers, std::vector<AtomId>> by_writers;
+  for (const AtomId a : task.atoms.ids()) {
+    if (!writers[a].irregular && !writers[a].deleters.empty()) by_writers[writers[a]].push_back(a);
+  }
+  std::vector<UnaryResource> out;
+  for (const auto& [w, atoms] : by_writers) {
+    std::vector<ActionId> holders;
+    std::vector<HappeningId> ends;
+    bool unary = true;
+    for (const HappeningId d : w.deleters) {
+      const ground::Happening& start = task.happening(d);
+      const ground::GroundAction& action = task.action(start.action);
+      const bool needs_one = std::any_of(atoms.begin(), atoms.end(), [&](AtomId a) { return requires_at_start(start, a); });
+      if (start.kind != ground::Happening::Kind::kStart || !action.durative || !needs_one) {
+        unary = false;
+        break;
+      }
+      holders.push_back(start.action);
+      ends.push_back(action.end);
+    }
+    std::sort(ends.begin(), ends.end());
+    if (unary && ends == w.adders) out.push_back({atoms, std::move(holders)});
+  }
+  return out;
+}
+
+// An object's position: the atoms of one predicate with the object first, of which at most one
+// holds at any time, because every happening that adds one belongs to an action whose start
+// needs one and deletes it (a train's `train-at`). Moves are the edges between positions.
+struct Move {
+  ActionId action;
+  AtomId from;
+  AtomId to;
+  std::int64_t delay;  // from the action's start to the add of `to`
+};
+
+struct Positions {
+  std::vector<AtomId> atoms;
+  std::vector<Move> moves;
+  std::optional<AtomId> initial;
+};
+
+std::optional<Positions> positions(const ground::GroundTask& task, const IdVector<AtomId, Writers>& writers,
+                                   const IdVector<ActionId, ground::UnitDuration>& durations, std::vector<AtomId> group) {
+  Positions out;
+  out.atoms = std::move(group);
+  const std::set<AtomId> members(out.atoms.begin(), out.atoms.end());
+  std::size_t initially = 0;
+  for (const AtomId a : task.initial_atoms) {
+    if (members.count(a) != 0U) {
+      ++initially;
+      out.initial = a;
+    }
+  }
+  if (initially > 1) return std::nullopt;
+  std::set<ActionId> adding;
+  for (const AtomId a : out.atoms) {
+    if (writers[a].irregular) return std::nullopt;
+    for (const HappeningId h : writers[a].adders) adding.insert(task.happening(h).action);
+  }
+  for (const ActionId id : adding) {
+    const ground::GroundAction& action = task.action(id);
+    const ground::Happening& start = task.happening(action.start);
+    std::optional<AtomId> from;
+    for (const AtomId d : start.effects.deletes) {
+      if (members.count(d) != 0U && requires_at_start(start, d)) from = d;
+    }
+    std::vector<Move> found;
+    for (const HappeningId h : {action.start, action.end}) {
+      if (h == action.end && !action.durative) break;
+      for (const AtomId a : task.happening(h).effects.adds) {
+        if (members.count(a) == 0U) continue;
+        if (!from) return std::nullopt;
+        found.push_back({id, *from, a, h == action.start ? 0 : durations[id].lower});
+      }
+    }
+    if (found.size() != 1) return std::nullopt;  // two positions at once
+    out.moves.push_back(found.front());
+  }
+  return out;
+}
+
+// Whether `goal` can be reached from the initial position without the moves `banned` marks.
+bool reachable_without(const Positions& p, AtomId goal, const std::set<ActionId>& banned) {
+  if (!p.initial) return false;
+  std::set<AtomId> seen{*p.initial};
+  std::vector<AtomId> stack{*p.initial};
+  while (!stack.empty()) {
+    const AtomId at = stack.back();
+    stack.pop_back();
+    if (at == goal) return true;
+    for (const Move& m : p.moves) {
+      if (m.from == at && banned.count(m.action) == 0U && seen.insert(m.to).second) stack.push_back(m.to);
+    }
+  }
+  return false;
+}
+
+// The least time from each position being reached to `goal` being reached: each move starts an
+// ε after its position was reached (it reads it) and reaches the next after its delay.
+std::map<AtomId, std::int64_t> time_to(const Positions& p, AtomId goal, std::int64_t epsilon) {
+  std::map<AtomId, std::int64_t> out{{goal, 0}};
+  using Item = std::pair<std::int64_t, AtomId>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  queue.emplace(0, goal);
+  while (!queue.empty()) {
+    const auto [t, at] = queue.top();
+    queue.pop();
+    if (out[at] != t) continue;
+    for (const Move& m : p.moves) {
+      if (m.to != at) continue;
+      const std::int64_t before = t + epsilon + m.delay;
+      const auto it = out.find(m.from);
+      if (it == out.end() || before < it->second) {
+        out[m.from] = before;
+        queue.emplace(before, m.from);
+      }
+    }
+  }
+  return out;
+}
+
+// One object's use of a resource that every plan needs: Jackson's release, processing and tail.
+struct Job {
+  std::set<ActionId> holders;
+  std::int64_t release = kNever;
+  std::int64_t processing = kNever;
+  std::int64_t tail = kNever;
+};
+
+// The one-machine bound of jobs run one at a time, an ε apart: for the jobs released no earlier
+// than one job's release and with tails no shorter than another's, that release, their
+// processing and gaps, and that tail.
+std::int64_t one_machine_bound(const std::vector<Job>& jobs, std::int64_t epsilon) {
+  std::int64_t best = 0;
+  for (const Job& a : jobs) {
+    for (const Job& b : jobs) {
+      std::int64_t work = 0;
+      std::int64_t count = 0;
+      for (const Job& j : jobs) {
+        if (j.release >= a.release && j.tail >= b.tail) {
+          work += j.processing;
+          ++count;
+        }
+      }
+      if (count > 0) best = std::max(best, a.release + work + (count - 1) * epsilon + b.tail);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::optional<ResourceBound> resource_lower_bound(const ground::GroundTask& task,
+                                                  const IdVector<HappeningId, std::int64_t>& earliest,
+                                                  std::int64_t epsilon_units, std::uint64_t budget) {
+  if (task.goal.size() != 1) return std::nullopt;
+  const IdVector<AtomId, Writers> writers = writers_of(task);
+  const std::vector<UnaryResource> resources = unary_resources(task, writers);
+  if (resources.empty()) return std::nullopt;
+  const IdVector<ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
+
+  // Each goal atom that is an object's position: the object's positions and its way there.
+  struct Target {
+    Positions positions;
+    AtomId goal;
+    std::map<AtomId, std::int64_t> time_to_goal;
+  };
+  std::vector<Target> targets;
+  std::set<std::pair<pddl::PredicateId, pddl::ObjectId>> tried;
+  for (const ground::Literal& l : task.goal.front().literals) {
+    const ground::GroundAtom& atom = task.atom(l.atom);
+    if (!l.positive || atom.args.empty() || !tried.insert({atom.predicate, atom.args.front()}).second) continue;
+    std::vector<AtomId> group;
+    for (const AtomId a : task.atoms.ids()) {
+      if (task.atom(a).predicate == atom.predicate && task.atom(a).args.front() == atom.args.front()) group.push_back(a);
+    }
+    if (std::optional<Positions> p = positions(task, writers, durations, std::move(group))) {
+      Target& t = targets.emplace_back(Target{std::move(*p), l.atom, {}});
+      t.time_to_goal = time_to(t.positions, t.goal, epsilon_units);
+    }
+  }
+  std::uint64_t work = 0;
+  std::optional<ResourceBound> best;
+  for (const UnaryResource& resource : resources) {
+    const std::set<ActionId> holding(resource.holders.begin(), resource.holders.end());
+    std::vector<Job> jobs;
+    std::set<ActionId> claimed;
+    bool shared = false;
+    for (const Target& t : targets) {
+      work += t.positions.moves.size() * 2 + 1;
+      if (work > budget) return best;
+      Job job;
+      for (const Move& m : t.positions.moves) {
+        if (holding.count(m.action) != 0U) job.holders.insert(m.action);
+      }
+      if (job.holders.empty() || reachable_without(t.positions, t.goal, job.holders)) continue;
+      for (const Move& m : t.positions.moves) {
+        if (job.holders.count(m.action) == 0U) continue;
+        const ground::GroundAction& action = task.action(m.action);
+        const auto to_goal = t.time_to_goal.find(m.to);
+        if (to_goal == t.time_to_goal.end()) continue;  // a move that cannot lead to the goal
+        job.release = std::min(job.release, earliest[action.start]);
+        job.processing = std::min(job.processing, durations[m.action].lower);
+        // After the holder's end: the way on from where the move led, less what of it the
+        // holder itself may have covered.
+        job.tail = std::min(job.tail, std::max<std::int64_t>(0, to_goal->second - (durations[m.action].upper - m.delay)));
+      }
+      if (job.release == kNever || job.processing == kNever || job.tail == kNever) continue;
+      for (const ActionId a : job.holders) shared = shared || !claimed.insert(a).second;
+      jobs.push_back(std::move(job));
+    }
+    // A holder that moves two objects at once could serve two jobs: their work is not additive.
+    if (shared || jobs.size() < 2) continue;
+    const std::int64_t bound = one_machine_bound(jobs, epsilon_units);
+    if (!best || bound > best->makespan) best = ResourceBound{bound, resource.atoms, jobs.size()};
+  }
+  return best;
+}
+
+}  // namespace dartplan::solve
