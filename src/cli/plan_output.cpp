@@ -6,7 +6,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <cstdio>
 #include <iostream>
+#include <mutex>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "dartplan/pddl/errors.hpp"
@@ -61,33 +64,91 @@ void require_writable(const std::string& path) {
   }
 }
 
+// Streamed improvements and the final answer may come from two threads.
+std::mutex output_mutex;
+
+// Replaces the file by a new one with `text`, renamed over it: a reader never sees half a plan.
+void replace_file(const std::string& path, const std::string& text) {
+  const std::string fresh = path + ".partial";
+  {
+    std::ofstream out(fresh);
+    out << text;
+    out.flush();
+    if (!out) throw pddl::FileError(fresh, std::string("cannot write the plan: ") + std::strerror(errno));
+  }
+  if (std::rename(fresh.c_str(), path.c_str()) != 0) {
+    throw pddl::FileError(path, std::string("cannot write the plan: ") + std::strerror(errno));
+  }
+}
+
 }  // namespace
 
-PlanOutput::PlanOutput(bool json, std::optional<std::string> out) : json_(json), out_(std::move(out)) {
+PlanOutput::PlanOutput(bool json, std::optional<std::string> out, bool anytime)
+    : json_(json), out_(std::move(out)), anytime_(anytime) {
   if (out_) require_writable(*out_);
 }
 
-void PlanOutput::write_no_plan(const ground::GroundTask& task, const solve::SolveResult& result) const {
-  if (!json_) return;
-  const std::string text = to_json(task, result).dump(2) + "\n";
+void PlanOutput::emit(const std::string& text, bool final) const {
+  const std::lock_guard<std::mutex> lock(output_mutex);
+  if (closed_) return;
+  closed_ = final;
   if (!out_) {
     std::cout << text << std::flush;
+  } else if (anytime_) {
+    replace_file(*out_, text);
+  } else {
+    std::ofstream out(*out_);
+    out << text;
+    out.flush();
+    if (!out) throw pddl::FileError(*out_, std::string("cannot write the plan: ") + std::strerror(errno));
+  }
+}
+
+void PlanOutput::write_no_plan(const ground::GroundTask& task, const solve::SolveResult& result) const {
+  if (!json_) {
+    const std::lock_guard<std::mutex> lock(output_mutex);
+    closed_ = true;  // in IPC format there is nothing to print
     return;
   }
-  std::ofstream out(*out_);
-  out << text;
+  nlohmann::json j = to_json(task, result);
+  if (anytime_) j["event"] = "final";
+  emit(anytime_ ? j.dump() + "\n" : j.dump(2) + "\n", true);
 }
 
 void PlanOutput::write(const ground::GroundTask& task, const solve::SolveResult& result) const {
-  const std::string text = json_ ? to_json(task, result).dump(2) + "\n" : solve::plan_text(task, result.plan);
-  if (!out_) {
-    std::cout << text << std::flush;
+  if (json_) {
+    nlohmann::json j = to_json(task, result);
+    if (anytime_) j["event"] = "final";
+    emit(anytime_ ? j.dump() + "\n" : j.dump(2) + "\n", true);
     return;
   }
-  std::ofstream out(*out_);
-  out << text;
-  out.flush();
-  if (!out) throw pddl::FileError(*out_, std::string("cannot write the plan: ") + std::strerror(errno));
+  const std::string plan = solve::plan_text(task, result.plan);
+  emit(anytime_ && !out_ ? "; final: makespan " + units_text(result.plan.makespan) + "\n" + plan : plan, true);
+}
+
+void PlanOutput::write_improvement(const ground::GroundTask& task, const solve::TimedPlan& plan,
+                                   const std::string& found_by, double seconds) const {
+  if (!anytime_) return;
+  const std::size_t n = ++improvements_;
+  if (json_) {
+    solve::SolveResult result;
+    result.outcome = solve::Outcome::kPlan;
+    result.plan = plan;
+    nlohmann::json j = to_json(task, result);
+    j["event"] = "improvement";
+    j["found_by"] = found_by;
+    j["status"] = "best found";
+    j["seconds"] = seconds;
+    j.erase("stats");
+    j.erase("reason");
+    emit(j.dump() + "\n", false);
+    return;
+  }
+  const std::string text = solve::plan_text(task, plan);
+  emit(out_ ? text
+            : fmt::format("; improvement {}: makespan {} by {} at {:.2f} s\n{}\n", n, units_text(plan.makespan),
+                          found_by, seconds, text),
+       false);
 }
 
 }  // namespace dartplan::cli

@@ -68,6 +68,10 @@ void ProgressLog::on_plan(const solve::TimedPlan& plan, std::size_t horizon, con
   best_->stats.horizon = horizon;
   best_->stats.found_by = found_by;
   best_->reason = "the last plan reported";
+  if (improvement_) {
+    improvement_(plan, horizon == 0 ? found_by : fmt::format("the solver at {} steps", horizon),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count());
+  }
 }
 
 }  // namespace dartplan::cli

@@ -3,6 +3,8 @@
 // The solve command's observer: progress lines on stderr, and the best validated plan reported
 // so far, which is the answer if the planner cannot give one itself (a hard stop, a failure).
 
+#include <chrono>
+#include <functional>
 #include <mutex>
 #include <optional>
 
@@ -16,7 +18,10 @@ std::string steps_text(std::size_t horizon, const std::string& found_by);
 
 class ProgressLog : public solve::SolveObserver {
  public:
-  explicit ProgressLog(io::Logger& log) : log_(log) {}
+  explicit ProgressLog(io::Logger& log) : log_(log), started_(std::chrono::steady_clock::now()) {}
+  // Called with each plan that improves on the best so far (--anytime streams them).
+  using Improvement = std::function<void(const solve::TimedPlan&, const std::string& found_by, double seconds)>;
+  void on_improvement(Improvement improvement) { improvement_ = std::move(improvement); }
   // The shortest plan reported (validated, of the whole task: parts report to a quiet observer).
   std::optional<solve::SolveResult> best() const;
 
@@ -37,6 +42,8 @@ class ProgressLog : public solve::SolveObserver {
   mutable std::mutex mutex_;
   std::optional<std::int64_t> lower_bound_;
   std::optional<solve::SolveResult> best_;
+  std::chrono::steady_clock::time_point started_;
+  Improvement improvement_;
 };
 
 }  // namespace dartplan::cli

@@ -45,7 +45,7 @@ po::options_description solve_options() {
       "horizon", ranged<std::size_t>("horizon", 1, 100000), "solve with exactly this many steps")(
       "epsilon", po::value<std::string>()->default_value("0.001"), "separation of interfering happenings")(
       "encoding", po::value<std::string>()->default_value(defaults.encoding), encoding_help().c_str())(
-      "anytime", "after the best makespan for a horizon, try longer horizons while time remains")(
+      "anytime", "print each better plan as it is found (IPC format after a '; improvement N' line, or with --json one JSON object per line; with --out, the file is replaced by each), then the final answer; the horizon loop also tries longer horizons while time remains")(
       "no-search", "skip the quick sequential search run before the solver (its plan is the answer when it meets the lower bound, a fallback otherwise, and the causal encoding starts from it)")(
       "search-share", po::value<double>()->default_value(defaults.search_share),
       "share of the time limit whose work the searches get (at least a quarter of the limit up to 5 s, at most 30 s), counted in states as the reference machine does 40 M units a second, so the same command gives the same search plans on any machine; the clock caps them at twice that share (on 8 loops x 8 trains they need about 8 s)")(
@@ -229,8 +229,11 @@ ExitCode run_solve(const std::vector<std::string>& args) {
   const po::variables_map& vm = *parsed;
   solve::SolveOptions options = read_options(vm);
   if (options.memory_limit_mb) limit_memory(*options.memory_limit_mb);
-  const PlanOutput output(vm.count("json") != 0U,
-                          vm.count("out") != 0U ? std::optional(vm["out"].as<std::string>()) : std::nullopt);
+  // Shared with the planner's thread (it streams improvements), which may outlive this call.
+  const auto shared_output = std::make_shared<const PlanOutput>(
+      vm.count("json") != 0U, vm.count("out") != 0U ? std::optional(vm["out"].as<std::string>()) : std::nullopt,
+      options.anytime);
+  const PlanOutput& output = *shared_output;
   // Blocked from here on, in this thread and every thread it starts: SIGINT and SIGTERM only
   // reach the watch below.
   SignalGuard signals;
@@ -243,6 +246,12 @@ ExitCode run_solve(const std::vector<std::string>& args) {
   const auto job = std::make_shared<SolveJob>(vm, log);
   const double remaining = limit - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   options.time_limit_seconds = std::max(0.001, remaining - margin);
+  if (options.anytime) {
+    job->progress.on_improvement([shared_output, task = &job->task](const solve::TimedPlan& plan,
+                                                                    const std::string& found_by, double seconds) {
+      shared_output->write_improvement(*task, plan, found_by, seconds);
+    });
+  }
   job->make_planner(options, vm.count("no-validate") == 0U);
   const auto hard_deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                            std::chrono::duration<double>(limit - margin / 2));

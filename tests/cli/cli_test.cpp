@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 
@@ -188,6 +189,52 @@ TEST(Cli, SolveJsonCarriesMakespanStatusAndStatistics) {
     EXPECT_NE(json.find(part), std::string::npos) << part << " in " << json;
   }
   EXPECT_NE(r.err.find("horizon 10: sat"), std::string::npos) << r.err;
+}
+
+// --anytime: every better plan as it is found, each one valid on its own and no longer than the
+// one before, then the answer; with --json one object per line, the last one "final"; with
+// --out, the file holds one whole valid plan.
+TEST(Cli, SolveAnytimeStreamsEachBetterPlanThenTheAnswer) {
+  const std::string route = write_temp("route.pddl", run("generate --mode route --loops 3 --trains 2 --seed 1").out);
+  const CommandResult r = run("solve " + kDomain + " " + route + " --anytime --time-limit 8 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> blocks;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("; improvement ", 0) == 0 || line.rfind("; final: ", 0) == 0) blocks.emplace_back();
+    ASSERT_FALSE(blocks.empty()) << "text before the first block: " << line;
+    blocks.back() += line + "\n";
+  }
+  ASSERT_GE(blocks.size(), 3U) << r.out;  // the searches' plans, then LNS's, then the answer
+  EXPECT_EQ(blocks.back().rfind("; final: ", 0), 0U);
+  double last = 1e18;
+  for (const std::string& block : blocks) {
+    const CommandResult v = run("validate " + kDomain + " " + route + " " + write_temp("block.plan", block));
+    EXPECT_EQ(v.exit_code, 0) << block << v.err;
+    const double makespan = std::stod(block.substr(block.find("makespan ") + 9));
+    EXPECT_LE(makespan, last) << block;
+    last = makespan;
+  }
+  auto steps = [](const std::string& block) {
+    std::string body = block.substr(block.find('\n') + 1);
+    while (!body.empty() && body.back() == '\n') body.pop_back();
+    return body;
+  };
+  EXPECT_EQ(steps(blocks.back()), steps(blocks[blocks.size() - 2])) << "the answer is the last improvement";
+
+  const CommandResult j = run("solve " + kDomain + " " + route + " --anytime --json --time-limit 4 -q");
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  std::istringstream json_lines(j.out);
+  std::vector<nlohmann::json> events;
+  for (std::string line; std::getline(json_lines, line);) events.push_back(nlohmann::json::parse(line));
+  ASSERT_GE(events.size(), 2U);
+  for (std::size_t i = 0; i + 1 < events.size(); ++i) EXPECT_EQ(events[i]["event"], "improvement");
+  EXPECT_EQ(events.back()["event"], "final");
+  EXPECT_EQ(events.back()["makespan"], events[events.size() - 2]["makespan"]);
+
+  const std::string out = write_temp("anytime.plan", "");
+  ASSERT_EQ(run("solve " + kDomain + " " + route + " --anytime --time-limit 4 -q --out " + out).exit_code, 0);
+  EXPECT_EQ(run("validate " + kDomain + " " + route + " " + out).exit_code, 0);
 }
 
 TEST(Cli, SolveExitsThreeWhenTheRelaxationProvesNoPlan) {
