@@ -28,8 +28,9 @@ struct SequentialSearchLimits {
   std::uint64_t work = kDefaultSearchWork;
   bool* cut_short = nullptr;
 
-  // About 4 s of the greedy search on this project's reference machine (2 cores, 2024): 8 loops
-  // x 8 trains, 2343 units a state, generated 17 k states a second (40 M units a second).
+  // About 4 s of the greedy search on this project's reference machine (2 cores) when it was
+  // calibrated: 8 loops x 8 trains, 2343 units a state, 17 k states a second (40 M units a
+  // second). h_add has since become about 1.5 times faster; the budget, and so the plans, stay.
   static constexpr std::uint64_t kDefaultSearchWork = 160'000'000;
 };
 

@@ -18,10 +18,15 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
   accumulated_.assign(macros.size(), 0);
   using Item = std::pair<std::uint64_t, std::size_t>;  // cost, atom index
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  for (const AtomId a : task.atoms.ids()) {
-    if (test(s, a)) {
+  // The state's atoms cost nothing: set, by their bits, without the queue (most atoms of a
+  // large task are true in every state: free points, connections).
+  std::vector<AtomId> present;
+  for (std::size_t word = 0; word < s.size(); ++word) {
+    for (std::uint64_t bits = s[word]; bits != 0; bits &= bits - 1) {
+      const AtomId a{word * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))};
+      if (a.index() >= task.atoms.size()) break;
       cost_[a] = 0;
-      queue.emplace(0, a.index());
+      present.push_back(a);
     }
   }
   auto fire = [&](MacroId m) {
@@ -51,6 +56,13 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
     }
   }
   IdVector<AtomId, bool> done(task.atoms.size(), false);
+  for (const AtomId a : present) {
+    done[a] = true;
+    if (wanted[a]) --unsettled;
+    for (const MacroId m : task_.needing(a)) {
+      if (--missing_[m] == 0) fire(m);
+    }
+  }
   while (!queue.empty() && unsettled > 0) {
     const auto [c, index] = queue.top();
     queue.pop();
