@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "dartplan/ground/ground_task.hpp"
+#include "dartplan/ground/interference.hpp"
+#include "dartplan/ground/unit_durations.hpp"
 #include "dartplan/solve/timed_plan.hpp"
 
 namespace dartplan::solve {
@@ -51,5 +53,19 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
 // action at a time stays valid, usually much shorter. Steps sorted by start time.
 TimedPlan earliest_schedule(const ground::GroundTask& task, const std::vector<ground::ActionId>& actions,
                             std::int64_t epsilon_units);
+
+// The same for many orders of one task: the durations and atom touches, which take a pass over
+// every action, are computed once (ordering goal groups schedules every pair of them).
+class EarliestScheduler {
+ public:
+  EarliestScheduler(const ground::GroundTask& task, std::int64_t epsilon_units);
+  TimedPlan schedule(const std::vector<ground::ActionId>& actions) const;
+
+ private:
+  const ground::GroundTask& task_;
+  std::int64_t epsilon_units_;
+  IdVector<ground::ActionId, ground::UnitDuration> durations_;
+  IdVector<ground::HappeningId, std::vector<ground::AtomTouch>> touches_;
+};
 
 }  // namespace dartplan::solve

@@ -9,8 +9,18 @@ namespace dartplan::solve {
 
 TimedPlan earliest_schedule(const ground::GroundTask& task, const std::vector<ground::ActionId>& actions,
                             std::int64_t epsilon_units) {
-  const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
-  const IdVector<ground::HappeningId, std::vector<ground::AtomTouch>> touches = ground::atom_touches(task);
+  return EarliestScheduler(task, epsilon_units).schedule(actions);
+}
+
+EarliestScheduler::EarliestScheduler(const ground::GroundTask& task, std::int64_t epsilon_units)
+    : task_(task), epsilon_units_(epsilon_units), durations_(ground::unit_durations(task)),
+      touches_(ground::atom_touches(task)) {}
+
+TimedPlan EarliestScheduler::schedule(const std::vector<ground::ActionId>& actions) const {
+  const ground::GroundTask& task = task_;
+  const std::int64_t epsilon_units = epsilon_units_;
+  const IdVector<ground::ActionId, ground::UnitDuration>& durations = durations_;
+  const IdVector<ground::HappeningId, std::vector<ground::AtomTouch>>& touches = touches_;
   constexpr std::int64_t kNone = INT64_MIN;
   // By atom and role (read, add, delete): the latest time an event so placed touched it so.
   IdVector<ground::AtomId, std::array<std::int64_t, 3>> latest(task.atoms.size(), {kNone, kNone, kNone});

@@ -45,13 +45,14 @@ std::optional<std::vector<std::vector<MacroId>>> separable_solo_plans(const Macr
 }
 
 std::vector<std::size_t> least_interfering_order(const MacroTask& task, const std::vector<std::vector<MacroId>>& solo) {
+  const EarliestScheduler scheduler(task.task(), 1);
   std::vector<std::int64_t> alone;
-  for (const auto& plan : solo) alone.push_back(earliest_schedule(task.task(), task.actions(plan), 1).makespan);
+  for (const auto& plan : solo) alone.push_back(scheduler.schedule(task.actions(plan)).makespan);
   auto extra = [&](std::size_t a, std::size_t b) {
     std::vector<ground::ActionId> both = task.actions(solo[a]);
     const std::vector<ground::ActionId> second = task.actions(solo[b]);
     both.insert(both.end(), second.begin(), second.end());
-    return earliest_schedule(task.task(), both, 1).makespan - std::max(alone[a], alone[b]);
+    return scheduler.schedule(both).makespan - std::max(alone[a], alone[b]);
   };
   std::vector<std::size_t> order{0};
   std::vector<bool> placed(solo.size(), false);
