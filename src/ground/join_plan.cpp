@@ -78,7 +78,7 @@ JoinStage end_stage(const JoinPlan& plan, std::vector<pddl::Atom> end_patterns) 
   end.second = true;
   pddl::Atom started;
   started.predicate = pddl::PredicateId{plan.started_head};
-  for (const std::uint32_t i : plan.start_params) started.args.push_back(pddl::Term::variable(pddl::VariableId{i}, {}));
+  for (const std::uint32_t i : plan.start_params) started.args.push_back(pddl::Term::variable(pddl::VariableId{i}));
   end.patterns.push_back(std::move(started));
   std::vector<bool> bound_later(plan.num_params, false);
   mark_variables(end.patterns.front().args, bound_later);

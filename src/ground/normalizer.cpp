@@ -274,7 +274,7 @@ void Normalizer::effect(const Effect& e, TimeSpec time, bool timed, std::size_t 
 }
 
 pddl::Term Normalizer::substitute(const pddl::Term& t, const Substitution& subst) const {
-  if (t.is_variable() && subst[t.id] != kUnbound) return pddl::Term::object(pddl::ObjectId{subst[t.id]}, t.loc);
+  if (t.is_variable() && subst[t.id] != kUnbound) return pddl::Term::object(pddl::ObjectId{subst[t.id]});
   return t;
 }
 

@@ -531,7 +531,7 @@ Term FormulaParser::term(const SExpr& form) {
       throw SyntaxError(form.loc, "variable '" + text + "' in a ground expression");
     }
     for (auto it = scope_.rbegin(); it != scope_.rend(); ++it) {
-      if (it->first == text) return Term::variable(it->second, form.loc);
+      if (it->first == text) return Term::variable(it->second);
     }
     if (text == "?duration" && site_ == FormulaSite::kDurativeAction) {
       throw SyntaxError(form.loc, "'?duration' is a number, not an object");
@@ -541,7 +541,7 @@ Term FormulaParser::term(const SExpr& form) {
   if (!forms::is_name(text)) throw SyntaxError(form.loc, "expected an object or a variable but found '" + text + "'");
   const auto id = object_index_.find(text);
   if (!id) throw UndefinedObject(form.loc, "undefined object or constant '" + text + "'");
-  return Term::object(*id, form.loc);
+  return Term::object(*id);
 }
 
 const std::vector<TypeId>& FormulaParser::types_of(const Term& term) const {
@@ -563,7 +563,7 @@ void FormulaParser::check_arguments(const std::vector<TypedName>& params, const 
                                         : domain_.has_subtype(actual, params[i].types);
     if (!fits) {
       const std::string& name = arg.is_variable() ? variables_[arg.id].name : objects_[arg.id].name;
-      throw TypeMismatch(arg.loc, "argument " + std::to_string(i + 1) + " of " + what + " is '" + name +
+      throw TypeMismatch(form.is_list ? form[i + 1].loc : form.loc, "argument " + std::to_string(i + 1) + " of " + what + " is '" + name +
                                       "' of type " + domain_.type_name(actual) + ", but " +
                                       domain_.type_name(params[i].types) + " is expected");
     }

@@ -10,15 +10,15 @@
 namespace dartplan::pddl {
 
 // An argument of an atom or function term: a variable of the enclosing action (or quantifier),
-// or an object (a domain constant or a problem object).
+// or an object (a domain constant or a problem object). No position of its own: the parser
+// checks terms where it reads them, and a problem's million initial facts hold millions.
 struct Term {
-  enum class Kind { kVariable, kObject };
+  enum class Kind : std::uint8_t { kVariable, kObject };
   Kind kind = Kind::kObject;
   std::uint32_t id = 0;  // VariableId or ObjectId value, by kind
-  SourceLoc loc;
 
-  static Term variable(VariableId v, SourceLoc loc) { return {Kind::kVariable, packed(v), loc}; }
-  static Term object(ObjectId o, SourceLoc loc) { return {Kind::kObject, packed(o), loc}; }
+  static Term variable(VariableId v) { return {Kind::kVariable, packed(v)}; }
+  static Term object(ObjectId o) { return {Kind::kObject, packed(o)}; }
   bool is_variable() const { return kind == Kind::kVariable; }
   VariableId variable_id() const { return VariableId{id}; }
   ObjectId object_id() const { return ObjectId{id}; }
