@@ -110,6 +110,11 @@ void PlanOutput::write_no_plan(const ground::GroundTask& task, const solve::Solv
     closed_ = true;  // in IPC format there is nothing to print
     return;
   }
+  write_final_json(task, result);
+}
+
+// The answer as one object: indented, or as the last of the --anytime lines.
+void PlanOutput::write_final_json(const ground::GroundTask& task, const solve::SolveResult& result) const {
   nlohmann::json j = to_json(task, result);
   if (anytime_) j["event"] = "final";
   emit(anytime_ ? j.dump() + "\n" : j.dump(2) + "\n", true);
@@ -117,9 +122,7 @@ void PlanOutput::write_no_plan(const ground::GroundTask& task, const solve::Solv
 
 void PlanOutput::write(const ground::GroundTask& task, const solve::SolveResult& result) const {
   if (json_) {
-    nlohmann::json j = to_json(task, result);
-    if (anytime_) j["event"] = "final";
-    emit(anytime_ ? j.dump() + "\n" : j.dump(2) + "\n", true);
+    write_final_json(task, result);
     return;
   }
   const std::string plan = solve::plan_text(task, result.plan);

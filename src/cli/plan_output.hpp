@@ -31,11 +31,12 @@ class PlanOutput {
 
  private:
   void emit(const std::string& text, bool final) const;
+  void write_final_json(const ground::GroundTask& task, const solve::SolveResult& result) const;
 
   bool json_;
   std::optional<std::string> out_;
   bool anytime_;
-  mutable std::size_t improvements_ = 0;
+  mutable std::size_t improvements_ = 0;  // written by one thread: the progress log's, under its lock
   mutable bool closed_ = false;
 };
 

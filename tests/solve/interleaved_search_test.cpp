@@ -13,6 +13,7 @@
 #include "dartplan/solve/plan_validation.hpp"
 #include "dartplan/solve/sequential_search.hpp"
 #include "support/pddl_fixtures.hpp"
+#include "support/random_routes.hpp"
 
 namespace dartplan::testing {
 namespace {
@@ -32,22 +33,14 @@ std::unique_ptr<Woven> load(const std::string& problem_text) {
 }
 
 // No time limit in effect (10 minutes): what the search finds does not depend on the machine.
-const solve::SequentialSearchLimits kGenerous{600, 2'000'000, nullptr, solve::SequentialSearchLimits::kDefaultSearchWork};
+const solve::SequentialSearchLimits kGenerous{600, 2'000'000, nullptr};
 
-// Random routes of 2-4 loops and 2-5 trains, some single-gauge loop tracks, every third with
-// disruptions (blocked trains, blocked tracks, slowdowns, an engine failure and its rescue):
-// every plan the interleaving search makes is valid as printed.
+// On the random routes (support/random_routes.hpp) every plan the interleaving search makes is
+// valid as printed.
 TEST(InterleavedSearch, EveryPlanOnRandomRoutesIsValid) {
   std::size_t woven = 0;
   for (std::uint64_t seed = 1; seed <= 24; ++seed) {
-    railway::RouteParams params;
-    params.loops = 2 + seed % 3;
-    params.trains = 2 + (seed / 3) % 4;
-    params.stops = 1 + seed % 2;
-    params.seed = seed;
-    railway::Instance instance = railway::generate_route(params);
-    if (seed % 3 == 0) railway::add_disruptions(instance, {1, 1, 2, seed % 2}, seed);
-    const auto w = load(railway::write_problem(instance));
+    const auto w = load(random_route_problem(seed));
     const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(w->task, 1, kGenerous);
     if (!plan) continue;
     ++woven;

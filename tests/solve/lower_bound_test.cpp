@@ -6,13 +6,12 @@
 
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/simplifier.hpp"
-#include "dartplan/railway/generator.hpp"
-#include "dartplan/railway/pddl_writer.hpp"
 #include "dartplan/solve/lower_bound.hpp"
 #include "dartplan/solve/plan_validation.hpp"
 #include "dartplan/solve/planner.hpp"
 #include "dartplan/solve/sequential_search.hpp"
 #include "support/pddl_fixtures.hpp"
+#include "support/random_routes.hpp"
 
 namespace dartplan::testing {
 namespace {
@@ -176,22 +175,15 @@ TEST(OneMachine, TrucksCrossingOneBridgeWaitForEachOther) {
   EXPECT_EQ(r.status, solve::MakespanStatus::kOptimal) << r.reason;
 }
 
-// Random routes of 2-4 loops and 2-5 trains, some with disruptions: the one-machine bound is
-// never above a valid plan (the interleaving search's, validated here), and on most routes it
+// On the random routes (support/random_routes.hpp) the one-machine bound is never above a
+// valid plan (the interleaving search's, validated here), and on most routes it
 // is above h-max (the single-track segments every train must cross).
 TEST(OneMachine, NeverExceedsAValidPlanOnRandomRoutes) {
   const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
   std::size_t checked = 0;
   std::size_t above_hmax = 0;
   for (std::uint64_t seed = 1; seed <= 24; ++seed) {
-    railway::RouteParams params;
-    params.loops = 2 + seed % 3;
-    params.trains = 2 + (seed / 3) % 4;
-    params.stops = 1 + seed % 2;
-    params.seed = seed;
-    railway::Instance instance = railway::generate_route(params);
-    if (seed % 3 == 0) railway::add_disruptions(instance, {1, 1, 2, seed % 2}, seed);
-    const pddl::Problem problem = pddl::parse_problem_text(domain, railway::write_problem(instance));
+    const pddl::Problem problem = pddl::parse_problem_text(domain, random_route_problem(seed));
     const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
     const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(task, 1, {600, 2'000'000, nullptr});
     if (!plan) continue;
