@@ -74,6 +74,9 @@ add_library(dartplan_solve
   solve/bounds/lower_bound.cpp
   solve/bounds/pair_lower_bound.cpp
   solve/bounds/resource_lower_bound.cpp
+  solve/proofs/snap_projection.cpp
+  solve/proofs/snap_reachability.cpp
+  solve/proofs/unsolvability_prover.cpp
   solve/decomposed_planner.cpp
   solve/improve/large_neighbourhood_search.cpp
   solve/improve/neighbourhoods.cpp

@@ -55,7 +55,7 @@ target_link_libraries(encoding_tests PRIVATE dartplan_test_support dartplan_solv
 gtest_discover_tests(encoding_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(solve_tests solve/planner_test.cpp solve/lower_bound_test.cpp solve/sequential_search_test.cpp
-  solve/interleaved_search_test.cpp)
+  solve/interleaved_search_test.cpp solve/projection_proof_test.cpp)
 target_link_libraries(solve_tests PRIVATE dartplan_test_support dartplan_solve dartplan_railway dartplan_options)
 gtest_discover_tests(solve_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME bench.solve COMMAND ${PROJECT_SOURCE_DIR}/tools/bench-solve.sh ${PROJECT_BINARY_DIR}/bench-results/solve.csv)

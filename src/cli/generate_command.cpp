@@ -128,7 +128,9 @@ ExitCode run_generate(const std::vector<std::string>& args) {
       "stops", ranged<std::size_t>("stops", 0, 10000)->default_value(2), "route: boarding stations per train")(
       "segment-points", ranged<std::size_t>("segment-points", 0, 10000)->default_value(1), "route: plain points between loops (line length)")(
       "infeasible", po::value<std::string>(),
-      "make the instance unsolvable: cut-route (a train's only way out blocked, not clearable) or wrong-gauge-rescue")(
+      "make the instance unsolvable: cut-route (a train's only way out blocked, not clearable), wrong-gauge-rescue, "
+      "or, in route mode, deadlock (two broad-gauge trains head-on, every siding meter only)")(
+      "feasible-twin", "with --infeasible deadlock: the solvable twin (the middle loop's siding dual gauge)")(
       "suite", po::value<std::string>(), "paper: write the 200-instance suite p1..p200 into --out DIR")(
       "out", po::value<std::string>(), "write the problem to this file (the suite: into this directory)")(
       "stats", "print the instance's characteristics (the columns of the paper's tables) to stderr");
@@ -165,15 +167,28 @@ ExitCode run_generate(const std::vector<std::string>& args) {
     }
     const railway::DisruptionParams disruptions{count("blocked-trains"), count("blocked-tracks"), count("slowdowns"),
                                                 count("engine-failures")};
+    const bool deadlock = vm.count("infeasible") != 0U && vm["infeasible"].as<std::string>() == "deadlock";
+    const bool twin = vm.count("feasible-twin") != 0U;
+    if (twin && !deadlock) throw UsageError("--feasible-twin needs --infeasible deadlock");
+    if (deadlock) {
+      if (mode != "route") throw UsageError("--infeasible deadlock needs --mode route");
+      if (count("engine-failures") != 0) throw UsageError("--infeasible deadlock takes no engine failures (a rescue needs a depot origin)");
+      railway::make_head_on(instance, twin);
+    }
     railway::add_disruptions(instance, disruptions, seed + 500);
-    if (vm.count("infeasible") != 0U) {
+    if (twin) {
+      require_feasible(instance);
+    } else if (deadlock) {
+      require_feasible(instance);  // each train alone still reaches its goal: only meeting fails
+      std::cerr << "infeasible by construction: t1 and t2 (broad gauge) meet head-on and every siding is meter only\n";
+    } else if (vm.count("infeasible") != 0U) {
       const std::string how = vm["infeasible"].as<std::string>();
       if (how == "cut-route") {
         railway::make_infeasible(instance, railway::Infeasibility::kCutRoute, seed + 900);
       } else if (how == "wrong-gauge-rescue") {
         railway::make_infeasible(instance, railway::Infeasibility::kWrongGaugeRescue, seed + 900);
       } else {
-        throw UsageError("unknown --infeasible '" + how + "' (known: cut-route, wrong-gauge-rescue)");
+        throw UsageError("unknown --infeasible '" + how + "' (known: cut-route, wrong-gauge-rescue, deadlock)");
       }
       const std::string why = railway::feasibility_problem(instance);
       if (why.empty()) throw std::logic_error("the instance made infeasible still passes the feasibility check");

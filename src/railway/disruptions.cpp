@@ -9,18 +9,6 @@ namespace dartplan::railway {
 
 namespace {
 
-// The corridor neighbour of a platform on a spur: the other end of its only segment.
-std::optional<std::size_t> spur_of(const Instance& instance, std::uint32_t platform) {
-  std::optional<std::size_t> found;
-  for (std::size_t i = 0; i < instance.segments.size(); ++i) {
-    const Segment& s = instance.segments[i];
-    if (s.low != platform && s.high != platform) continue;
-    if (found) return std::nullopt;  // not a spur
-    found = i;
-  }
-  return found;
-}
-
 // Why this train cannot reach its stops and destination, or "".
 std::string train_problem(const Instance& instance, const Train& train, bool avoid_blocked, const std::vector<bool>& closed) {
   const Gauges gauge = train.gauge;

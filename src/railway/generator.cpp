@@ -180,6 +180,44 @@ Instance generate_route(const RouteParams& params) {
   return instance;
 }
 
+void make_head_on(Instance& instance, bool passable) {
+  // Route instances keep their loops' turnouts in order: west then east of each loop.
+  const std::size_t loops = instance.junctions.size() / 2;
+  if (loops < 2 || instance.trains.size() < 2 || instance.junctions.size() % 2 != 0) {
+    throw std::invalid_argument("a head-on meeting needs a route instance with at least 2 loops and 2 trains");
+  }
+  auto set_spur_gauge = [&](std::uint32_t platform, Gauges gauges) {
+    if (const std::optional<std::size_t> spur = spur_of(instance, platform)) instance.segments[*spur].gauges = gauges;
+  };
+  // Meter trains everywhere else, confined to meter spurs, so that neither broad train can
+  // wait in a depot for the other.
+  for (std::size_t t = 2; t < instance.trains.size(); ++t) {
+    Train& train = instance.trains[t];
+    train.gauge = kMeter;
+    set_spur_gauge(train.origin, kMeter);
+    set_spur_gauge(train.destination, kMeter);
+  }
+  // t1 (eastbound) stands on the first loop's main track, t2 (westbound) on the last one's;
+  // each ends in its depot beyond the other. Their depot origins stay, meter only.
+  for (std::size_t t = 0; t < 2; ++t) {
+    Train& train = instance.trains[t];
+    train.gauge = kBroad;
+    set_spur_gauge(train.origin, kMeter);
+    set_spur_gauge(train.destination, kBroad);
+    train.origin = instance.junctions[train.going_up ? 0 : 2 * (loops - 1)].active;
+    train.stops.clear();
+  }
+  // Every siding meter only, so broad trains pass nowhere; the twin keeps t1's own loop dual,
+  // where it can step aside at once.
+  const std::size_t open_loop = passable ? 0 : loops;
+  for (std::size_t l = 0; l < loops; ++l) {
+    const std::uint32_t siding = instance.junctions[2 * l].inactive;
+    for (Segment& s : instance.segments) {
+      if (s.low == siding || s.high == siding) s.gauges = l == open_loop ? kDual : kMeter;
+    }
+  }
+}
+
 std::vector<SuiteEntry> paper_suite(std::uint64_t seed) {
   struct Range {
     std::size_t lo, hi;

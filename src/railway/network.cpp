@@ -84,4 +84,15 @@ InstanceStats instance_stats(const Instance& instance) {
   return s;
 }
 
+std::optional<std::size_t> spur_of(const Instance& instance, std::uint32_t platform) {
+  std::optional<std::size_t> found;
+  for (std::size_t i = 0; i < instance.segments.size(); ++i) {
+    const Segment& s = instance.segments[i];
+    if (s.low != platform && s.high != platform) continue;
+    if (found) return std::nullopt;  // not a spur
+    found = i;
+  }
+  return found;
+}
+
 }  // namespace dartplan::railway

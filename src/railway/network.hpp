@@ -20,6 +20,9 @@ std::size_t add_segment(Instance& instance, std::uint32_t low, std::uint32_t hig
 std::uint32_t add_platform(Instance& instance, std::size_t station, std::uint32_t at, std::int64_t length, Gauges gauges,
                            bool upward_into_platform = true);
 
+// The only segment at `platform`, if it is the dead end of a spur.
+std::optional<std::size_t> spur_of(const Instance& instance, std::uint32_t platform);
+
 // Whether a vehicle of gauge `gauge` can get from `from` to `to` (turnouts may be switched).
 // Segments in `closed` are unusable; so are blocked ones that cannot be cleared, and, with
 // `avoid_blocked`, every blocked one.

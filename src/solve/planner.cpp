@@ -8,6 +8,7 @@
 #include "deadline.hpp"
 #include "improve/large_neighbourhood_search.hpp"
 #include "incumbent.hpp"
+#include "proofs/unsolvability_prover.hpp"
 #include "search_seed.hpp"
 #include "smt/horizon_loop.hpp"
 #include "smt/solver_session.hpp"
@@ -61,6 +62,18 @@ SolveResult Planner::solve() {
     incumbent.stats().seconds = deadline.elapsed();
     return incumbent.finish(std::move(stop));
   };
+  // A projection's proof stops the rest as an interrupt would; it is looked at first.
+  std::optional<proofs::BackgroundProver> prover;
+  auto proven = [&]() -> std::optional<Stop> {
+    if (!prover) return std::nullopt;
+    const std::optional<proofs::ProjectionProof> proof = prover->proof();
+    if (!proof) return std::nullopt;
+    if (incumbent.solved() || incumbent.seed()) {
+      throw std::logic_error("a projection proved no plan exists, but a validated plan was found: " + proof->explanation);
+    }
+    return Stop::unsolvable(proof->explanation);
+  };
+  auto or_proof = [&](Stop stop) { return finish(proven().value_or(std::move(stop))); };
   try {
     const std::int64_t epsilon = epsilon_in_units(options_.epsilon);
     const BoundVerdict bounds = BoundProver(task_, epsilon).prove();
@@ -70,6 +83,12 @@ SolveResult Planner::solve() {
     if (goal_holds_initially(task_)) {
       if (auto problem = incumbent.offer_solved({}, 0, {})) return finish(Stop::rejected(*problem));
       return finish(Stop::plan(StopReason::kGoalHoldsInitially, "the goal holds initially", MakespanStatus::kOptimal));
+    }
+    if (options_.projection_proofs) {
+      prover.emplace(task_, [this] {
+        interrupted_ = true;
+        context_->interrupt();
+      });
     }
     if (options_.search_first && !options_.horizon) {
       std::optional<Stop> stop;
@@ -84,6 +103,7 @@ SolveResult Planner::solve() {
         }
         return !stop;
       });
+      if (auto proof = proven()) return finish(std::move(*proof));
       if (capped) observer_.on_search_capped(deadline.elapsed());
       if (stop) return finish(std::move(*stop));
     }
@@ -96,10 +116,11 @@ SolveResult Planner::solve() {
     encoding_options.earliest = bounds.earliest;
     LargeNeighbourhoodSearch lns(task_, options_, context, deadline, incumbent, observer_, encoding_options);
     if (options_.lns_share > 0 && lns.applicable()) {
-      if (auto rejected = lns.run(deadline.elapsed() + options_.lns_share * deadline.remaining())) return finish(*rejected);
+      if (auto rejected = lns.run(deadline.elapsed() + options_.lns_share * deadline.remaining())) return or_proof(*rejected);
     }
+    if (auto proof = proven()) return finish(std::move(*proof));
     HorizonLoop loop(task_, options_, context, deadline, incumbent, observer_, encoding_options);
-    return finish(loop.run());
+    return or_proof(loop.run());
   } catch (const z3::exception& error) {
     // Z3 out of memory (past --memory-limit) is the memory limit, not a failure.
     if (std::string_view(error.msg()).find("memory") != std::string_view::npos) {
@@ -110,6 +131,7 @@ SolveResult Planner::solve() {
     }
     // After an interrupt, Z3 calls may fail ("canceled", "no current model"): keep what we have.
     if (!deadline.passed()) throw;
+    if (auto proof = proven()) return finish(std::move(*proof));
     if (incumbent.solved()) return finish(Stop::plan(deadline.reason(), deadline.reason_text(), MakespanStatus::kBestFound));
     return finish(Stop::no_plan(deadline.reason(), std::string(deadline.reason_text()) + " before a plan was found"));
   }

@@ -1,0 +1,167 @@
+#include "snap_reachability.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <deque>
+#include <string>
+#include <unordered_set>
+
+namespace dartplan::solve::proofs {
+
+namespace {
+
+using Kind = ground::Happening::Kind;
+constexpr std::uint32_t kMany = 1U << 31;  // set on a running entry: more than once
+
+struct State {
+  std::vector<std::uint64_t> atoms;
+  std::vector<std::uint32_t> running;  // sorted durative indexes, kMany set where more than once
+
+  bool has(std::uint32_t a) const { return ((atoms[a / 64] >> (a % 64)) & 1U) != 0; }
+  void set(std::uint32_t a, bool value) {
+    if (value) {
+      atoms[a / 64] |= std::uint64_t{1} << (a % 64);
+    } else {
+      atoms[a / 64] &= ~(std::uint64_t{1} << (a % 64));
+    }
+  }
+};
+
+class Explorer {
+ public:
+  Explorer(const ProjectedTask& task, const ReachabilityLimits& limits)
+      : task_(task), limits_(limits), words_((task.atoms.size() + 63) / 64) {}
+
+  Reachability run() {
+    State initial{std::vector<std::uint64_t>(words_, 0), {}};
+    for (const std::uint32_t a : task_.initial) initial.set(a, true);
+    if (!offer(initial)) return result(Reachability::Verdict::kGoalReachable);
+    std::uint64_t expanded = 0;
+    while (!queue_empty()) {
+      if (seen_.size() > limits_.max_states) return result(Reachability::Verdict::kGaveUp);
+      if (limits_.stop != nullptr && (++expanded % 256) == 0 && limits_.stop->load()) return result(Reachability::Verdict::kGaveUp);
+      const State state = decode(pop());
+      if (!expand(state)) return result(Reachability::Verdict::kGoalReachable);
+    }
+    return result(Reachability::Verdict::kGoalUnreachable);
+  }
+
+ private:
+  Reachability result(Reachability::Verdict verdict) const { return {verdict, seen_.size()}; }
+
+  bool holds(const LocalConjunction& c, const State& s) const {
+    return std::all_of(c.need_true.begin(), c.need_true.end(), [&](std::uint32_t a) { return s.has(a); }) &&
+           std::none_of(c.need_false.begin(), c.need_false.end(), [&](std::uint32_t a) { return s.has(a); });
+  }
+
+  // The goal's literals still missing in the closest disjunct; 0 when it holds.
+  std::size_t missing(const State& s) const {
+    std::size_t best = SIZE_MAX;
+    for (const LocalConjunction& g : task_.goal) {
+      std::size_t m = 0;
+      for (const std::uint32_t a : g.need_true) m += s.has(a) ? 0 : 1;
+      for (const std::uint32_t a : g.need_false) m += s.has(a) ? 1 : 0;
+      best = std::min(best, m);
+    }
+    return best;
+  }
+
+  bool invariants_hold(const State& s) const {
+    return std::all_of(s.running.begin(), s.running.end(),
+                       [&](std::uint32_t r) { return holds(task_.invariants[r & ~kMany], s); });
+  }
+
+  static void apply(const SnapRule& snap, State& s) {
+    for (const std::uint32_t a : snap.deletes) s.set(a, false);
+    for (const std::uint32_t a : snap.adds) s.set(a, true);
+  }
+
+  // False once the goal is reached.
+  bool expand(const State& state) {
+    for (const SnapRule& snap : task_.snaps) {
+      if (snap.kind == Kind::kEnd || !holds(snap.condition, state)) continue;
+      State next = state;
+      apply(snap, next);
+      if (snap.kind == Kind::kStart) start_running(next.running, snap.durative);
+      if (invariants_hold(next) && !offer(next)) return false;
+    }
+    for (std::size_t i = 0; i < state.running.size(); ++i) {
+      const std::uint32_t r = state.running[i] & ~kMany;
+      const SnapRule& end = task_.snaps[task_.end_of[r]];
+      if (!holds(end.condition, state)) continue;
+      State next = state;
+      apply(end, next);
+      if ((state.running[i] & kMany) != 0) {
+        next.running[i] = r;  // once left, or still more than once
+        if (invariants_hold(next) && !offer(next)) return false;
+        next.running[i] = r | kMany;
+        if (invariants_hold(next) && !offer(next)) return false;
+      } else {
+        next.running.erase(next.running.begin() + static_cast<std::ptrdiff_t>(i));
+        if (invariants_hold(next) && !offer(next)) return false;
+      }
+    }
+    return true;
+  }
+
+  static void start_running(std::vector<std::uint32_t>& running, std::uint32_t r) {
+    const auto it = std::lower_bound(running.begin(), running.end(), r,
+                                     [](std::uint32_t entry, std::uint32_t value) { return (entry & ~kMany) < value; });
+    if (it != running.end() && (*it & ~kMany) == r) {
+      *it |= kMany;
+    } else {
+      running.insert(it, r);
+    }
+  }
+
+  // Queues a state not seen before; false if it is a goal state.
+  bool offer(const State& s) {
+    const std::size_t m = missing(s);
+    if (m == 0 && s.running.empty()) return false;
+    std::string key = encode(s);
+    if (!seen_.insert(key).second) return true;
+    if (buckets_.size() <= m) buckets_.resize(m + 1);
+    buckets_[m].push_back(std::move(key));
+    return true;
+  }
+
+  bool queue_empty() const {
+    return std::all_of(buckets_.begin(), buckets_.end(), [](const std::deque<std::string>& b) { return b.empty(); });
+  }
+  std::string pop() {
+    for (std::deque<std::string>& b : buckets_) {
+      if (b.empty()) continue;
+      std::string key = std::move(b.front());
+      b.pop_front();
+      return key;
+    }
+    return {};
+  }
+
+  std::string encode(const State& s) const {
+    std::string key(s.atoms.size() * 8 + s.running.size() * 4, '\0');
+    std::memcpy(key.data(), s.atoms.data(), s.atoms.size() * 8);
+    if (!s.running.empty()) std::memcpy(key.data() + s.atoms.size() * 8, s.running.data(), s.running.size() * 4);
+    return key;
+  }
+  State decode(const std::string& key) const {
+    State s{std::vector<std::uint64_t>(words_, 0), std::vector<std::uint32_t>((key.size() - words_ * 8) / 4)};
+    std::memcpy(s.atoms.data(), key.data(), words_ * 8);
+    if (!s.running.empty()) std::memcpy(s.running.data(), key.data() + words_ * 8, s.running.size() * 4);
+    return s;
+  }
+
+  const ProjectedTask& task_;
+  const ReachabilityLimits& limits_;
+  std::size_t words_;
+  std::unordered_set<std::string> seen_;
+  std::vector<std::deque<std::string>> buckets_;
+};
+
+}  // namespace
+
+Reachability explore_snap_sequences(const ProjectedTask& task, const ReachabilityLimits& limits) {
+  return Explorer(task, limits).run();
+}
+
+}  // namespace dartplan::solve::proofs

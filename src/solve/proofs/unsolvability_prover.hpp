@@ -1,0 +1,36 @@
+#pragma once
+
+// The projection prover beside the planner's search (dartplan/solve/projection_proof.hpp).
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dartplan/solve/projection_proof.hpp"
+
+namespace dartplan::solve::proofs {
+
+// prove_by_projections on its own thread, beside the planner's search: `on_proof` is called
+// from that thread when a projection proves no plan exists. Stopped and joined on destruction.
+class BackgroundProver {
+ public:
+  BackgroundProver(const ground::GroundTask& task, std::function<void()> on_proof);
+  ~BackgroundProver();
+  BackgroundProver(const BackgroundProver&) = delete;
+  BackgroundProver& operator=(const BackgroundProver&) = delete;
+
+  std::optional<ProjectionProof> proof() const;
+
+ private:
+  std::atomic<bool> stop_{false};
+  mutable std::mutex mutex_;
+  std::optional<ProjectionProof> proof_;
+  std::thread thread_;
+};
+
+}  // namespace dartplan::solve::proofs

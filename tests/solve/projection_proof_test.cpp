@@ -1,0 +1,140 @@
+// Proofs of no plan by projections onto a few goal objects: they find the head-on deadlock the
+// relaxations miss, name the trains, and never call a solvable task unsolvable.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "dartplan/ground/grounder.hpp"
+#include "dartplan/ground/simplifier.hpp"
+#include "dartplan/railway/generator.hpp"
+#include "dartplan/railway/pddl_writer.hpp"
+#include "dartplan/solve/projection_proof.hpp"
+#include "support/pddl_fixtures.hpp"
+#include "support/random_routes.hpp"
+#include "support/solving.hpp"
+
+namespace dartplan::testing {
+namespace {
+
+struct Grounded {
+  pddl::Domain domain;
+  pddl::Problem problem;
+  ground::GroundTask task;
+};
+
+std::unique_ptr<Grounded> ground_problem(pddl::Domain domain, const std::string& problem) {
+  auto g = std::make_unique<Grounded>();
+  g->domain = std::move(domain);
+  g->problem = pddl::parse_problem_text(g->domain, problem);
+  g->task = ground::simplify(ground::ground(g->domain, g->problem));
+  return g;
+}
+
+pddl::Domain railway_domain() { return pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl"); }
+
+std::string head_on(std::size_t loops, std::size_t trains, bool passable, std::uint64_t seed) {
+  railway::Instance instance = railway::generate_route({loops, trains, 1, 1, seed});
+  railway::make_head_on(instance, passable);
+  railway::add_disruptions(instance, {0, 1, 3, 0}, seed + 500);
+  return railway::write_problem(instance);
+}
+
+std::vector<std::string> kept_names(const Grounded& g, const solve::proofs::ProjectionProof& proof) {
+  std::vector<std::string> names;
+  for (const pddl::ObjectId o : proof.kept) names.push_back(g.problem.objects[o.index()].name);
+  return names;
+}
+
+// Each train alone reaches its goal, so no relaxation sees it; together they cannot pass.
+TEST(ProjectionProof, HeadOnBroadTrainsCannotPassAtMeterSidings) {
+  for (const auto& [loops, trains] : {std::pair<std::size_t, std::size_t>{2, 2}, {4, 4}, {12, 8}}) {
+    const auto g = ground_problem(railway_domain(), head_on(loops, trains, false, loops));
+    ASSERT_TRUE(g->task.solvable_in_relaxation());
+    const std::optional<solve::proofs::ProjectionProof> proof = solve::proofs::prove_by_projections(g->task, {});
+    ASSERT_TRUE(proof) << loops << "x" << trains;
+    EXPECT_EQ(kept_names(*g, *proof), (std::vector<std::string>{"t1", "t2"}));
+    EXPECT_EQ(proof->dropped.size(), trains - 2);
+    EXPECT_NE(proof->explanation.find("t1 and t2 cannot all reach"), std::string::npos) << proof->explanation;
+    EXPECT_GT(proof->states, 0U);
+  }
+}
+
+TEST(ProjectionProof, ThePlannerAnswersUnsolvableNamingTheTrains) {
+  solve::SolveOptions options;
+  options.time_limit_seconds = 60;
+  const auto s = solve_problem(railway_domain(), head_on(3, 4, false, 7), "", options);
+  ASSERT_EQ(s->result.outcome, solve::Outcome::kUnsolvable) << s->result.reason;
+  EXPECT_NE(s->result.reason.find("t1 and t2"), std::string::npos) << s->result.reason;
+  EXPECT_LT(s->result.stats.seconds, 10.0);
+}
+
+// Soundness: the twins (one siding dual gauge), the random routes, the six-point example and
+// the published instances all have plans, and no projection may say otherwise. A projection
+// that gives up proves nothing either; the state limit keeps the all-atoms scope (every
+// turnout's setting) from taking minutes.
+solve::proofs::ProverLimits soundness_limits(std::size_t max_objects) {
+  solve::proofs::ProverLimits limits;
+  limits.max_objects = max_objects;
+  limits.max_states = 100'000;
+  return limits;
+}
+
+TEST(ProjectionProof, NeverOnFeasibleTwinsOrRandomRoutes) {
+  for (const auto& [loops, trains] : {std::pair<std::size_t, std::size_t>{2, 2}, {4, 4}, {6, 4}, {12, 8}}) {
+    const auto g = ground_problem(railway_domain(), head_on(loops, trains, true, loops));
+    EXPECT_FALSE(solve::proofs::prove_by_projections(g->task, soundness_limits(2))) << "twin " << loops << "x" << trains;
+  }
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    const auto g = ground_problem(railway_domain(), random_route_problem(seed));
+    EXPECT_FALSE(solve::proofs::prove_by_projections(g->task, soundness_limits(seed <= 8 ? 3 : 2))) << "route seed " << seed;
+  }
+  const pddl::Domain domain = railway_domain();
+  const pddl::Problem six_point = pddl::parse_problem_file(domain, source_dir() + "/problems/railway/example.pddl");
+  EXPECT_FALSE(solve::proofs::prove_by_projections(ground::simplify(ground::ground(domain, six_point)), soundness_limits(3)));
+}
+
+TEST(ProjectionProof, NeverOnThePublishedInstances) {
+  if (shared_dir().empty()) GTEST_SKIP() << "../shared is absent: the published instances are not checked";
+  const std::string railway = shared_dir() + "/benchmarks/railway";
+  const pddl::Domain published = pddl::parse_domain_file(railway + "/domain.pddl");
+  for (const char* kind : {"nominal", "disrupted"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(railway + "/" + kind)) {
+      if (entry.path().extension() != ".pddl") continue;
+      const pddl::Problem problem = pddl::parse_problem_file(published, entry.path().string());
+      const ground::GroundTask task = ground::simplify(ground::ground(published, problem));
+      // Pairs where the trains are few (S1, S2): pairs of 60 trains would take minutes.
+      const std::size_t trains = problem.objects.size();
+      EXPECT_FALSE(solve::proofs::prove_by_projections(task, soundness_limits(trains <= 200 ? 2 : 1))) << entry.path();
+    }
+  }
+}
+
+// A supplier refills the fuel the consumer uses twice. Setting the supplier aside would leave
+// one use of fuel: the projection must refuse (the refill is no token returned, no member of
+// a group), not prove the consumer stuck.
+TEST(ProjectionProof, RefusesToDropAnObjectWhoseActionsKeepGivingWhatOthersUse) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain refill) (:requirements :typing :durative-actions)
+  (:types consumer supplier)
+  (:predicates (fuel) (used-once ?c - consumer) (used-twice ?c - consumer) (refilled ?s - supplier))
+  (:durative-action use-first :parameters (?a - consumer) :duration (= ?duration 1)
+    :condition (at start (fuel)) :effect (and (at start (not (fuel))) (at end (used-once ?a))))
+  (:durative-action use-again :parameters (?a - consumer) :duration (= ?duration 1)
+    :condition (and (at start (fuel)) (at start (used-once ?a)))
+    :effect (and (at start (not (fuel))) (at end (used-twice ?a))))
+  (:durative-action refill :parameters (?a - supplier) :duration (= ?duration 1)
+    :condition () :effect (and (at end (fuel)) (at end (refilled ?a))))))");
+  const auto g = ground_problem(domain, R"((define (problem p) (:domain refill) (:objects c - consumer s - supplier)
+    (:init (fuel)) (:goal (and (used-twice c) (refilled s)))))");
+  EXPECT_FALSE(solve::proofs::prove_by_projections(g->task, {}));
+  // Without a supplier, no plan exists, and the consumer's projection (the whole task) shows it.
+  const auto lone = ground_problem(domain, R"((define (problem p) (:domain refill) (:objects c - consumer)
+    (:init (fuel)) (:goal (used-twice c))))");
+  const std::optional<solve::proofs::ProjectionProof> proof = solve::proofs::prove_by_projections(lone->task, {});
+  ASSERT_TRUE(proof);
+  EXPECT_EQ(kept_names(*lone, *proof), (std::vector<std::string>{"c"}));
+}
+
+}  // namespace
+}  // namespace dartplan::testing
