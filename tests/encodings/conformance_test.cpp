@@ -177,6 +177,7 @@ TEST_P(EveryEncoding, NeverClaimsAPlanWhereTrainsCannotPass) {
   options.encoding = GetParam();
   options.time_limit_seconds = 60;
   options.search_first = false;
+  options.projection_proofs = false;  // it would prove no plan at once; this is about the encodings
   // Every horizon up to these is checked, unsat (the step encodings start at 14, the relaxed
   // layer of the goal; a causal step is one more copy of every action, and the second costs 10 s).
   options.max_horizon = GetParam() == "causal" ? 1 : 20;

@@ -98,10 +98,12 @@ run "$dartplan" solve "$domain" "$dir/infeasible.pddl" --json -q
 expect "--json, unsolvable" 3
 grep -q '"status": "unsolvable"' "$dir/out" || fail "--json, unsolvable: no status object: $(cat "$dir/out")"
 
-# Trains that would have to pass where they cannot: no encoding claims a plan.
+# Trains that would have to pass where they cannot: no encoding claims a plan, and the
+# projection onto the two trains proves there is none, naming them.
 for encoding in parallel sequential causal; do
   run "$dartplan" solve "$domain" "$root/tests/fixtures/solve/no-pass-2-2.pddl" --encoding "$encoding" --time-limit 8
-  expect "no-pass, $encoding" 4
+  expect "no-pass, $encoding" 3
+  grep -q "t1 and t2 cannot both reach" "$dir/err" || fail "no-pass, $encoding: the trains are not named: $(cat "$dir/err")"
 done
 
 if [ "$failures" -gt 0 ]; then

@@ -56,7 +56,7 @@ TEST(ProjectionProof, HeadOnBroadTrainsCannotPassAtMeterSidings) {
     ASSERT_TRUE(proof) << loops << "x" << trains;
     EXPECT_EQ(kept_names(*g, *proof), (std::vector<std::string>{"t1", "t2"}));
     EXPECT_EQ(proof->dropped.size(), trains - 2);
-    EXPECT_NE(proof->explanation.find("t1 and t2 cannot all reach"), std::string::npos) << proof->explanation;
+    EXPECT_NE(proof->explanation.find("t1 and t2 cannot both reach"), std::string::npos) << proof->explanation;
     EXPECT_GT(proof->states, 0U);
   }
 }

@@ -31,7 +31,7 @@ std::string explain(const ground::GroundTask& task, const ProjectionProof& proof
     return "no sequence of happenings reaches the goal " + goals + " (" + std::to_string(proof.states) + " states of " +
            std::to_string(proof.atoms) + " atoms and " + std::to_string(proof.actions) + " actions, all explored)";
   }
-  std::string text = names(task, proof.kept) + (one ? " cannot reach " : " cannot all reach ") + goals +
+  std::string text = names(task, proof.kept) + (one ? " cannot reach " : proof.kept.size() == 2 ? " cannot both reach " : " cannot all reach ") + goals +
                      ": no sequence of happenings of " + names(task, proof.kept) +
                      (proof.scope == AtomScope::kWrittenByKept ? " and of what their own actions change" : " and the rest of the task") +
                      " leads there";

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Unsolvability benchmark: head-on deadlocks from `dartplan generate --mode route --infeasible
+# deadlock` (two broad-gauge trains facing each other, every siding meter only, slowdowns and a
+# blocked track on top) and their feasible twins (--feasible-twin: one siding dual gauge).
+#
+#   tools/bench-proofs.sh [OUT.csv]
+#
+# SIZES (default "2x2 4x2 4x4 6x4 8x6 10x8 12x8", loops x trains), SEEDS (default "1 2 3"),
+# TIME_LIMIT (default 60). One CSV row per run in OUT (default bench-results/proofs.csv): exit
+# code, status, wall time, the states of the projection that proves it, and the explanation.
+# Then per kind and size the median wall time and how many runs were proven unsolvable (the
+# deadlocks must all be, each twin never). Needs no ../shared.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+out="${1:-$root/bench-results/proofs.csv}"
+limit="${TIME_LIMIT:-60}"
+binary="${DARTPLAN:-$root/build/dartplan}"
+[ -x "$binary" ] || "$root/tools/setup.sh" >/dev/null
+median() { sort -g | awk '{v[NR] = $1} END {if (NR == 0) print "-"; else print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+
+mkdir -p "$(dirname "$out")"
+echo "kind,loops,trains,seed,exit,status,wall_s,proof_states,explanation" > "$out"
+for size in ${SIZES:-2x2 4x2 4x4 6x4 8x6 10x8 12x8}; do
+  loops=${size%x*}
+  trains=${size#*x}
+  for seed in ${SEEDS:-1 2 3}; do
+    for kind in deadlock twin; do
+      problem="$dir/$kind-$size-$seed.pddl"
+      twin=()
+      [ "$kind" = twin ] && twin=(--feasible-twin)
+      "$binary" generate --mode route --loops "$loops" --trains "$trains" --stops 1 --seed "$seed" --slowdowns 3 \
+        --blocked-tracks 1 --infeasible deadlock "${twin[@]}" --out "$problem" 2>/dev/null
+      start=$(date +%s%N)
+      set +e
+      "$binary" solve "$root/domains/railway/domain.pddl" "$problem" --time-limit "$limit" >/dev/null 2>"$dir/log"
+      code=$?
+      set -e
+      wall=$(awk -v ns="$(( $(date +%s%N) - start ))" 'BEGIN {printf "%.3f", ns / 1e9}')
+      case $code in 0) status=plan ;; 3) status=unsolvable ;; 4) status=no-plan ;; *) status=error ;; esac
+      explanation=$(grep -m1 '^unsolvable: ' "$dir/log" | sed -e 's/^unsolvable: //' -e 's/"/'"'"'/g' || true)
+      states=$(sed -n 's/.*(\([0-9]*\) states of.*/\1/p' <<<"$explanation")
+      echo "$kind,$loops,$trains,$seed,$code,$status,$wall,${states:-},\"$explanation\"" >> "$out"
+    done
+  done
+done
+
+echo "kind size runs proven_unsolvable planned median_wall_s"
+awk -F, 'NR > 1 {
+  key = $1 " " $2 "x" $3
+  runs[key]++
+  if ($6 == "unsolvable") proven[key]++
+  if ($6 == "plan") planned[key]++
+  print key, $7 > "/dev/stderr"
+} END { for (k in runs) print k, runs[k], proven[k] + 0, planned[k] + 0 }' "$out" 2>"$dir/walls" | sort -k1,1 -k2,2V |
+  while read -r kind size runs proven planned; do
+    echo "$kind $size $runs $proven $planned $(awk -v k="$kind $size" '$1 " " $2 == k {print $3}' "$dir/walls" | median)"
+  done
+echo "wrote $out" >&2
