@@ -85,7 +85,7 @@ SolveResult Planner::solve() {
       return finish(Stop::plan(StopReason::kGoalHoldsInitially, "the goal holds initially", MakespanStatus::kOptimal));
     }
     if (options_.projection_proofs) {
-      prover.emplace(task_, [this] {
+      prover.emplace(task_, options_.projection_proof_share * options_.time_limit_seconds, [this] {
         interrupted_ = true;
         context_->interrupt();
       });

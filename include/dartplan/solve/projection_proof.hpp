@@ -7,6 +7,7 @@
 // src/solve/proofs/snap_projection.hpp says why each projection is a relaxation.
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -40,6 +41,7 @@ struct ProverLimits {
   std::size_t max_objects = 3;                  // per projection
   std::uint64_t max_states = 2'000'000;         // per projection
   const std::atomic<bool>* stop = nullptr;
+  std::chrono::steady_clock::time_point until = std::chrono::steady_clock::time_point::max();
 };
 
 // The first projection whose goal no snap sequence reaches, or nullopt when none of those tried

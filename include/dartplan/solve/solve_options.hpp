@@ -32,7 +32,9 @@ struct SolveOptions {
   std::size_t search_max_states = 2'000'000;
   // Beside the search, on a thread of its own: exhaust the snap-action states of projections onto
   // one, two, three goal objects, which proves no plan exists where none reaches its goal.
+  // It gets this share of the time limit, then leaves the core to the rest.
   bool projection_proofs = true;
+  double projection_proof_share = 0.25;
   // No warm start from the search's plan once the formula has more assertions than this:
   // propagating the assumed plan took more than a minute on the 8 × 8 route (217 k assertions)
   // and 14 s at 94 k; the plan is then only the first answer.

@@ -39,7 +39,10 @@ class Explorer {
     std::uint64_t expanded = 0;
     while (!queue_empty()) {
       if (seen_.size() > limits_.max_states) return result(Reachability::Verdict::kGaveUp);
-      if (limits_.stop != nullptr && (++expanded % 256) == 0 && limits_.stop->load()) return result(Reachability::Verdict::kGaveUp);
+      if ((++expanded % 256) == 0 && ((limits_.stop != nullptr && limits_.stop->load()) ||
+                                      std::chrono::steady_clock::now() >= limits_.until)) {
+        return result(Reachability::Verdict::kGaveUp);
+      }
       const State state = decode(pop());
       if (!expand(state)) return result(Reachability::Verdict::kGoalReachable);
     }

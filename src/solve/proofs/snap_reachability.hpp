@@ -4,6 +4,7 @@
 // reaches the goal, no plan exists (see snap_projection.hpp for why).
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 
 #include "snap_projection.hpp"
@@ -12,7 +13,8 @@ namespace dartplan::solve::proofs {
 
 struct ReachabilityLimits {
   std::uint64_t max_states = 2'000'000;
-  const std::atomic<bool>* stop = nullptr;  // checked every few hundred states
+  const std::atomic<bool>* stop = nullptr;  // checked every few hundred states, as is `until`
+  std::chrono::steady_clock::time_point until = std::chrono::steady_clock::time_point::max();
 };
 
 struct Reachability {

@@ -66,7 +66,9 @@ std::optional<ProjectionProof> prove_by_projections(const ground::GroundTask& ta
   }
   std::optional<ProjectionProof> found;
   std::size_t tried = 0;
-  auto stopped = [&] { return limits.stop != nullptr && limits.stop->load(); };
+  auto stopped = [&] {
+    return (limits.stop != nullptr && limits.stop->load()) || std::chrono::steady_clock::now() >= limits.until;
+  };
   const ObjectProjector projector(task);
   // The small scope over every subset first: it is what proves most, at a fraction of the cost.
   // All atoms (every turnout's setting too) multiply the states: singles and pairs only, and a
@@ -91,7 +93,7 @@ std::optional<ProjectionProof> prove_by_projections(const ground::GroundTask& ta
         if (std::holds_alternative<std::string>(projected)) return true;
         const ProjectedTask& projection = std::get<ProjectedTask>(projected);
         ++tried;
-        const Reachability r = explore_snap_sequences(projection, {max_states, limits.stop});
+        const Reachability r = explore_snap_sequences(projection, {max_states, limits.stop, limits.until});
         if (r.verdict != Reachability::Verdict::kGoalUnreachable) return true;
         const std::size_t instants = static_cast<std::size_t>(std::count_if(
             projection.snaps.begin(), projection.snaps.end(),
@@ -108,10 +110,12 @@ std::optional<ProjectionProof> prove_by_projections(const ground::GroundTask& ta
   return found;
 }
 
-BackgroundProver::BackgroundProver(const ground::GroundTask& task, std::function<void()> on_proof)
-    : thread_([this, &task, on_proof = std::move(on_proof)] {
+BackgroundProver::BackgroundProver(const ground::GroundTask& task, double seconds, std::function<void()> on_proof)
+    : thread_([this, &task, seconds, on_proof = std::move(on_proof)] {
         ProverLimits limits;
         limits.stop = &stop_;
+        limits.until = std::chrono::steady_clock::now() +
+                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
         std::optional<ProjectionProof> proof;
         try {
           proof = prove_by_projections(task, limits);
