@@ -7,7 +7,8 @@
 #
 # SIZES (default "2x2 4x2 4x4 6x4 8x6 10x8 12x8", loops x trains), SEEDS (default "1 2 3"),
 # TIME_LIMIT (default 60). One CSV row per run in OUT (default bench-results/proofs.csv): exit
-# code, status, wall time, the states of the projection that proves it, and the explanation.
+# code, status, wall time, what found the plan (the search, LNS with Z3, the horizon loop), the
+# states of the projection that proves no plan, and the explanation.
 # Then per kind and size the median wall time and how many runs were proven unsolvable (the
 # deadlocks must all be, each twin never). Needs no ../shared.
 set -euo pipefail
@@ -21,7 +22,7 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 
 mkdir -p "$(dirname "$out")"
-echo "kind,loops,trains,seed,exit,status,wall_s,proof_states,explanation" > "$out"
+echo "kind,loops,trains,seed,exit,status,wall_s,found_by,proof_states,explanation" > "$out"
 for size in ${SIZES:-2x2 4x2 4x4 6x4 8x6 10x8 12x8}; do
   loops=${size%x*}
   trains=${size#*x}
@@ -34,14 +35,17 @@ for size in ${SIZES:-2x2 4x2 4x4 6x4 8x6 10x8 12x8}; do
         --blocked-tracks 1 --infeasible deadlock "${twin[@]}" --out "$problem" 2>/dev/null
       start=$(date +%s%N)
       set +e
-      "$binary" solve "$root/domains/railway/domain.pddl" "$problem" --time-limit "$limit" >/dev/null 2>"$dir/log"
+      "$binary" solve "$root/domains/railway/domain.pddl" "$problem" --time-limit "$limit" --json >"$dir/json" 2>"$dir/log"
       code=$?
       set -e
       wall=$(awk -v ns="$(( $(date +%s%N) - start ))" 'BEGIN {printf "%.3f", ns / 1e9}')
       case $code in 0) status=plan ;; 3) status=unsolvable ;; 4) status=no-plan ;; *) status=error ;; esac
       explanation=$(grep -m1 '^unsolvable: ' "$dir/log" | sed -e 's/^unsolvable: //' -e 's/"/'"'"'/g' || true)
       states=$(sed -n 's/.*(\([0-9]*\) states of.*/\1/p' <<<"$explanation")
-      echo "$kind,$loops,$trains,$seed,$code,$status,$wall,${states:-},\"$explanation\"" >> "$out"
+      found_by=$(grep -m1 '"found_by":' "$dir/json" | sed -e 's/.*": //' -e 's/[",]//g' -e 's/null//' | tr ' ' '-' || true)
+      # A plan from the horizon loop has no found_by: the solver found it.
+      [ "$status" = plan ] && [ -z "$found_by" ] && found_by=solver
+      echo "$kind,$loops,$trains,$seed,$code,$status,$wall,${found_by:-},${states:-},\"$explanation\"" >> "$out"
     done
   done
 done

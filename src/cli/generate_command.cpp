@@ -130,7 +130,7 @@ ExitCode run_generate(const std::vector<std::string>& args) {
       "infeasible", po::value<std::string>(),
       "make the instance unsolvable: cut-route (a train's only way out blocked, not clearable), wrong-gauge-rescue, "
       "or, in route mode, deadlock (two broad-gauge trains head-on, every siding meter only)")(
-      "feasible-twin", "with --infeasible deadlock: the solvable twin (the middle loop's siding dual gauge)")(
+      "feasible-twin", "with --infeasible deadlock: the solvable twin (the first loop's siding dual gauge)")(
       "suite", po::value<std::string>(), "paper: write the 200-instance suite p1..p200 into --out DIR")(
       "out", po::value<std::string>(), "write the problem to this file (the suite: into this directory)")(
       "stats", "print the instance's characteristics (the columns of the paper's tables) to stderr");
@@ -176,11 +176,9 @@ ExitCode run_generate(const std::vector<std::string>& args) {
       railway::make_head_on(instance, twin);
     }
     railway::add_disruptions(instance, disruptions, seed + 500);
-    if (twin) {
-      require_feasible(instance);
-    } else if (deadlock) {
+    if (deadlock) {
       require_feasible(instance);  // each train alone still reaches its goal: only meeting fails
-      std::cerr << "infeasible by construction: t1 and t2 (broad gauge) meet head-on and every siding is meter only\n";
+      if (!twin) std::cerr << "infeasible by construction: t1 and t2 (broad gauge) meet head-on and every siding is meter only\n";
     } else if (vm.count("infeasible") != 0U) {
       const std::string how = vm["infeasible"].as<std::string>();
       if (how == "cut-route") {

@@ -12,6 +12,19 @@ std::string call_text(const GroundTask& task, const std::string& head, const std
 
 }  // namespace
 
+void for_each_condition(const GroundTask& task, const std::function<void(const Conjunction&)>& visit) {
+  for (const Happening& h : task.happenings) {
+    visit(h.condition);
+    for (const ConditionalEffect& e : h.conditional) {
+      visit(e.at_start);
+      visit(e.over_all);
+      visit(e.at_end);
+    }
+  }
+  for (const GroundAction& a : task.actions) visit(a.invariant);
+  for (const Conjunction& g : task.goal) visit(g);
+}
+
 std::string atom_name(const GroundTask& task, const GroundAtom& atom) {
   return call_text(task, task.domain->predicates[atom.predicate.index()].name, atom.args);
 }

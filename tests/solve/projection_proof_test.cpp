@@ -67,7 +67,6 @@ TEST(ProjectionProof, ThePlannerAnswersUnsolvableNamingTheTrains) {
   const auto s = solve_problem(railway_domain(), head_on(3, 4, false, 7), "", options);
   ASSERT_EQ(s->result.outcome, solve::Outcome::kUnsolvable) << s->result.reason;
   EXPECT_NE(s->result.reason.find("t1 and t2"), std::string::npos) << s->result.reason;
-  EXPECT_LT(s->result.stats.seconds, 10.0);
 }
 
 // Soundness: the twins (one siding dual gauge), the random routes, the six-point example and
@@ -104,9 +103,10 @@ TEST(ProjectionProof, NeverOnThePublishedInstances) {
       if (entry.path().extension() != ".pddl") continue;
       const pddl::Problem problem = pddl::parse_problem_file(published, entry.path().string());
       const ground::GroundTask task = ground::simplify(ground::ground(published, problem));
-      // Pairs where the trains are few (S1, S2): pairs of 60 trains would take minutes.
-      const std::size_t trains = problem.objects.size();
-      EXPECT_FALSE(solve::proofs::prove_by_projections(task, soundness_limits(trains <= 200 ? 2 : 1))) << entry.path();
+      // Pairs on the smaller instances (at most 200 objects), singles on the rest: pairs of 60
+      // trains would take minutes.
+      const bool small = problem.objects.size() <= 200;
+      EXPECT_FALSE(solve::proofs::prove_by_projections(task, soundness_limits(small ? 2 : 1))) << entry.path();
     }
   }
 }

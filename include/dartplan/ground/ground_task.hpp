@@ -5,6 +5,7 @@
 // that read, add, delete or write it. Static facts and functions are folded away.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -162,6 +163,10 @@ struct GroundTask {
   const Happening& happening(HappeningId id) const { return happenings[id]; }
   bool solvable_in_relaxation() const { return !goal.empty(); }
 };
+
+// Every condition the task reads: happenings' conditions, their conditional effects' (at start,
+// over all, at end), actions' invariants and the goal's disjuncts.
+void for_each_condition(const GroundTask& task, const std::function<void(const Conjunction&)>& visit);
 
 // "(train-at t1 a)", "(distance a b)", "(drive-train t1 a b broad)".
 std::string atom_name(const GroundTask& task, const GroundAtom& atom);

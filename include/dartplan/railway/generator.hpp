@@ -62,8 +62,8 @@ Instance generate_route(const RouteParams& params);
 // Two broad-gauge trains facing each other on the line of a route instance (t1 on the first
 // loop's main track heading east, t2 on the last one's heading west, each bound for its depot
 // beyond the other), every other train meter gauge in meter-only depots, every siding meter
-// only: no plan, though each train alone can reach its goal. With `passable`, the middle
-// loop's siding is dual gauge and the instance has a plan. Throws std::invalid_argument
+// only: no plan, though each train alone can reach its goal. With `passable`, the first
+// loop's siding is dual gauge (t1 steps aside there) and the instance has a plan. Throws std::invalid_argument
 // unless `instance` came from generate_route with at least 2 loops and 2 trains.
 void make_head_on(Instance& instance, bool passable);
 

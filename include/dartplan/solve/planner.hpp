@@ -2,8 +2,9 @@
 
 // The planner of one ground task: the bounds' proofs first, then the sequential search's plan
 // (the answer where it meets the lower bound), then the incremental SMT loop (horizons, then
-// the makespan bisected, on one solver). Every plan found is validated as it will be printed
-// before it counts.
+// the makespan bisected, on one solver). Beside them, on a thread of its own, projections onto
+// a few goal objects may prove that no plan exists (projection_proof.hpp). Every plan found is
+// validated as it will be printed before it counts.
 
 #include <z3++.h>
 

@@ -33,7 +33,6 @@ struct ProjectionProof {
   std::size_t atoms = 0;         // of the projection
   std::size_t actions = 0;       // of the projection
   std::uint64_t states = 0;      // all of its reachable states
-  std::size_t projections_tried = 0;
   std::string explanation;       // in the task's words
 };
 

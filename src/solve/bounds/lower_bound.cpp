@@ -157,23 +157,13 @@ std::optional<ground::GroundTask> complement_negations(const ground::GroundTask&
   // By atom read negatively: its complement atom (numbered after the task's own).
   IdVector<AtomId, std::optional<AtomId>> complement(task.atoms.size());
   std::vector<AtomId> complemented;  // the atoms read negatively, in complement order
-  auto note = [&](const ground::Conjunction& c) {
+  ground::for_each_condition(task, [&](const ground::Conjunction& c) {
     for (const ground::Literal& l : c.literals) {
       if (l.positive || complement[l.atom]) continue;
       complement[l.atom] = AtomId{task.atoms.size() + complemented.size()};
       complemented.push_back(l.atom);
     }
-  };
-  for (const ground::Happening& h : task.happenings) {
-    note(h.condition);
-    for (const ground::ConditionalEffect& c : h.conditional) {
-      note(c.at_start);
-      note(c.over_all);
-      note(c.at_end);
-    }
-  }
-  for (const ground::GroundAction& a : task.actions) note(a.invariant);
-  for (const ground::Conjunction& d : task.goal) note(d);
+  });
   if (complemented.empty()) return std::nullopt;
   ground::GroundTask out = task;
   for (const AtomId a : complemented) out.atoms.push_back(task.atom(a));

@@ -19,21 +19,11 @@ class TaskFacts {
   explicit TaskFacts(const ground::GroundTask& task) : task_(task), read_negatively_(task.atoms.size(), false),
                                                        initially_(task.atoms.size(), false) {
     for (const AtomId a : task.initial_atoms) initially_[a] = true;
-    auto note = [&](const ground::Conjunction& c) {
+    ground::for_each_condition(task, [&](const ground::Conjunction& c) {
       for (const ground::Literal& l : c.literals) {
         if (!l.positive) read_negatively_[l.atom] = true;
       }
-    };
-    for (const Happening& h : task.happenings) {
-      note(h.condition);
-      for (const ground::ConditionalEffect& e : h.conditional) {
-        note(e.at_start);
-        note(e.over_all);
-        note(e.at_end);
-      }
-    }
-    for (const ground::GroundAction& a : task.actions) note(a.invariant);
-    for (const ground::Conjunction& g : task.goal) note(g);
+    });
   }
 
   const ground::GroundTask& task() const { return task_; }
@@ -331,8 +321,6 @@ std::variant<ProjectedTask, std::string> ObjectProjector::project(const std::vec
   }
 
   ProjectedTask out;
-  out.kept = kept;
-  out.dropped = dropped;
   IdVector<AtomId, std::uint32_t> local(task.atoms.size(), UINT32_MAX);
   for (const AtomId a : task.atoms.ids()) {
     if (!keep[a]) continue;
@@ -396,7 +384,7 @@ std::variant<ProjectedTask, std::string> ObjectProjector::project(const std::vec
     }
     for (const HappeningId h : {action.start, action.end}) {
       const Happening& happening = task.happening(h);
-      SnapRule rule{h, happening.kind, durative, localize(happening.condition), localize_atoms(happening.effects.adds),
+      SnapRule rule{happening.kind, durative, localize(happening.condition), localize_atoms(happening.effects.adds),
                     localize_atoms(happening.effects.deletes)};
       if (happening.kind == Kind::kEnd) out.end_of[durative] = static_cast<std::uint32_t>(out.snaps.size());
       out.snaps.push_back(std::move(rule));

@@ -42,7 +42,6 @@ struct LocalConjunction {
 };
 
 struct SnapRule {
-  ground::HappeningId happening;
   ground::Happening::Kind kind = ground::Happening::Kind::kInstant;
   std::uint32_t durative = kNotRunning;  // index into ProjectedTask::durative for starts and ends
   LocalConjunction condition;            // an end's: its at-end conditions
@@ -58,8 +57,6 @@ struct ProjectedTask {
   std::vector<LocalConjunction> invariants;    // by durative index
   std::vector<std::uint32_t> end_of;           // by durative index: its end's index in snaps
   std::vector<LocalConjunction> goal;          // a disjunction
-  std::vector<pddl::ObjectId> kept;            // the goal objects kept
-  std::vector<pddl::ObjectId> dropped;         // the goal objects dropped
 };
 
 

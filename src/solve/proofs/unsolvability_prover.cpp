@@ -65,7 +65,6 @@ std::optional<ProjectionProof> prove_by_projections(const ground::GroundTask& ta
     if (g.object) groups.push_back(std::move(g));
   }
   std::optional<ProjectionProof> found;
-  std::size_t tried = 0;
   auto stopped = [&] {
     return (limits.stop != nullptr && limits.stop->load()) || std::chrono::steady_clock::now() >= limits.until;
   };
@@ -92,14 +91,13 @@ std::optional<ProjectionProof> prove_by_projections(const ground::GroundTask& ta
         auto projected = projector.project(kept, dropped, scope);
         if (std::holds_alternative<std::string>(projected)) return true;
         const ProjectedTask& projection = std::get<ProjectedTask>(projected);
-        ++tried;
         const Reachability r = explore_snap_sequences(projection, {max_states, limits.stop, limits.until});
         if (r.verdict != Reachability::Verdict::kGoalUnreachable) return true;
         const std::size_t instants = static_cast<std::size_t>(std::count_if(
             projection.snaps.begin(), projection.snaps.end(),
             [](const SnapRule& s) { return s.kind == ground::Happening::Kind::kInstant; }));
         ProjectionProof proof{kept, dropped, goals, scope, projection.atoms.size(), projection.durative.size() + instants,
-                              r.states, tried, {}};
+                              r.states, {}};
         proof.explanation = explain(task, proof);
         found = std::move(proof);
         return false;
