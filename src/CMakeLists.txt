@@ -68,12 +68,21 @@ add_library(dartplan_validate
 target_link_libraries(dartplan_validate PUBLIC dartplan_pddl)
 add_library(dartplan::validate ALIAS dartplan_validate)
 
+# The unsolvability certificate checker shares the parser and the grounder, none of the prover.
+add_library(dartplan_certificate_check
+  validate/certificate_checker.cpp
+  validate/certificate_reader.cpp
+)
+target_link_libraries(dartplan_certificate_check PUBLIC dartplan_ground)
+add_library(dartplan::certificate_check ALIAS dartplan_certificate_check)
+
 # The solve loop; it validates every plan it finds, so it links the validator.
 add_library(dartplan_solve
   solve/bounds/bound_prover.cpp
   solve/bounds/lower_bound.cpp
   solve/bounds/pair_lower_bound.cpp
   solve/bounds/resource_lower_bound.cpp
+  solve/proofs/certificate_writer.cpp
   solve/proofs/snap_projection.cpp
   solve/proofs/snap_reachability.cpp
   solve/proofs/unsolvability_prover.cpp
@@ -123,6 +132,7 @@ add_executable(dartplan
   cli/analyze_command.cpp
   cli/arguments.cpp
   cli/check_command.cpp
+  cli/check_proof_command.cpp
   cli/gantt_command.cpp
   cli/generate_command.cpp
   cli/ground_command.cpp
@@ -133,7 +143,7 @@ add_executable(dartplan
   cli/validate_command.cpp
   cli/watched_solve.cpp
 )
-target_link_libraries(dartplan PRIVATE Threads::Threads dartplan_solve dartplan_railway dartplan_io dartplan_ground dartplan_validate dartplan_pddl
+target_link_libraries(dartplan PRIVATE Threads::Threads dartplan_solve dartplan_railway dartplan_io dartplan_ground dartplan_validate dartplan_certificate_check dartplan_pddl
   Boost::program_options fmt::fmt nlohmann_json::nlohmann_json)
 # The executable sits at build/dartplan, where the README and scripts expect it.
 set_target_properties(dartplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -61,6 +61,10 @@ gtest_discover_tests(solve_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME bench.solve COMMAND ${PROJECT_SOURCE_DIR}/tools/bench-solve.sh ${PROJECT_BINARY_DIR}/bench-results/solve.csv)
 set_tests_properties(bench.solve PROPERTIES LABELS bench)
 
+add_executable(proof_tests proofs/certificate_checker_test.cpp)
+target_link_libraries(proof_tests PRIVATE dartplan_test_support dartplan_solve dartplan_railway dartplan_certificate_check dartplan_options)
+gtest_discover_tests(proof_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(railway_tests railway/railway_domain_test.cpp railway/generator_test.cpp railway/analysis_test.cpp
   railway/gantt_test.cpp)
 target_link_libraries(railway_tests PRIVATE dartplan_test_support dartplan_solve dartplan_railway dartplan_options)

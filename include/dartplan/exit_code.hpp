@@ -11,7 +11,7 @@ enum class ExitCode : int {
   kUnsolvable = 3,   // proven that no plan exists
   kNoPlanInLimits = 4,  // no plan within the time or memory limit
   kPlanRejected = 5,    // internal error: the planner's own plan failed validation
-  kInvalidPlan = 6,     // `validate`: the given plan is not valid
+  kInvalidPlan = 6,     // `validate`: the given plan is not valid; `check-proof`: the certificate proves nothing
   kInternalError = 70,  // a bug: an unexpected exception
 };
 

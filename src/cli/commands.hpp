@@ -30,6 +30,7 @@ struct Command {
 
 ExitCode run_analyze(const std::vector<std::string>& args);
 ExitCode run_check(const std::vector<std::string>& args);
+ExitCode run_check_proof(const std::vector<std::string>& args);
 ExitCode run_gantt(const std::vector<std::string>& args);
 ExitCode run_generate(const std::vector<std::string>& args);
 ExitCode run_ground(const std::vector<std::string>& args);

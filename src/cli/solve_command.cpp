@@ -2,6 +2,7 @@
 
 #include <boost/program_options.hpp>
 #include <chrono>
+#include <fstream>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
@@ -59,6 +60,7 @@ po::options_description solve_options() {
       "dump-smt2", po::value<std::string>(), "write the formula of the last check to FILE (z3 FILE reads it)")(
       "json", "print the plan, makespan, status and statistics as JSON")(
       "out", po::value<std::string>(), "write the plan to FILE instead of stdout")(
+      "proof", po::value<std::string>(), "with an unsolvable answer, write the certificate it rests on to FILE (`dartplan check-proof DOMAIN PROBLEM FILE` re-checks it)")(
       "no-validate", "do not validate plans before printing them")("quiet,q", "no progress on stderr");
   return options;
 }
@@ -92,6 +94,7 @@ solve::SolveOptions read_options(const po::variables_map& vm) {
     throw UsageError("unknown encoding '" + options.encoding + "' (known: " + fmt::format("{}", fmt::join(encodings::encoding_names(), ", ")) + ")");
   }
   options.anytime = vm.count("anytime") != 0U;
+  options.unsolvability_certificate = vm.count("proof") != 0U;
   options.search_first = vm.count("no-search") == 0U;
   options.search_share = share(vm, "search-share");
   options.bound_probe_share = share(vm, "bound-probe-share");
@@ -123,7 +126,8 @@ solve::SolveOptions read_options(const po::variables_map& vm) {
 struct SolveJob {
   SolveJob(const po::variables_map& vm, io::Logger& log)
       : domain(pddl::parse_domain_file(vm["domain"].as<std::string>())),
-        problem(pddl::parse_problem_file(domain, vm["problem"].as<std::string>())), progress(log) {
+        problem(pddl::parse_problem_file(domain, vm["problem"].as<std::string>())), progress(log),
+        proof_path(vm.count("proof") != 0U ? std::optional(vm["proof"].as<std::string>()) : std::nullopt) {
     ground::GroundingStats grounding;
     const ground::GroundTask grounded = ground::ground(domain, problem, &grounding);
     log.info(fmt::format("grounded: {} atoms, {} actions, {} happenings", grounded.atoms.size(), grounded.actions.size(),
@@ -149,6 +153,7 @@ struct SolveJob {
   pddl::Problem problem;
   ground::GroundTask task;
   ProgressLog progress;
+  std::optional<std::string> proof_path;  // --proof
   std::optional<solve::DecomposedPlanner> planner;
 };
 
@@ -156,6 +161,19 @@ std::string status_text(const solve::SolveResult& result) {
   std::string status = solve::to_string(result.status);
   if (result.status == solve::MakespanStatus::kOptimalForHorizon) status += " " + std::to_string(result.stats.proven_horizon);
   return status;
+}
+
+// The certificate of an unsolvable answer, where its proof has one; said on stderr either way.
+void write_certificate(const std::string& path, const solve::SolveResult& result) {
+  if (result.certificate.empty()) {
+    std::cerr << "no certificate written: the proof (temporal relaxation or h2) has none, and no projection proved the same in time\n";
+    return;
+  }
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  file << result.certificate;
+  file.close();
+  if (!file) throw pddl::FileError(path, "cannot write the certificate");
+  std::cerr << "certificate written to " << path << " (dartplan check-proof re-checks it)\n";
 }
 
 // The best plan reported before a failure or a hard stop, printed as the answer; `why` goes
@@ -177,6 +195,7 @@ ExitCode report(const SolveJob& job, const PlanOutput& output, const solve::Solv
     case solve::Outcome::kUnsolvable:
       output.write_no_plan(job.task, result);
       std::cerr << "unsolvable: " << result.reason << "\n";
+      if (job.proof_path) write_certificate(*job.proof_path, result);
       return ExitCode::kUnsolvable;
     case solve::Outcome::kNoPlan:
       output.write_no_plan(job.task, result);

@@ -8,6 +8,7 @@
 #include "deadline.hpp"
 #include "improve/large_neighbourhood_search.hpp"
 #include "incumbent.hpp"
+#include "proofs/certificate_writer.hpp"
 #include "proofs/unsolvability_prover.hpp"
 #include "search_seed.hpp"
 #include "smt/horizon_loop.hpp"
@@ -28,6 +29,19 @@ bool goal_holds_initially(const ground::GroundTask& task) {
 
 std::int64_t epsilon_in_units(const Rational& epsilon) {
   return std::max<std::int64_t>(1, to_units(epsilon, Rounding::kUp).value_or(1));
+}
+
+// The certificate of a relaxation's proof. h² and the temporal relaxation have none of their
+// own: a projection may prove the same without durations, within the time left.
+std::string certificate_for(const ground::GroundTask& task, const Unsolvable& proof, const Deadline& deadline) {
+  if (proof.by == UnsolvableBy::kRelaxedReachability) return proofs::write_relaxation_certificate(proof.explanation);
+  if (proof.by == UnsolvableBy::kTemporalRelaxation) return {};
+  proofs::ProverLimits limits;
+  limits.certificate = true;
+  limits.stop = &deadline.interrupt_flag();
+  limits.until = deadline.at(deadline.limit());
+  const std::optional<proofs::ProjectionProof> projection = proofs::prove_by_projections(task, limits);
+  return projection ? projection->certificate : std::string();
 }
 
 }  // namespace
@@ -58,9 +72,12 @@ void Planner::interrupt() {
 SolveResult Planner::solve() {
   const Deadline deadline(options_.time_limit_seconds, interrupted_);
   Incumbent incumbent(checker_, observer_);
+  std::string certificate;  // of the unsolvable answer, when asked for
   auto finish = [&](Stop stop) {
     incumbent.stats().seconds = deadline.elapsed();
-    return incumbent.finish(std::move(stop));
+    SolveResult result = incumbent.finish(std::move(stop));
+    if (result.outcome == Outcome::kUnsolvable) result.certificate = std::move(certificate);
+    return result;
   };
   // A projection's proof stops the rest as an interrupt would; it is looked at first.
   std::optional<proofs::BackgroundProver> prover;
@@ -71,13 +88,17 @@ SolveResult Planner::solve() {
     if (incumbent.solved() || incumbent.seed()) {
       throw std::logic_error("a projection proved no plan exists, but a validated plan was found: " + proof->explanation);
     }
+    certificate = proof->certificate;
     return Stop::unsolvable(proof->explanation);
   };
   auto or_proof = [&](Stop stop) { return finish(proven().value_or(std::move(stop))); };
   try {
     const std::int64_t epsilon = epsilon_in_units(options_.epsilon);
     const BoundVerdict bounds = BoundProver(task_, epsilon).prove();
-    if (bounds.unsolvable) return finish(Stop::unsolvable(bounds.unsolvable->explanation));
+    if (bounds.unsolvable) {
+      if (options_.unsolvability_certificate) certificate = certificate_for(task_, *bounds.unsolvable, deadline);
+      return finish(Stop::unsolvable(bounds.unsolvable->explanation));
+    }
     incumbent.set_lower_bound(bounds.makespan);
     observer_.on_bound(bounds.makespan, bounds.source);
     if (goal_holds_initially(task_)) {
@@ -85,7 +106,7 @@ SolveResult Planner::solve() {
       return finish(Stop::plan(StopReason::kGoalHoldsInitially, "the goal holds initially", MakespanStatus::kOptimal));
     }
     if (options_.projection_proofs) {
-      prover.emplace(task_, options_.projection_proof_share * options_.time_limit_seconds, [this] {
+      prover.emplace(task_, options_.projection_proof_share * options_.time_limit_seconds, options_.unsolvability_certificate, [this] {
         interrupted_ = true;
         context_->interrupt();
       });

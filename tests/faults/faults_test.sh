@@ -106,6 +106,26 @@ for encoding in parallel sequential causal; do
   grep -q "t1 and t2 cannot both reach" "$dir/err" || fail "no-pass, $encoding: the trains are not named: $(cat "$dir/err")"
 done
 
+# The certificate of that proof: written with --proof, re-checked by check-proof (exit 0); held
+# against the twin with a dual-gauge siding (which has a plan) it proves nothing (exit 6); cut
+# short it is an input error at its line (exit 1).
+run "$dartplan" solve "$domain" "$root/tests/fixtures/solve/no-pass-2-2.pddl" --time-limit 8 --proof "$dir/no-pass.cert"
+expect "--proof, no-pass" 3
+run "$dartplan" check-proof "$domain" "$root/tests/fixtures/solve/no-pass-2-2.pddl" "$dir/no-pass.cert"
+expect "check-proof, no-pass" 0
+grep -q '^UNSOLVABLE' "$dir/out" || fail "check-proof, no-pass: $(cat "$dir/out")"
+run "$dartplan" generate --mode route --loops 2 --trains 2 --seed 1 --infeasible deadlock --feasible-twin --out "$dir/twin.pddl"
+run "$dartplan" generate --mode route --loops 2 --trains 2 --seed 1 --infeasible deadlock --out "$dir/deadlock.pddl"
+run "$dartplan" solve "$domain" "$dir/deadlock.pddl" --time-limit 8 --proof "$dir/deadlock.cert"
+expect "--proof, deadlock" 3
+run "$dartplan" check-proof "$domain" "$dir/twin.pddl" "$dir/deadlock.cert"
+expect "check-proof against the twin" 6
+grep -q '^NOT PROVEN' "$dir/out" || fail "check-proof against the twin: $(cat "$dir/out")"
+head -c 2000 "$dir/deadlock.cert" > "$dir/cut.cert"
+run "$dartplan" check-proof "$domain" "$dir/deadlock.pddl" "$dir/cut.cert"
+expect "check-proof of a cut certificate" 1
+grep -q 'cut.cert:[0-9]*:[0-9]*: error' "$dir/err" || fail "check-proof of a cut certificate: no position: $(cat "$dir/err")"
+
 if [ "$failures" -gt 0 ]; then
   echo "faults: $failures failures" >&2
   exit 1

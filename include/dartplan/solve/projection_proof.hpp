@@ -34,11 +34,13 @@ struct ProjectionProof {
   std::size_t actions = 0;       // of the projection
   std::uint64_t states = 0;      // all of its reachable states
   std::string explanation;       // in the task's words
+  std::string certificate;       // with ProverLimits::certificate: for `dartplan check-proof`
 };
 
 struct ProverLimits {
   std::size_t max_objects = 3;                  // per projection
   std::uint64_t max_states = 2'000'000;         // per projection
+  bool certificate = false;                     // write the proof's certificate (all its states)
   const std::atomic<bool>* stop = nullptr;
   std::chrono::steady_clock::time_point until = std::chrono::steady_clock::time_point::max();
 };

@@ -35,6 +35,9 @@ struct SolveOptions {
   // It gets this share of the time limit, then leaves the core to the rest.
   bool projection_proofs = true;
   double projection_proof_share = 0.25;
+  // Keep what an unsolvable answer rests on, as a certificate `dartplan check-proof` re-checks
+  // (SolveResult::certificate): every state of the projection that proves it.
+  bool unsolvability_certificate = false;
   // No warm start from the search's plan once the formula has more assertions than this:
   // propagating the assumed plan took more than a minute on the 8 × 8 route (217 k assertions)
   // and 14 s at 94 k; the plan is then only the first answer.

@@ -58,6 +58,9 @@ struct SolveResult {
   std::optional<std::int64_t> lower_bound;  // units
   StopReason stop = StopReason::kTimeLimit;
   std::string reason;  // why it stopped, in words (with details: the proof, Z3's reason, the validator's)
+  // With SolveOptions::unsolvability_certificate and an unsolvable answer: its certificate, or
+  // empty where the proof (temporal h-max, h²) has none.
+  std::string certificate;
   SolveStats stats;
 };
 

@@ -99,27 +99,39 @@ class ReleaseCheck {
   ReleaseCheck(const TaskFacts& facts, const IdVector<AtomId, bool>& atom_dropped, const IdVector<ActionId, bool>& action_dropped)
       : facts_(facts), task_(facts.task()), atom_dropped_(atom_dropped), action_dropped_(action_dropped) {}
 
-  // Whether the atom may be true from the start, and the reason when it cannot be.
+  // Whether the atom may be true from the start, and what that rests on.
   struct Verdict {
-    bool accounted = false;
+    enum class Why { kNotAccounted, kNeverDeleted, kToken, kPlace };
+    Why why = Why::kNotAccounted;
     bool true_initially = false;
+    std::size_t group = 0;  // for a token or a place: into groups()
+    std::vector<AtomId> stand_in_atoms;
+    std::vector<ActionId> stand_in_running;
+    bool accounted() const { return why != Why::kNotAccounted; }
   };
 
-  Verdict check(AtomId a) {
+  const Verdict& check(AtomId a) {
     if (const auto it = verdicts_.find(a.index()); it != verdicts_.end()) return it->second;
     Verdict v;
     if (facts_.positive_only(a)) {
       if (never_deleted_by_kept(a)) {
-        v = {true, true};
+        v.why = Verdict::Why::kNeverDeleted;
+        v.true_initially = true;
       } else if (is_token(a)) {
-        v = {true, facts_.initially(a)};
-      } else if (const std::optional<bool> place = place_in_group(a)) {
-        v = {true, *place};
+        v.why = Verdict::Why::kToken;
+        v.true_initially = facts_.initially(a);
+        record_token(a, v);
+      } else if (const std::optional<bool> place = place_in_group(a, &v)) {
+        v.why = Verdict::Why::kPlace;
+        v.true_initially = *place;
       }
     }
-    verdicts_.emplace(a.index(), v);
-    return v;
+    return verdicts_.emplace(a.index(), std::move(v)).first->second;
   }
+
+  bool checked(AtomId a) const { return verdicts_.count(a.index()) != 0; }
+  const std::vector<ExclusiveGroup>& groups() const { return groups_; }
+  const std::vector<std::pair<AtomId, AtomId>>& always_equal() const { return always_equal_; }
 
  private:
   bool kept(HappeningId h) const { return !action_dropped_[task_.happening(h).action]; }
@@ -143,12 +155,33 @@ class ReleaseCheck {
     return true;
   }
 
+  // A token's group: it and its takers running. The dropped takers count as it.
+  void record_token(AtomId a, Verdict& v) {
+    ExclusiveGroup group{{a}, {}};
+    for (const HappeningId h : task_.atom_adders[a]) {
+      const ActionId taker = task_.happening(h).action;
+      group.running.push_back(taker);
+      if (action_dropped_[taker]) v.stand_in_running.push_back(taker);
+    }
+    for (const HappeningId h : task_.atom_deleters[a]) {
+      if (facts_.requires_true(h, a)) continue;
+      for (const ground::Literal& l : task_.happening(h).condition.literals) {
+        if (l.positive && l.atom != a && facts_.always_equal(l.atom, a)) {
+          always_equal_.emplace_back(a, l.atom);
+          break;
+        }
+      }
+    }
+    v.group = groups_.size();
+    groups_.push_back(std::move(group));
+  }
+
   // The group of atoms at most one of which holds, with `place` in it, grown from the members a
   // snap that adds one needs and deletes (leaving out what the same action gives back at its
   // end: a token, not a member). nullopt if there is none, or the dropped actions do more than
   // move it between the place and their own members. Otherwise whether the place is true from
   // the start (it or a dropped member holds initially).
-  std::optional<bool> place_in_group(AtomId place) const {
+  std::optional<bool> place_in_group(AtomId place, Verdict* verdict) {
     std::vector<AtomId> group{place};
     std::unordered_set<std::size_t> in{place.index()};
     bool some_initially = facts_.initially(place);
@@ -215,6 +248,11 @@ class ReleaseCheck {
         return std::nullopt;
       }
     }
+    verdict->group = groups_.size();
+    for (const AtomId g : group) {
+      if (g != place && atom_dropped_[g]) verdict->stand_in_atoms.push_back(g);
+    }
+    groups_.push_back({std::move(group), {}});
     return place_initially;
   }
 
@@ -235,6 +273,8 @@ class ReleaseCheck {
   const IdVector<AtomId, bool>& atom_dropped_;
   const IdVector<ActionId, bool>& action_dropped_;
   std::unordered_map<std::size_t, Verdict> verdicts_;
+  std::vector<ExclusiveGroup> groups_;
+  std::vector<std::pair<AtomId, AtomId>> always_equal_;
 };
 
 }  // namespace
@@ -293,8 +333,8 @@ std::variant<ProjectedTask, std::string> ObjectProjector::project(const std::vec
       }
       for (const AtomId a : all_adds(happening)) {
         if (atom_dropped[a]) continue;
-        const ReleaseCheck::Verdict v = releases.check(a);
-        if (!v.accounted) {
+        const ReleaseCheck::Verdict& v = releases.check(a);
+        if (!v.accounted()) {
           return ground::action_name(task, action) + " adds " + ground::atom_name(task, task.atom(a)) +
                  " in a way no invariant accounts for";
         }
@@ -392,6 +432,31 @@ std::variant<ProjectedTask, std::string> ObjectProjector::project(const std::vec
     }
   }
   for (const ground::Conjunction& g : task.goal) out.goal.push_back(localize(g));
+
+  // What the certificate needs: the groups and stand-ins of the kept atoms dropped actions add.
+  std::unordered_map<std::size_t, std::size_t> group_index;
+  auto group_of = [&](std::size_t g) {
+    const auto [it, fresh] = group_index.emplace(g, out.groups.size());
+    if (fresh) out.groups.push_back(releases.groups()[g]);
+    return it->second;
+  };
+  for (const AtomId a : out.atoms) {
+    if (!releases.checked(a)) continue;
+    const ReleaseCheck::Verdict& v = releases.check(a);
+    if (v.why == ReleaseCheck::Verdict::Why::kNeverDeleted) {
+      out.never_deleted.push_back(local[a]);
+    } else if (v.why == ReleaseCheck::Verdict::Why::kToken || v.why == ReleaseCheck::Verdict::Why::kPlace) {
+      out.stand_ins.push_back({local[a], group_of(v.group), v.stand_in_atoms, v.stand_in_running});
+    }
+  }
+  for (const auto& [a, b] : releases.always_equal()) {
+    const auto known = [&](AtomId x, AtomId y) {
+      return std::find(out.always_equal.begin(), out.always_equal.end(), std::pair{x, y}) != out.always_equal.end();
+    };
+    if (!known(a, b) && !known(b, a)) {
+      out.always_equal.emplace_back(a, b);
+    }
+  }
   return out;
 }
 

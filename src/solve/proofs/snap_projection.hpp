@@ -49,6 +49,22 @@ struct SnapRule {
   std::vector<std::uint32_t> deletes;
 };
 
+// A group of atoms and running actions of which at most one holds in any state of the task
+// (a running action counts once per instance).
+struct ExclusiveGroup {
+  std::vector<ground::AtomId> atoms;
+  std::vector<ground::ActionId> running;
+};
+
+// A kept atom that also counts as true where a dropped member of its group holds (a point
+// where a dropped train stands, a segment a dropped train's drive holds).
+struct StandIn {
+  std::uint32_t atom = 0;  // by index in ProjectedTask::atoms
+  std::size_t group = 0;   // by index in ProjectedTask::groups
+  std::vector<ground::AtomId> atoms;
+  std::vector<ground::ActionId> running;
+};
+
 struct ProjectedTask {
   std::vector<ground::AtomId> atoms;           // the atoms kept
   std::vector<std::uint32_t> initial;          // true at the start
@@ -57,6 +73,12 @@ struct ProjectedTask {
   std::vector<LocalConjunction> invariants;    // by durative index
   std::vector<std::uint32_t> end_of;           // by durative index: its end's index in snaps
   std::vector<LocalConjunction> goal;          // a disjunction
+
+  // Why the relaxation is one, for a certificate: what the dropped actions' adds rest on.
+  std::vector<std::uint32_t> never_deleted;    // atoms no kept action deletes: true throughout
+  std::vector<ExclusiveGroup> groups;
+  std::vector<StandIn> stand_ins;
+  std::vector<std::pair<ground::AtomId, ground::AtomId>> always_equal;  // used by the tokens
 };
 
 

@@ -11,21 +11,8 @@ namespace dartplan::solve::proofs {
 namespace {
 
 using Kind = ground::Happening::Kind;
-constexpr std::uint32_t kMany = 1U << 31;  // set on a running entry: more than once
-
-struct State {
-  std::vector<std::uint64_t> atoms;
-  std::vector<std::uint32_t> running;  // sorted durative indexes, kMany set where more than once
-
-  bool has(std::uint32_t a) const { return ((atoms[a / 64] >> (a % 64)) & 1U) != 0; }
-  void set(std::uint32_t a, bool value) {
-    if (value) {
-      atoms[a / 64] |= std::uint64_t{1} << (a % 64);
-    } else {
-      atoms[a / 64] &= ~(std::uint64_t{1} << (a % 64));
-    }
-  }
-};
+constexpr std::uint32_t kMany = SnapState::kManyTimes;
+using State = SnapState;
 
 class Explorer {
  public:
@@ -46,11 +33,16 @@ class Explorer {
       const State state = decode(pop());
       if (!expand(state)) return result(Reachability::Verdict::kGoalReachable);
     }
-    return result(Reachability::Verdict::kGoalUnreachable);
+    Reachability all = result(Reachability::Verdict::kGoalUnreachable);
+    if (limits_.keep_states) {
+      all.reached.reserve(seen_.size());
+      for (const std::string& key : seen_) all.reached.push_back(decode(key));
+    }
+    return all;
   }
 
  private:
-  Reachability result(Reachability::Verdict verdict) const { return {verdict, seen_.size()}; }
+  Reachability result(Reachability::Verdict verdict) const { return {verdict, seen_.size(), {}}; }
 
   bool holds(const LocalConjunction& c, const State& s) const {
     return std::all_of(c.need_true.begin(), c.need_true.end(), [&](std::uint32_t a) { return s.has(a); }) &&

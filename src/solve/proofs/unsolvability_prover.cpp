@@ -4,6 +4,7 @@
 #include <new>
 
 #include "../search/goal_groups.hpp"
+#include "certificate_writer.hpp"
 #include "snap_reachability.hpp"
 
 namespace dartplan::solve::proofs {
@@ -91,14 +92,15 @@ std::optional<ProjectionProof> prove_by_projections(const ground::GroundTask& ta
         auto projected = projector.project(kept, dropped, scope);
         if (std::holds_alternative<std::string>(projected)) return true;
         const ProjectedTask& projection = std::get<ProjectedTask>(projected);
-        const Reachability r = explore_snap_sequences(projection, {max_states, limits.stop, limits.until});
+        const Reachability r = explore_snap_sequences(projection, {max_states, limits.certificate, limits.stop, limits.until});
         if (r.verdict != Reachability::Verdict::kGoalUnreachable) return true;
         const std::size_t instants = static_cast<std::size_t>(std::count_if(
             projection.snaps.begin(), projection.snaps.end(),
             [](const SnapRule& s) { return s.kind == ground::Happening::Kind::kInstant; }));
         ProjectionProof proof{kept, dropped, goals, scope, projection.atoms.size(), projection.durative.size() + instants,
-                              r.states, {}};
+                              r.states, {}, {}};
         proof.explanation = explain(task, proof);
+        if (limits.certificate) proof.certificate = write_certificate(task, projection, r.reached, proof.explanation);
         found = std::move(proof);
         return false;
       });
@@ -108,9 +110,11 @@ std::optional<ProjectionProof> prove_by_projections(const ground::GroundTask& ta
   return found;
 }
 
-BackgroundProver::BackgroundProver(const ground::GroundTask& task, double seconds, std::function<void()> on_proof)
-    : thread_([this, &task, seconds, on_proof = std::move(on_proof)] {
+BackgroundProver::BackgroundProver(const ground::GroundTask& task, double seconds, bool certificate,
+                                   std::function<void()> on_proof)
+    : thread_([this, &task, seconds, certificate, on_proof = std::move(on_proof)] {
         ProverLimits limits;
+        limits.certificate = certificate;
         limits.stop = &stop_;
         limits.until = std::chrono::steady_clock::now() +
                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));

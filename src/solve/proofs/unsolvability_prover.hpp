@@ -17,10 +17,11 @@ namespace dartplan::solve::proofs {
 
 // prove_by_projections on its own thread, beside the planner's search, for at most `seconds`
 // (it takes a core from the search and the solver): `on_proof` is called from that thread when
-// a projection proves no plan exists. Stopped and joined on destruction.
+// a projection proves no plan exists (with its certificate if `certificate`). Stopped and
+// joined on destruction.
 class BackgroundProver {
  public:
-  BackgroundProver(const ground::GroundTask& task, double seconds, std::function<void()> on_proof);
+  BackgroundProver(const ground::GroundTask& task, double seconds, bool certificate, std::function<void()> on_proof);
   ~BackgroundProver();
   BackgroundProver(const BackgroundProver&) = delete;
   BackgroundProver& operator=(const BackgroundProver&) = delete;
