@@ -83,6 +83,7 @@ add_library(dartplan_solve
   solve/bounds/pair_lower_bound.cpp
   solve/bounds/resource_lower_bound.cpp
   solve/proofs/certificate_writer.cpp
+  solve/proofs/repair_search.cpp
   solve/proofs/snap_projection.cpp
   solve/proofs/snap_reachability.cpp
   solve/proofs/unsolvability_prover.cpp
@@ -119,6 +120,7 @@ add_library(dartplan::solve ALIAS dartplan_solve)
 add_library(dartplan_railway
   railway/analysis.cpp
   railway/disruptions.cpp
+  railway/explanation.cpp
   railway/gantt.cpp
   railway/generator.cpp
   railway/network.cpp

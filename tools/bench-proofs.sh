@@ -9,7 +9,8 @@
 # TIME_LIMIT (default 60). One CSV row per run in OUT (default bench-results/proofs.csv): exit
 # code, status, wall time, what found the plan (the search, LNS with Z3, the horizon loop), the
 # states of the projection that proves no plan, the certificate's size, `dartplan check-proof`'s
-# exit code (0: it proves the task unsolvable) and time, and the explanation.
+# exit code (0: it proves the task unsolvable) and time, the explanation and the cause (the
+# missing facts in railway words).
 # Then per kind and size the median wall time and how many runs were proven unsolvable (the
 # deadlocks must all be, each twin never). Needs no ../shared.
 set -euo pipefail
@@ -23,7 +24,7 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 
 mkdir -p "$(dirname "$out")"
-echo "kind,loops,trains,seed,exit,status,wall_s,found_by,proof_states,certificate_bytes,check_exit,check_s,explanation" > "$out"
+echo "kind,loops,trains,seed,exit,status,wall_s,found_by,proof_states,certificate_bytes,check_exit,check_s,explanation,cause" > "$out"
 for size in ${SIZES:-2x2 4x2 4x4 6x4 8x6 10x8 12x8}; do
   loops=${size%x*}
   trains=${size#*x}
@@ -43,6 +44,7 @@ for size in ${SIZES:-2x2 4x2 4x4 6x4 8x6 10x8 12x8}; do
       wall=$(awk -v ns="$(( $(date +%s%N) - start ))" 'BEGIN {printf "%.3f", ns / 1e9}')
       case $code in 0) status=plan ;; 3) status=unsolvable ;; 4) status=no-plan ;; *) status=error ;; esac
       explanation=$(grep -m1 '^unsolvable: ' "$dir/log" | sed -e 's/^unsolvable: //' -e 's/"/'"'"'/g' || true)
+      cause=$(grep -m1 '^cause: ' "$dir/log" | sed -e 's/^cause: //' -e 's/"/'"'"'/g' || true)
       states=$(sed -n 's/.*(\([0-9]*\) states of.*/\1/p' <<<"$explanation")
       found_by=$(grep -m1 '"found_by":' "$dir/json" | sed -e 's/.*": //' -e 's/[",]//g' -e 's/null//' | tr ' ' '-' || true)
       # A plan from the horizon loop has no found_by: the solver found it.
@@ -57,7 +59,7 @@ for size in ${SIZES:-2x2 4x2 4x4 6x4 8x6 10x8 12x8}; do
         set -e
         check_wall=$(awk -v ns="$(( $(date +%s%N) - check_start ))" 'BEGIN {printf "%.3f", ns / 1e9}')
       fi
-      echo "$kind,$loops,$trains,$seed,$code,$status,$wall,${found_by:-},${states:-},$bytes,$check,$check_wall,\"$explanation\"" >> "$out"
+      echo "$kind,$loops,$trains,$seed,$code,$status,$wall,${found_by:-},${states:-},$bytes,$check,$check_wall,\"$explanation\",\"$cause\"" >> "$out"
     done
   done
 done

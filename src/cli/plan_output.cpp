@@ -13,13 +13,40 @@
 #include <nlohmann/json.hpp>
 
 #include "dartplan/pddl/errors.hpp"
+#include "dartplan/railway/explanation.hpp"
 
 namespace dartplan::cli {
+
+std::string missing_facts_text(const solve::MissingFacts& missing) {
+  std::vector<railway::FactNames> facts;
+  for (const solve::NamedFact& f : missing.facts) facts.emplace_back(f.predicate, f.args);
+  return railway::describe_missing_facts(facts) + (missing.minimal ? "" : " (not shown to be the fewest)");
+}
 
 namespace {
 
 // A time as a JSON number: the double nearest to its exact decimal.
 double seconds(std::int64_t units) { return std::stod(units_text(units)); }
+
+// What an unsolvable answer rests on, and, where it is found, what is missing for a plan.
+nlohmann::json proof_json(const solve::ProofSummary& proof) {
+  nlohmann::json j{{"by", proof.by}};
+  if (proof.by != "projection") return j;
+  j["kept"] = proof.kept;
+  j["set_aside"] = proof.set_aside;
+  j["goals"] = proof.goals;
+  j["states"] = proof.states;
+  j["atoms"] = proof.atoms;
+  j["actions"] = proof.actions;
+  if (proof.missing) {
+    nlohmann::json facts = nlohmann::json::array();
+    for (const solve::NamedFact& f : proof.missing->facts) facts.push_back(f.text());
+    j["missing_facts"] = facts;
+    j["missing_facts_fewest"] = proof.missing->minimal;
+    j["cause"] = missing_facts_text(*proof.missing);
+  }
+  return j;
+}
 
 // The answer as JSON; without a plan, "plan" and "makespan" are null and "status" says why
 // ("unsolvable" or "no plan").
@@ -34,7 +61,7 @@ nlohmann::json to_json(const ground::GroundTask& task, const solve::SolveResult&
   const char* status = planned                                             ? solve::to_string(result.status)
                        : result.outcome == solve::Outcome::kUnsolvable ? "unsolvable"
                                                                            : "no plan";
-  return {{"plan", plan},
+  nlohmann::json j{{"plan", plan},
           {"makespan", planned ? nlohmann::json(seconds(result.plan.makespan)) : nlohmann::json()},
           {"status", status},
           {"lower_bound", result.lower_bound ? nlohmann::json(seconds(*result.lower_bound)) : nlohmann::json()},
@@ -49,6 +76,8 @@ nlohmann::json to_json(const ground::GroundTask& task, const solve::SolveResult&
             {"bool_vars", result.stats.size.bool_vars},
             {"int_vars", result.stats.size.int_vars},
             {"assertions", result.stats.size.assertions}}}};
+  if (result.proof) j["proof"] = proof_json(*result.proof);
+  return j;
 }
 
 // The file can be created or overwritten: its folder exists and is writable, and it is not a

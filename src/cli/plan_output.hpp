@@ -11,6 +11,9 @@
 
 namespace dartplan::cli {
 
+// What the facts an unsolvable answer's projection lacks say, in the railway domain's words.
+std::string missing_facts_text(const solve::MissingFacts& missing);
+
 // With --anytime, every improvement is written as it is found: on stdout, in IPC format after a
 // "; improvement N" comment line, or with --json as one JSON object per line ("event":
 // "improvement"); into --out, the file is replaced by each (a new file renamed over it, so it

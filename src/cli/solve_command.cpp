@@ -195,6 +195,9 @@ ExitCode report(const SolveJob& job, const PlanOutput& output, const solve::Solv
     case solve::Outcome::kUnsolvable:
       output.write_no_plan(job.task, result);
       std::cerr << "unsolvable: " << result.reason << "\n";
+      if (result.proof && result.proof->missing && !result.proof->missing->facts.empty()) {
+        std::cerr << "cause: " << missing_facts_text(*result.proof->missing) << "\n";
+      }
       if (job.proof_path) write_certificate(*job.proof_path, result);
       return ExitCode::kUnsolvable;
     case solve::Outcome::kNoPlan:

@@ -44,6 +44,17 @@ std::string certificate_for(const ground::GroundTask& task, const Unsolvable& pr
   return projection ? projection->certificate : std::string();
 }
 
+ProofSummary summary_of(const ground::GroundTask& task, const proofs::ProjectionProof& proof) {
+  ProofSummary summary{"projection", {}, {}, {}, proof.states, proof.atoms, proof.actions, proof.missing};
+  for (const pddl::ObjectId o : proof.kept) summary.kept.push_back(task.problem->objects[o.index()].name);
+  for (const pddl::ObjectId o : proof.dropped) summary.set_aside.push_back(task.problem->objects[o.index()].name);
+  for (const ground::Literal& l : proof.goals) {
+    const std::string atom = ground::atom_name(task, task.atom(l.atom));
+    summary.goals.push_back(l.positive ? atom : "(not " + atom + ")");
+  }
+  return summary;
+}
+
 }  // namespace
 
 z3::context& LazyContext::get() {
@@ -73,10 +84,14 @@ SolveResult Planner::solve() {
   const Deadline deadline(options_.time_limit_seconds, interrupted_);
   Incumbent incumbent(checker_, observer_);
   std::string certificate;  // of the unsolvable answer, when asked for
+  std::optional<ProofSummary> summary;
   auto finish = [&](Stop stop) {
     incumbent.stats().seconds = deadline.elapsed();
     SolveResult result = incumbent.finish(std::move(stop));
-    if (result.outcome == Outcome::kUnsolvable) result.certificate = std::move(certificate);
+    if (result.outcome == Outcome::kUnsolvable) {
+      result.certificate = std::move(certificate);
+      result.proof = std::move(summary);
+    }
     return result;
   };
   // A projection's proof stops the rest as an interrupt would; it is looked at first.
@@ -89,6 +104,7 @@ SolveResult Planner::solve() {
       throw std::logic_error("a projection proved no plan exists, but a validated plan was found: " + proof->explanation);
     }
     certificate = proof->certificate;
+    summary = summary_of(task_, *proof);
     return Stop::unsolvable(proof->explanation);
   };
   auto or_proof = [&](Stop stop) { return finish(proven().value_or(std::move(stop))); };
@@ -97,6 +113,7 @@ SolveResult Planner::solve() {
     const BoundVerdict bounds = BoundProver(task_, epsilon).prove();
     if (bounds.unsolvable) {
       if (options_.unsolvability_certificate) certificate = certificate_for(task_, *bounds.unsolvable, deadline);
+      summary = ProofSummary{to_string(bounds.unsolvable->by), {}, {}, {}, 0, 0, 0, std::nullopt};
       return finish(Stop::unsolvable(bounds.unsolvable->explanation));
     }
     incumbent.set_lower_bound(bounds.makespan);
@@ -106,7 +123,10 @@ SolveResult Planner::solve() {
       return finish(Stop::plan(StopReason::kGoalHoldsInitially, "the goal holds initially", MakespanStatus::kOptimal));
     }
     if (options_.projection_proofs) {
-      prover.emplace(task_, options_.projection_proof_share * options_.time_limit_seconds, options_.unsolvability_certificate, [this] {
+      proofs::ProverLimits limits;
+      limits.certificate = options_.unsolvability_certificate;
+      limits.missing_facts = options_.explain_missing_facts;
+      prover.emplace(task_, options_.projection_proof_share * options_.time_limit_seconds, limits, [this] {
         interrupted_ = true;
         context_->interrupt();
       });

@@ -29,3 +29,13 @@ const char* to_string(StopReason reason) {
 }
 
 }  // namespace dartplan::solve
+
+namespace dartplan::solve {
+
+std::string NamedFact::text() const {
+  std::string out = "(" + predicate;
+  for (const std::string& a : args) out += " " + a;
+  return out + ")";
+}
+
+}  // namespace dartplan::solve

@@ -104,6 +104,8 @@ for encoding in parallel sequential causal; do
   run "$dartplan" solve "$domain" "$root/tests/fixtures/solve/no-pass-2-2.pddl" --encoding "$encoding" --time-limit 8
   expect "no-pass, $encoding" 3
   grep -q "t1 and t2 cannot both reach" "$dir/err" || fail "no-pass, $encoding: the trains are not named: $(cat "$dir/err")"
+  grep -q "^cause: the tracks jw1–s1 and s1–je1 are not broad gauge$" "$dir/err" ||
+    fail "no-pass, $encoding: the meter-only siding is not named: $(cat "$dir/err")"
 done
 
 # The certificate of that proof: written with --proof, re-checked by check-proof (exit 0); held

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dartplan/railway/analysis.hpp"
+#include "dartplan/railway/explanation.hpp"
 #include "dartplan/validate/plan.hpp"
 #include "dartplan/validate/validator.hpp"
 #include "support/pddl_fixtures.hpp"
@@ -106,6 +107,18 @@ TEST(Analysis, TheSixPointExampleDelaysTheTrainThatWaitsForTheCrossing) {
   // 400/11, 50, 53 + 100/11 and 53 + 700/11 (3 min boarding at C): mostly the wait at C for t1.
   EXPECT_EQ(a.trains[1].delay, Rational(303101, 1000) - Rational(2916, 11));
   EXPECT_EQ(a.total_delay, a.trains[0].delay + a.trains[1].delay);
+}
+
+// The missing facts of an unsolvable answer, grouped into sentences a dispatcher reads.
+TEST(Explanation, MissingFactsReadAsWhatIsWrongWithTheLine) {
+  EXPECT_EQ(railway::describe_missing_facts({{"train-not-blocked", {"t1", "p60"}},
+                                             {"engine-not-damaged", {"t1", "p60"}},
+                                             {"track-gauge", {"p57", "p60", "broad"}},
+                                             {"track-gauge", {"p60", "p59", "broad"}},
+                                             {"track-clear", {"m3", "m4"}},
+                                             {"free", {"p9"}}}),
+            "t1 is blocked at p60; t1's engine is damaged at p60; the tracks p57–p60 and p60–p59 are not broad gauge; "
+            "the track m3–m4 is blocked; (free p9) does not hold");
 }
 
 }  // namespace

@@ -61,12 +61,60 @@ TEST(ProjectionProof, HeadOnBroadTrainsCannotPassAtMeterSidings) {
   }
 }
 
+solve::proofs::ProverLimits soundness_limits(std::size_t max_objects);
+
+// The problem with `facts` true at the start as well.
+pddl::Problem with_facts(const pddl::Domain& domain, pddl::Problem problem, const std::vector<solve::NamedFact>& facts) {
+  for (const solve::NamedFact& f : facts) {
+    pddl::Atom atom;
+    atom.predicate = *domain.predicate_index.find(f.predicate);
+    for (const std::string& a : f.args) atom.args.push_back(pddl::Term::object(*problem.object_index.find(a)));
+    problem.init_facts.push_back(std::move(atom));
+  }
+  return problem;
+}
+
+// The missing facts make the same two trains' projection solvable, and each is needed: with
+// any one left out, a projection proves no plan again.
+TEST(ProjectionProof, NamesTheFewestMissingFactsThatWouldLetTheTrainsPass) {
+  for (const auto& [loops, trains] : {std::pair<std::size_t, std::size_t>{2, 2}, {4, 4}}) {
+    const auto g = ground_problem(railway_domain(), head_on(loops, trains, false, loops));
+    solve::proofs::ProverLimits limits;
+    limits.missing_facts = true;
+    const std::optional<solve::proofs::ProjectionProof> proof = solve::proofs::prove_by_projections(g->task, limits);
+    ASSERT_TRUE(proof && proof->missing) << loops << "x" << trains;
+    const std::vector<solve::NamedFact>& facts = proof->missing->facts;
+    EXPECT_TRUE(proof->missing->minimal);
+    ASSERT_FALSE(facts.empty());
+    EXPECT_TRUE(std::any_of(facts.begin(), facts.end(), [](const solve::NamedFact& f) {
+      return f.predicate == "track-gauge" && f.args.back() == "broad";
+    })) << proof->explanation;
+    EXPECT_NE(proof->explanation.find("they could with"), std::string::npos) << proof->explanation;
+    const pddl::Problem repaired = with_facts(g->domain, g->problem, facts);
+    EXPECT_FALSE(solve::proofs::prove_by_projections(ground::simplify(ground::ground(g->domain, repaired)), soundness_limits(2)))
+        << "the missing facts added, " << loops << "x" << trains;
+    for (std::size_t i = 0; i < facts.size(); ++i) {
+      std::vector<solve::NamedFact> fewer = facts;
+      fewer.erase(fewer.begin() + static_cast<std::ptrdiff_t>(i));
+      const pddl::Problem partly = with_facts(g->domain, g->problem, fewer);
+      EXPECT_TRUE(solve::proofs::prove_by_projections(ground::simplify(ground::ground(g->domain, partly)), {}))
+          << "without " << facts[i].text() << ", " << loops << "x" << trains;
+    }
+  }
+}
+
 TEST(ProjectionProof, ThePlannerAnswersUnsolvableNamingTheTrains) {
   solve::SolveOptions options;
   options.time_limit_seconds = 60;
   const auto s = solve_problem(railway_domain(), head_on(3, 4, false, 7), "", options);
   ASSERT_EQ(s->result.outcome, solve::Outcome::kUnsolvable) << s->result.reason;
   EXPECT_NE(s->result.reason.find("t1 and t2"), std::string::npos) << s->result.reason;
+  ASSERT_TRUE(s->result.proof);
+  EXPECT_EQ(s->result.proof->by, "projection");
+  EXPECT_EQ(s->result.proof->kept, (std::vector<std::string>{"t1", "t2"}));
+  EXPECT_EQ(s->result.proof->set_aside, (std::vector<std::string>{"t3", "t4"}));
+  ASSERT_TRUE(s->result.proof->missing);
+  EXPECT_FALSE(s->result.proof->missing->facts.empty());
 }
 
 // Soundness: the twins (one siding dual gauge), the random routes, the six-point example and

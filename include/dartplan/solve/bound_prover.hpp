@@ -22,6 +22,9 @@ enum class UnsolvableBy {
   kPairs,                // temporal h²: two goal atoms can never hold together
 };
 
+// "relaxed reachability", "temporal relaxation", "h2".
+const char* to_string(UnsolvableBy by);
+
 struct Unsolvable {
   UnsolvableBy by;
   std::string explanation;  // in the task's words: which atoms, and why

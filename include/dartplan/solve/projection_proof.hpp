@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dartplan/ground/ground_task.hpp"
+#include "dartplan/solve/solve_result.hpp"
 
 namespace dartplan::solve::proofs {
 
@@ -35,12 +36,14 @@ struct ProjectionProof {
   std::uint64_t states = 0;      // all of its reachable states
   std::string explanation;       // in the task's words
   std::string certificate;       // with ProverLimits::certificate: for `dartplan check-proof`
+  std::optional<MissingFacts> missing;  // with ProverLimits::missing_facts, where found
 };
 
 struct ProverLimits {
   std::size_t max_objects = 3;                  // per projection
   std::uint64_t max_states = 2'000'000;         // per projection
   bool certificate = false;                     // write the proof's certificate (all its states)
+  bool missing_facts = false;                   // look for the facts whose absence it rests on
   const std::atomic<bool>* stop = nullptr;
   std::chrono::steady_clock::time_point until = std::chrono::steady_clock::time_point::max();
 };

@@ -38,6 +38,9 @@ struct SolveOptions {
   // Keep what an unsolvable answer rests on, as a certificate `dartplan check-proof` re-checks
   // (SolveResult::certificate): every state of the projection that proves it.
   bool unsolvability_certificate = false;
+  // With a projection's proof, look for the static facts whose absence it rests on (a siding's
+  // broad gauge, a blocked segment's track-clear) within the prover's time.
+  bool explain_missing_facts = true;
   // No warm start from the search's plan once the formula has more assertions than this:
   // propagating the assumed plan took more than a minute on the 8 × 8 route (217 k assertions)
   // and 14 s at 94 k; the plan is then only the first answer.

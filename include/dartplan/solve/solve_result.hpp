@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dartplan/encodings/encoding.hpp"
 #include "dartplan/solve/timed_plan.hpp"
@@ -51,6 +52,31 @@ struct SolveStats {
   double seconds = 0;
 };
 
+// A fact by its names: (track-gauge p5 p2 broad).
+struct NamedFact {
+  std::string predicate;
+  std::vector<std::string> args;
+  std::string text() const;
+};
+
+// Static facts which, true at the start, would give a proof's projection a way to its goal.
+struct MissingFacts {
+  std::vector<NamedFact> facts;
+  bool minimal = true;  // each is needed given the others (false: the search ran out of time)
+};
+
+// What an unsolvable answer rests on, for --json and for explanations in a domain's words.
+struct ProofSummary {
+  std::string by;  // "projection", "relaxed reachability", "temporal relaxation", "h2"
+  std::vector<std::string> kept;       // the objects of the projection (trains)
+  std::vector<std::string> set_aside;  // the other goal objects
+  std::vector<std::string> goals;      // the goal atoms no sequence reaches
+  std::uint64_t states = 0;
+  std::size_t atoms = 0;
+  std::size_t actions = 0;
+  std::optional<MissingFacts> missing;
+};
+
 struct SolveResult {
   Outcome outcome = Outcome::kNoPlan;
   TimedPlan plan;
@@ -61,6 +87,7 @@ struct SolveResult {
   // With SolveOptions::unsolvability_certificate and an unsolvable answer: its certificate, or
   // empty where the proof (temporal h-max, h²) has none.
   std::string certificate;
+  std::optional<ProofSummary> proof;  // with an unsolvable answer
   SolveStats stats;
 };
 

@@ -6,6 +6,16 @@
 
 namespace dartplan::solve {
 
+const char* to_string(UnsolvableBy by) {
+  switch (by) {
+    case UnsolvableBy::kRelaxedReachability: return "relaxed reachability";
+    case UnsolvableBy::kTemporalRelaxation: return "temporal relaxation";
+    case UnsolvableBy::kPairs: return "h2";
+  }
+  return "?";
+}
+
+
 // Trains that must all cross one single-track segment wait for each other: the one-machine
 // bound sees what no relaxation of atoms does.
 void BoundProver::add_resource_bound(const ground::GroundTask& relaxed, BoundVerdict& verdict) const {

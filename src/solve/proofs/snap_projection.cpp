@@ -425,7 +425,7 @@ std::variant<ProjectedTask, std::string> ObjectProjector::project(const std::vec
     for (const HappeningId h : {action.start, action.end}) {
       const Happening& happening = task.happening(h);
       SnapRule rule{happening.kind, durative, localize(happening.condition), localize_atoms(happening.effects.adds),
-                    localize_atoms(happening.effects.deletes)};
+                    localize_atoms(happening.effects.deletes), id};
       if (happening.kind == Kind::kEnd) out.end_of[durative] = static_cast<std::uint32_t>(out.snaps.size());
       out.snaps.push_back(std::move(rule));
       if (!action.durative) break;

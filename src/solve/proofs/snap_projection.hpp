@@ -47,6 +47,7 @@ struct SnapRule {
   LocalConjunction condition;            // an end's: its at-end conditions
   std::vector<std::uint32_t> adds;
   std::vector<std::uint32_t> deletes;
+  ground::ActionId action;  // whose snap it is
 };
 
 // A group of atoms and running actions of which at most one holds in any state of the task

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <deque>
 #include <string>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace dartplan::solve::proofs {
@@ -30,8 +31,9 @@ class Explorer {
                                       std::chrono::steady_clock::now() >= limits_.until)) {
         return result(Reachability::Verdict::kGaveUp);
       }
-      const State state = decode(pop());
-      if (!expand(state)) return result(Reachability::Verdict::kGoalReachable);
+      from_ = pop();
+      const State state = decode(from_);
+      if (!expand(state)) return reached_goal();
     }
     Reachability all = result(Reachability::Verdict::kGoalUnreachable);
     if (limits_.keep_states) {
@@ -42,7 +44,17 @@ class Explorer {
   }
 
  private:
-  Reachability result(Reachability::Verdict verdict) const { return {verdict, seen_.size(), {}}; }
+  Reachability result(Reachability::Verdict verdict) const { return {verdict, seen_.size(), {}, {}}; }
+
+  // The goal was offered from `from_` by `snap_`: the snaps back to the start, in order.
+  Reachability reached_goal() const {
+    Reachability r = result(Reachability::Verdict::kGoalReachable);
+    if (!limits_.keep_path) return r;
+    r.path.push_back(snap_);
+    for (auto it = parents_.find(from_); it != parents_.end(); it = parents_.find(it->second.first)) r.path.push_back(it->second.second);
+    std::reverse(r.path.begin(), r.path.end());
+    return r;
+  }
 
   bool holds(const LocalConjunction& c, const State& s) const {
     return std::all_of(c.need_true.begin(), c.need_true.end(), [&](std::uint32_t a) { return s.has(a); }) &&
@@ -73,8 +85,10 @@ class Explorer {
 
   // False once the goal is reached.
   bool expand(const State& state) {
-    for (const SnapRule& snap : task_.snaps) {
+    for (std::uint32_t i = 0; i < task_.snaps.size(); ++i) {
+      const SnapRule& snap = task_.snaps[i];
       if (snap.kind == Kind::kEnd || !holds(snap.condition, state)) continue;
+      snap_ = i;
       State next = state;
       apply(snap, next);
       if (snap.kind == Kind::kStart) start_running(next.running, snap.durative);
@@ -84,6 +98,7 @@ class Explorer {
       const std::uint32_t r = state.running[i] & ~kMany;
       const SnapRule& end = task_.snaps[task_.end_of[r]];
       if (!holds(end.condition, state)) continue;
+      snap_ = task_.end_of[r];
       State next = state;
       apply(end, next);
       if ((state.running[i] & kMany) != 0) {
@@ -115,6 +130,7 @@ class Explorer {
     if (m == 0 && s.running.empty()) return false;
     std::string key = encode(s);
     if (!seen_.insert(key).second) return true;
+    if (limits_.keep_path && !from_.empty()) parents_.emplace(key, std::pair{from_, snap_});
     if (buckets_.size() <= m) buckets_.resize(m + 1);
     buckets_[m].push_back(std::move(key));
     return true;
@@ -150,6 +166,9 @@ class Explorer {
   const ReachabilityLimits& limits_;
   std::size_t words_;
   std::unordered_set<std::string> seen_;
+  std::string from_;  // the state being expanded ("" before the first)
+  std::uint32_t snap_ = 0;  // the snap being applied to it
+  std::unordered_map<std::string, std::pair<std::string, std::uint32_t>> parents_;  // with keep_path
   std::vector<std::deque<std::string>> buckets_;
 };
 

@@ -32,6 +32,7 @@ struct SnapState {
 struct ReachabilityLimits {
   std::uint64_t max_states = 2'000'000;
   bool keep_states = false;  // hand back every state reached when the goal is unreachable
+  bool keep_path = false;    // hand back the snaps that lead to the goal when it is reachable
   const std::atomic<bool>* stop = nullptr;  // checked every few hundred states, as is `until`
   std::chrono::steady_clock::time_point until = std::chrono::steady_clock::time_point::max();
 };
@@ -41,6 +42,7 @@ struct Reachability {
   Verdict verdict = Verdict::kGaveUp;
   std::uint64_t states = 0;  // distinct states seen
   std::vector<SnapState> reached;  // all of them, with keep_states and kGoalUnreachable
+  std::vector<std::uint32_t> path;  // into ProjectedTask::snaps, with keep_path and kGoalReachable
 };
 
 // A state holds the atoms true and the durative actions running, each once or more than once

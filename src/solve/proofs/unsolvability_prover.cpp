@@ -5,6 +5,7 @@
 
 #include "../search/goal_groups.hpp"
 #include "certificate_writer.hpp"
+#include "repair_search.hpp"
 #include "snap_reachability.hpp"
 
 namespace dartplan::solve::proofs {
@@ -13,12 +14,17 @@ namespace {
 
 std::string object_name(const ground::GroundTask& task, pddl::ObjectId o) { return task.problem->objects[o.index()].name; }
 
-std::string names(const ground::GroundTask& task, const std::vector<pddl::ObjectId>& objects) {
+// "a", "a and b", "a, b and c".
+std::string listed(const std::vector<std::string>& items) {
   std::string text;
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    text += (i == 0 ? "" : i + 1 == objects.size() ? " and " : ", ") + object_name(task, objects[i]);
-  }
+  for (std::size_t i = 0; i < items.size(); ++i) text += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
   return text;
+}
+
+std::string names(const ground::GroundTask& task, const std::vector<pddl::ObjectId>& objects) {
+  std::vector<std::string> items;
+  for (const pddl::ObjectId o : objects) items.push_back(object_name(task, o));
+  return listed(items);
 }
 
 std::string explain(const ground::GroundTask& task, const ProjectionProof& proof) {
@@ -39,6 +45,11 @@ std::string explain(const ground::GroundTask& task, const ProjectionProof& proof
   if (!proof.dropped.empty()) text += ", even with " + names(task, proof.dropped) + " set aside";
   text += " (" + std::to_string(proof.states) + " states of " + std::to_string(proof.atoms) + " atoms and " +
           std::to_string(proof.actions) + " actions, all explored)";
+  if (proof.missing && !proof.missing->facts.empty()) {
+    std::vector<std::string> facts;
+    for (const NamedFact& f : proof.missing->facts) facts.push_back(f.text());
+    text += "; they could with " + listed(facts) + " true at the start" + (proof.missing->minimal ? "" : " (not shown to be fewest)");
+  }
   return text;
 }
 
@@ -92,13 +103,20 @@ std::optional<ProjectionProof> prove_by_projections(const ground::GroundTask& ta
         auto projected = projector.project(kept, dropped, scope);
         if (std::holds_alternative<std::string>(projected)) return true;
         const ProjectedTask& projection = std::get<ProjectedTask>(projected);
-        const Reachability r = explore_snap_sequences(projection, {max_states, limits.certificate, limits.stop, limits.until});
+        const Reachability r = explore_snap_sequences(projection, {max_states, limits.certificate, false, limits.stop, limits.until});
         if (r.verdict != Reachability::Verdict::kGoalUnreachable) return true;
         const std::size_t instants = static_cast<std::size_t>(std::count_if(
             projection.snaps.begin(), projection.snaps.end(),
             [](const SnapRule& s) { return s.kind == ground::Happening::Kind::kInstant; }));
         ProjectionProof proof{kept, dropped, goals, scope, projection.atoms.size(), projection.durative.size() + instants,
-                              r.states, {}, {}};
+                              r.states, {}, {}, std::nullopt};
+        if (limits.missing_facts) {
+          try {
+            proof.missing = find_missing_facts(task, proof, limits);
+          } catch (const std::exception&) {
+            proof.missing.reset();  // an explanation that fails leaves the proof as it is
+          }
+        }
         proof.explanation = explain(task, proof);
         if (limits.certificate) proof.certificate = write_certificate(task, projection, r.reached, proof.explanation);
         found = std::move(proof);
@@ -110,11 +128,9 @@ std::optional<ProjectionProof> prove_by_projections(const ground::GroundTask& ta
   return found;
 }
 
-BackgroundProver::BackgroundProver(const ground::GroundTask& task, double seconds, bool certificate,
+BackgroundProver::BackgroundProver(const ground::GroundTask& task, double seconds, ProverLimits limits,
                                    std::function<void()> on_proof)
-    : thread_([this, &task, seconds, certificate, on_proof = std::move(on_proof)] {
-        ProverLimits limits;
-        limits.certificate = certificate;
+    : thread_([this, &task, seconds, limits, on_proof = std::move(on_proof)]() mutable {
         limits.stop = &stop_;
         limits.until = std::chrono::steady_clock::now() +
                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));

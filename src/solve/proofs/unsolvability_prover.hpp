@@ -17,11 +17,11 @@ namespace dartplan::solve::proofs {
 
 // prove_by_projections on its own thread, beside the planner's search, for at most `seconds`
 // (it takes a core from the search and the solver): `on_proof` is called from that thread when
-// a projection proves no plan exists (with its certificate if `certificate`). Stopped and
-// joined on destruction.
+// a projection proves no plan exists (with what `limits` asks for besides: its certificate, its
+// missing facts; their stop and until are the prover's own). Stopped and joined on destruction.
 class BackgroundProver {
  public:
-  BackgroundProver(const ground::GroundTask& task, double seconds, bool certificate, std::function<void()> on_proof);
+  BackgroundProver(const ground::GroundTask& task, double seconds, ProverLimits limits, std::function<void()> on_proof);
   ~BackgroundProver();
   BackgroundProver(const BackgroundProver&) = delete;
   BackgroundProver& operator=(const BackgroundProver&) = delete;
