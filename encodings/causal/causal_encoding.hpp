@@ -37,6 +37,10 @@ class CausalEncoding : public CountedEncoding {
   // Adds one more copy of every action (the first call adds the first copy).
   void add_step() override;
   std::size_t steps() const override { return copies_; }
+  // Every action has at least that many copies.
+  std::string no_plan_within(std::size_t steps) const override {
+    return "using each action at most " + (steps == 1 ? std::string("once") : std::to_string(steps) + " times");
+  }
   std::size_t first_horizon(std::size_t /*relaxed_layers*/) const override { return 1; }
   z3::expr horizon_literal() override;
   // Adds copies where the plan uses an action more often than there are copies.

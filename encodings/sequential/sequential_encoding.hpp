@@ -9,6 +9,8 @@ namespace dartplan::encodings {
 // One happening per step, one time per step, times non-decreasing: the simple baseline.
 class SequentialEncoding : public StepEncoding {
  public:
+  // A step is one happening.
+  std::string no_plan_within(std::size_t steps) const override { return "of " + std::to_string(steps) + " happenings or fewer"; }
   static constexpr const char* kName = "sequential";
   static constexpr const char* kSummary = "one happening per step, one time per step (a baseline)";
   using StepEncoding::StepEncoding;

@@ -258,7 +258,27 @@ TEST(Cli, SolveExitsThreeWhenTheRelaxationProvesNoPlan) {
 TEST(Cli, SolveExitsFourWithoutAPlanWithinTheHorizon) {
   const CommandResult r = run("solve " + kDomain + " " + kExample + " --horizon 8 -q");
   EXPECT_EQ(r.exit_code, 4) << r.err;
-  EXPECT_NE(r.err.find("no plan with 8 steps"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no plan with 8 steps or fewer"), std::string::npos) << r.err;
+}
+
+// The causal encoding's horizon bounds how often each action is used: unsatisfiable at 1 is a
+// bounded proof, said as exactly that (exit 4), never "unsolvable"; the pump must run twice.
+TEST(Cli, ACausalHorizonWithoutAPlanIsABoundedProofNotUnsolvable) {
+  const std::string domain = write_temp("pump.pddl", R"((define (domain pump) (:requirements :durative-actions)
+  (:predicates (empty) (full) (drained-once) (drained-twice))
+  (:durative-action pump :parameters () :duration (= ?duration 1)
+    :condition (at start (empty)) :effect (and (at start (not (empty))) (at end (full))))
+  (:durative-action drain-first :parameters () :duration (= ?duration 1)
+    :condition (at start (full)) :effect (and (at start (not (full))) (at end (empty)) (at end (drained-once))))
+  (:durative-action drain-again :parameters () :duration (= ?duration 1)
+    :condition (and (at start (full)) (at start (drained-once)))
+    :effect (and (at start (not (full))) (at end (empty)) (at end (drained-twice))))))");
+  const std::string problem = write_temp("pump-problem.pddl", "(define (problem p) (:domain pump) (:init (empty)) (:goal (drained-twice)))");
+  const CommandResult bounded = run("solve " + domain + " " + problem + " --encoding causal --horizon 1 --no-search -q");
+  EXPECT_EQ(bounded.exit_code, 4) << bounded.err;
+  EXPECT_NE(bounded.err.find("no plan using each action at most once"), std::string::npos) << bounded.err;
+  const CommandResult twice = run("solve " + domain + " " + problem + " --encoding causal --horizon 2 --no-search -q");
+  EXPECT_EQ(twice.exit_code, 0) << twice.err;
 }
 
 TEST(Cli, SolveStopsCleanlyAtTheMemoryLimit) {

@@ -84,6 +84,9 @@ class Encoding {
   // Adds the next step (the first call adds step 1).
   virtual void add_step() = 0;
   virtual std::size_t steps() const = 0;
+  // What an unsatisfiable horizon of `steps` proves, as the end of "no plan ...": step
+  // encodings "with 12 steps or fewer"; others say what their horizon bounds.
+  virtual std::string no_plan_within(std::size_t steps) const { return "with " + std::to_string(steps) + " steps or fewer"; }
   // The horizon to try first, given the relaxed layer of the goal: step encodings need at least
   // that many steps; other encodings count their horizon differently.
   virtual std::size_t first_horizon(std::size_t relaxed_layers) const { return relaxed_layers; }

@@ -79,9 +79,9 @@ std::optional<Stop> HorizonLoop::solve_horizon() {
   }
   // No shorter plan at this horizon than the one found at a smaller one or by the search.
   if (best) return optimal_for_horizon();
-  if (options_.horizon) {
-    return Stop::no_plan(StopReason::kNoPlanAtHorizon, "no plan with " + std::to_string(encoding_->steps()) + " steps");
-  }
+  // A bounded proof, never more: a longer horizon may have a plan.
+  unsat_steps_ = encoding_->steps();
+  if (options_.horizon) return Stop::no_plan(StopReason::kNoPlanAtHorizon, "no plan " + encoding_->no_plan_within(unsat_steps_));
   return std::nullopt;
 }
 
@@ -137,6 +137,10 @@ Stop HorizonLoop::stopped() const {
   const MakespanStatus status =
       incumbent_.stats().proven_horizon > 0 ? MakespanStatus::kOptimalForHorizon : MakespanStatus::kBestFound;
   if (incumbent_.solved()) return Stop::plan(why, "stopped: " + text, status);
+  if (unsat_steps_ > 0) {
+    return Stop::no_plan(why, "none " + encoding_->no_plan_within(unsat_steps_) + " (proven), then " + text + " at " +
+                                  std::to_string(encoding_->steps()) + " steps");
+  }
   return Stop::no_plan(why, "no plan found (" + std::to_string(encoding_->steps()) + " steps tried; " + text + ")");
 }
 

@@ -58,6 +58,7 @@ class HorizonLoop {
   std::size_t first_ = 1;
   bool probed_ = false;
   bool horizon_limit_ = false;
+  std::size_t unsat_steps_ = 0;  // the largest horizon proven to have no plan (none found before)
 };
 
 }  // namespace dartplan::solve
