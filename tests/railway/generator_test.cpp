@@ -215,6 +215,23 @@ TEST(Generator, ManyTrainsOnARouteGetAPlanTrainAfterTrain) {
   EXPECT_LT(plan.makespan, 2'000'000) << units_text(plan.makespan);
 }
 
+// The head-on twin on 6 loops with 6 trains: t1 cannot reach its goal before t2 has passed it
+// (t1's own loop is the only one broad trains can pass at). t1's goal group, first in the
+// goal's order, fails within its share of the work and goes after the others; t2 gets through
+// only because its search does not stop where helpful actions run out (t1 stepping aside is
+// none). Without either, no plan (checked by removing each).
+TEST(Generator, AFeasibleTwinGetsAPlanWhenTheTrainInTheWayGoesFirst) {
+  railway::Instance route = railway::generate_route({6, 6, 1, 1, 1});
+  railway::make_head_on(route, true);
+  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, railway::write_problem(route));
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  const auto actions = solve::find_sequential_plan(task, {1e9, 2'000'000, nullptr, 40'000'000});
+  ASSERT_TRUE(actions.has_value());
+  const solve::TimedPlan plan = solve::earliest_schedule(task, *actions, 1);
+  EXPECT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(plan), "");
+}
+
 TEST(Generator, InfeasibleInstancesAreProvenUnsolvable) {
   for (const railway::Infeasibility how : {railway::Infeasibility::kCutRoute, railway::Infeasibility::kWrongGaugeRescue}) {
     railway::Instance instance = railway::generate_nominal({3, 4, 30, 2, 2});

@@ -1,6 +1,7 @@
 #include "goal_groups.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <map>
 
 #include "dartplan/solve/sequential_search.hpp"
@@ -79,14 +80,37 @@ std::optional<std::vector<MacroId>> group_after_group(const MacroTask& task, Rel
                                                       const GreedyLimits& limits) {
   std::vector<MacroId> whole;
   ground::Conjunction required;
-  for (const ObjectGroup& group : groups) {
-    required.literals.insert(required.literals.end(), group.goals.begin(), group.goals.end());
+  std::deque<std::size_t> waiting;
+  for (std::size_t g = 0; g < groups.size(); ++g) waiting.push_back(g);
+  std::vector<std::size_t> failed;  // since the last group that got through
+  while (!waiting.empty()) {
+    const std::size_t g = waiting.front();
+    waiting.pop_front();
+    ground::Conjunction wanted = required;
+    wanted.literals.insert(wanted.literals.end(), groups[g].goals.begin(), groups[g].goals.end());
+    // A try gets a fair share of the work left, so that a group which cannot go yet (a train
+    // that must let a later one pass first) leaves the rest to the groups that can.
+    WorkBudget share = limits.work == nullptr ? WorkBudget{} : *limits.work;
+    share.left /= waiting.size() + failed.size() + 1;
+    GreedyLimits these = limits;
+    if (limits.work != nullptr) these.work = &share;
+    const std::uint64_t before = share.left;
     const std::optional<std::vector<MacroId>> part =
-        greedy_search(task, heuristic, at, {required}, Guidance::kHelpfulActions, limits);
-    if (!part) return std::nullopt;
+        greedy_search(task, heuristic, at, {wanted}, Guidance::kHelpfulActions, these);
+    if (limits.work != nullptr) limits.work->left -= before - share.left;
+    if (!part) {
+      failed.push_back(g);
+      continue;
+    }
     for (const MacroId m : *part) task.apply(at, m);
     whole.insert(whole.end(), part->begin(), part->end());
+    required = std::move(wanted);
+    // Those that failed may go now: after the rest, the last to fail first (it is the likeliest
+    // to have waited for the one that just got through).
+    waiting.insert(waiting.end(), failed.rbegin(), failed.rend());
+    failed.clear();
   }
+  if (!failed.empty()) return std::nullopt;  // none of them can go
   return whole;
 }
 

@@ -37,7 +37,9 @@ std::optional<std::vector<std::vector<MacroId>>> separable_solo_plans(const Macr
 std::vector<std::size_t> least_interfering_order(const MacroTask& task, const std::vector<std::vector<MacroId>>& solo);
 
 // The groups' goals reached in order, each search from where the last ended with the earlier
-// groups still required.
+// groups still required. A group whose search fails within its share of the work goes to the
+// back of the queue: it may need a later group to move first (two trains meeting head-on where
+// only one can step aside). nullopt once every waiting group has failed since the last success.
 std::optional<std::vector<MacroId>> group_after_group(const MacroTask& task, RelaxedHeuristic& heuristic,
                                                       const std::vector<ObjectGroup>& groups, State at,
                                                       const GreedyLimits& limits);

@@ -14,6 +14,7 @@ namespace {
 struct Node {
   std::optional<std::size_t> parent;
   MacroId macro;
+  std::size_t depth = 0;
 };
 
 std::vector<MacroId> path_to(const std::vector<Node>& nodes, std::size_t n) {
@@ -37,7 +38,7 @@ std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, Relaxed
                                                   const GreedyLimits& limits) {
   const bool helpful_only = guidance == Guidance::kHelpfulActions;
   std::vector<State> states{initial};
-  std::vector<Node> nodes{{std::nullopt, MacroId{}}};
+  std::vector<Node> nodes{{std::nullopt, MacroId{}, 0}};
   std::unordered_map<State, std::size_t, StateHash> seen{{initial, 0}};
   using Entry = std::tuple<std::uint64_t, std::size_t, std::size_t>;  // h, depth, node
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
@@ -46,8 +47,32 @@ std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, Relaxed
   open.emplace(*h0, 0, 0);
   std::size_t expanded = 0;
   IdVector<MacroId, bool> helpful;
-  while (!open.empty()) {
-    const auto [h, depth, n] = open.top();
+  // The successors helpful actions passed over, for when those run out (the search stays
+  // complete: a train may have to step aside, which no relaxed plan asks for).
+  std::vector<std::pair<std::size_t, MacroId>> passed_over;
+  auto add = [&](std::size_t n, MacroId m) {
+    std::optional<State> next = task.successor(states[n], m);
+    if (!next || seen.count(*next) != 0U) return true;
+    const std::optional<std::uint64_t> hn =
+        helpful_only ? heuristic.relaxed_plan(*next, goals, nullptr) : heuristic.h_add(*next, goals);
+    if (!hn) return true;
+    if (states.size() >= limits.max_states || (limits.work != nullptr && !limits.work->spend())) return false;
+    const std::size_t id = states.size();
+    seen.emplace(*next, id);
+    states.push_back(std::move(*next));
+    nodes.push_back({n, m, nodes[n].depth + 1});
+    open.emplace(*hn, nodes[n].depth + 1, id);
+    return true;
+  };
+  while (!open.empty() || !passed_over.empty()) {
+    if (open.empty()) {
+      for (const auto& [n, m] : passed_over) {
+        if (!add(n, m)) return std::nullopt;
+      }
+      passed_over.clear();
+      continue;
+    }
+    const std::size_t n = std::get<2>(open.top());
     open.pop();
     if (satisfies(states[n], goals)) return path_to(nodes, n);
     if ((++expanded & 63U) == 0 && out_of_limits(limits)) return std::nullopt;
@@ -55,21 +80,21 @@ std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, Relaxed
     if (helpful_only) {
       if (!heuristic.relaxed_plan(states[n], goals, &helpful)) helpful.assign(task.macros().size(), false);
       std::vector<MacroId> preferred;
-      std::copy_if(successors.begin(), successors.end(), std::back_inserter(preferred), [&](MacroId m) { return helpful[m]; });
-      if (!preferred.empty()) successors = std::move(preferred);
+      for (const MacroId m : successors) {
+        if (helpful[m]) {
+          preferred.push_back(m);
+        } else {
+          passed_over.emplace_back(n, m);
+        }
+      }
+      if (!preferred.empty()) {
+        successors = std::move(preferred);
+      } else {
+        passed_over.resize(passed_over.size() - successors.size());
+      }
     }
     for (const MacroId m : successors) {
-      std::optional<State> next = task.successor(states[n], m);
-      if (!next || seen.count(*next) != 0U) continue;
-      const std::optional<std::uint64_t> hn =
-          helpful_only ? heuristic.relaxed_plan(*next, goals, nullptr) : heuristic.h_add(*next, goals);
-      if (!hn) continue;
-      if (states.size() >= limits.max_states || (limits.work != nullptr && !limits.work->spend())) return std::nullopt;
-      const std::size_t id = states.size();
-      seen.emplace(*next, id);
-      states.push_back(std::move(*next));
-      nodes.push_back({n, m});
-      open.emplace(*hn, depth + 1, id);
+      if (!add(n, m)) return std::nullopt;
     }
   }
   return std::nullopt;

@@ -39,7 +39,8 @@ struct GreedyLimits {
 enum class Guidance {
   kAdditive,  // h_add over every successor
   // FF's search: the relaxed plan's size as h, and a state's successors those by its helpful
-  // actions where it has any. Goal groups need it, where every other vehicle's moves leave
+  // actions where it has any; the others are generated once the open list runs dry, so the
+  // search stays complete. Goal groups need it, where every other vehicle's moves leave
   // h_add unchanged; on routes, all goals at once with it give plans with detours (makespans
   // 1.5 to 2 times longer after rescheduling).
   kHelpfulActions,
