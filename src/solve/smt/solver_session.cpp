@@ -49,12 +49,23 @@ z3::check_result SolverSession::check(const z3::expr_vector& assumptions, double
     last_unknown_ = "canceled";
     return z3::unknown;
   }
+  if (lost_from_) restore_assertions();
   set_timeout(std::min(deadline_.remaining(), at_most_seconds));
   ++checks_;
+  z3::expr_vector held = solver_.assertions();
   const z3::check_result r = solver_.check(assumptions);
   if (!options_.dump_smt2.empty()) dump(assumptions);
   last_unknown_ = r == z3::unknown ? solver_.reason_unknown() : std::string();
+  if (r == z3::unknown && solver_.assertions().size() < held.size()) lost_from_ = std::move(held);
   return r;
+}
+
+void SolverSession::restore_assertions() {
+  solver_ = z3::solver(context_, z3::solver::simple());
+  timeout_ms_ = 0;  // set again on the new solver
+  solver_.set(params_);
+  for (const z3::expr& e : *lost_from_) solver_.add(e);
+  lost_from_.reset();
 }
 
 z3::expr SolverSession::guard(const z3::expr& constraint, const std::string& prefix) {

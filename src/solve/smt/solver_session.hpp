@@ -3,11 +3,15 @@
 // One Z3 solver and the checks made on it: each under the time limit (Z3's timeout is per
 // check), counted, with Z3's reason kept when it answers `unknown`, and optionally the formula
 // of the last check dumped. Its parameters (the arithmetic solver, the user's `--z3-param`s)
-// are set here, per solver.
+// are set here, per solver. Z3 4.8 can drop assertions when a check is cut short by its
+// timeout or an interrupt (seen: 121929 assertions, then 33052 after a timed-out check, and the
+// next check's model started an action that never ended): after such a check the solver is
+// rebuilt from the assertions it held before, so no later answer is about a weaker formula.
 
 #include <z3++.h>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "../deadline.hpp"
@@ -38,6 +42,7 @@ class SolverSession {
  private:
   void set_timeout(double remaining_seconds);
   void dump(const z3::expr_vector& assumptions) const;
+  void restore_assertions();
 
   z3::context& context_;
   const SolveOptions& options_;
@@ -48,6 +53,8 @@ class SolverSession {
   std::size_t& checks_;
   std::size_t guards_ = 0;
   std::string last_unknown_;
+  // What the solver held before a check that was cut short and lost some of it.
+  std::optional<z3::expr_vector> lost_from_;
 };
 
 // The Z3 settings that are process-wide (the memory high watermark): set once, on first use,
