@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Installs what the build needs (Debian 12 packages, only those missing), then configures and
-# builds dartplan in build/ (Release, 2 jobs). Sourced or run by run.sh and test.sh.
+# Installs what the build and the tests need (Debian 12 packages, only those missing; GNU parallel
+# for the test of distributed benchmark runs), then configures and builds dartplan in build/
+# (Release, 2 jobs). Sourced or run by run.sh and test.sh.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 packages=(g++ cmake make pkg-config libz3-dev libboost-dev libboost-program-options-dev libfmt-dev
-          libgtest-dev nlohmann-json3-dev python3 python3-matplotlib)
+          libgtest-dev nlohmann-json3-dev python3 python3-matplotlib parallel)
 
 missing=()
 for package in "${packages[@]}"; do
