@@ -22,7 +22,8 @@ ExitCode run_gantt(const std::vector<std::string>& args) {
       {"gantt", "DOMAIN PROBLEM PLAN [--out FILE.svg]",
        "Draws the plan (IPC format, or a POPF/OPTIC log) as an SVG Gantt chart: one row per train,\n"
        "engine and junction (the first argument of each action; a haul shows on the engine's and the\n"
-       "train's rows), bars coloured by action with tooltips, the time axis in minutes.",
+       "train's rows), bars coloured by action name alike in every chart of a domain, with tooltips;\n"
+       "the time axis in minutes for the railway domain, without a unit for others.",
        {"domain", "problem", "plan"}});
   if (!parsed) return ExitCode::kOk;
   const po::variables_map& vm = *parsed;
