@@ -40,7 +40,8 @@ void print_help() {
   std::cout << "\nOptions:\n  -h, --help     show this help (COMMAND --help for a command's)\n"
                "  --version      print the version\n\n"
                "Exit codes: 0 ok, 1 input error, 2 usage error, 3 proven unsolvable,\n"
-               "4 no plan within the limits, 5 internal plan-validation failure, 6 invalid plan.\n";
+               "4 no plan within the limits, 5 internal plan-validation failure, 6 invalid plan\n"
+               "(check-proof: the certificate proves nothing), 70 internal error (a bug).\n";
 }
 
 ExitCode dispatch(const std::vector<std::string>& args) {
