@@ -32,7 +32,7 @@ std::optional<std::vector<std::vector<MacroId>>> separable_solo_plans(const Macr
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const std::vector<ground::Conjunction> goals{ground::Conjunction{groups[g].goals, {}}};
     std::optional<std::vector<MacroId>> plan =
-        greedy_search(task, heuristic, initial, goals, Guidance::kHelpfulActions, limits);
+        greedy_search(task, heuristic, initial, goals, Guidance::kHelpfulActionsOnly, limits);
     if (!plan) return std::nullopt;
     for (const MacroId m : *plan) {
       const ground::GroundAction& action = task.task().action(task.macro(m).action);

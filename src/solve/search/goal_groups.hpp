@@ -27,7 +27,7 @@ std::vector<ObjectGroup> goal_groups(const ground::GroundTask& task, const groun
 
 // Each group's plan on its own from `initial`, if every one moves only its own object: nullopt
 // as soon as one has an action about (first argument) another group's object, or is not found
-// within the limits.
+// by helpful actions alone (kHelpfulActionsOnly) within the limits.
 std::optional<std::vector<std::vector<MacroId>>> separable_solo_plans(const MacroTask& task, RelaxedHeuristic& heuristic,
                                                                        const std::vector<ObjectGroup>& groups,
                                                                        const State& initial, const GreedyLimits& limits);

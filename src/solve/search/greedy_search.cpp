@@ -36,7 +36,8 @@ bool out_of_limits(const GreedyLimits& limits) {
 std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, RelaxedHeuristic& heuristic, const State& initial,
                                                   const std::vector<ground::Conjunction>& goals, Guidance guidance,
                                                   const GreedyLimits& limits) {
-  const bool helpful_only = guidance == Guidance::kHelpfulActions;
+  const bool ff_guided = guidance != Guidance::kAdditive;  // FF's heuristic and its helpful actions
+  const bool keep_the_others = guidance == Guidance::kHelpfulActions;
   std::vector<State> states{initial};
   std::vector<Node> nodes{{std::nullopt, MacroId{}, 0}};
   std::unordered_map<State, std::size_t, StateHash> seen{{initial, 0}};
@@ -54,7 +55,7 @@ std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, Relaxed
     std::optional<State> next = task.successor(states[n], m);
     if (!next || seen.count(*next) != 0U) return true;
     const std::optional<std::uint64_t> hn =
-        helpful_only ? heuristic.relaxed_plan(*next, goals, nullptr) : heuristic.h_add(*next, goals);
+        ff_guided ? heuristic.relaxed_plan(*next, goals, nullptr) : heuristic.h_add(*next, goals);
     if (!hn) return true;
     if (states.size() >= limits.max_states || (limits.work != nullptr && !limits.work->spend())) return false;
     const std::size_t id = states.size();
@@ -77,19 +78,19 @@ std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, Relaxed
     if (satisfies(states[n], goals)) return path_to(nodes, n);
     if ((++expanded & 63U) == 0 && out_of_limits(limits)) return std::nullopt;
     std::vector<MacroId> successors = task.applicable(states[n]);
-    if (helpful_only) {
+    if (ff_guided) {
       if (!heuristic.relaxed_plan(states[n], goals, &helpful)) helpful.assign(task.macros().size(), false);
       std::vector<MacroId> preferred;
       for (const MacroId m : successors) {
         if (helpful[m]) {
           preferred.push_back(m);
-        } else {
+        } else if (keep_the_others) {
           passed_over.emplace_back(n, m);
         }
       }
       if (!preferred.empty()) {
         successors = std::move(preferred);
-      } else {
+      } else if (keep_the_others) {
         passed_over.resize(passed_over.size() - successors.size());
       }
     }

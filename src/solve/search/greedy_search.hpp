@@ -44,6 +44,9 @@ enum class Guidance {
   // h_add unchanged; on routes, all goals at once with it give plans with detours (makespans
   // 1.5 to 2 times longer after rescheduling).
   kHelpfulActions,
+  // The same, but never the others: quick to give up where helpful actions lead nowhere (a
+  // vehicle's solo plan that needs another one moved first), and incomplete.
+  kHelpfulActionsOnly,
 };
 
 std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, RelaxedHeuristic& heuristic, const State& initial,

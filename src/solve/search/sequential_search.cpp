@@ -31,13 +31,16 @@ std::chrono::steady_clock::time_point cap_of(const SequentialSearchLimits& limit
          std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(limits.seconds));
 }
 
-// All goals at once with half the work; then, where the goal is one conjunction, goal group
-// after goal group (goal_groups.hpp) with the rest.
+// All goals at once with a quarter of the work; then, where the goal is one conjunction, goal
+// group after goal group (goal_groups.hpp) with the rest. Where all goals at once get through
+// (the published instances) they do so with a small part of that quarter; where they do not
+// (trains meeting on a line), the groups need the work: a train that must let another pass
+// before it can go costs a failed try.
 std::optional<std::vector<ground::ActionId>> run(const ground::GroundTask& task, const SequentialSearchLimits& limits) {
   const search::MacroTask macros(task);
   search::RelaxedHeuristic heuristic(macros);
   const auto cap = cap_of(limits);
-  search::WorkBudget all_goals = work_share(macros, limits.work / 2);
+  search::WorkBudget all_goals = work_share(macros, limits.work / 4);
   auto with = [&](search::WorkBudget& work) {
     return GreedyLimits{cap, limits.max_states, limits.interrupted, &work, limits.cut_short};
   };
@@ -52,14 +55,14 @@ std::optional<std::vector<ground::ActionId>> run(const ground::GroundTask& task,
   // way follow each other, once rescheduled) — where each group's plan on its own moves only
   // its own object (vehicles with depots of their own). Where they stand in each other's way
   // from the start (trains queued on one track), the goal's own order, which is usually the
-  // order they stand in, is kept. The solo plans get half of the work left.
+  // order they stand in, is kept. The solo plans get a quarter of the work.
   search::WorkBudget solo_work = work_share(macros, limits.work / 4);
   if (const auto solo = search::separable_solo_plans(macros, heuristic, groups, initial, with(solo_work))) {
     std::vector<search::ObjectGroup> reordered;
     for (const std::size_t g : search::least_interfering_order(macros, *solo)) reordered.push_back(groups[g]);
     groups = std::move(reordered);
   }
-  search::WorkBudget rest = work_share(macros, limits.work / 4 + solo_work.left);
+  search::WorkBudget rest = work_share(macros, limits.work / 2 + solo_work.left + all_goals.left);
   const auto whole = search::group_after_group(macros, heuristic, groups, initial, with(rest));
   if (!whole || !macros.reaches(*whole, task.goal)) return std::nullopt;
   return macros.without_useless_actions(*whole);
