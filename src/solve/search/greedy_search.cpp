@@ -46,7 +46,6 @@ std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, Relaxed
   const auto h0 = heuristic.h_add(initial, goals);
   if (!h0) return std::nullopt;
   open.emplace(*h0, 0, 0);
-  std::size_t expanded = 0;
   IdVector<MacroId, bool> helpful;
   // The successors helpful actions passed over, for when those run out (the search stays
   // complete: a train may have to step aside, which no relaxed plan asks for).
@@ -58,6 +57,7 @@ std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, Relaxed
         ff_guided ? heuristic.relaxed_plan(*next, goals, nullptr) : heuristic.h_add(*next, goals);
     if (!hn) return true;
     if (states.size() >= limits.max_states || (limits.work != nullptr && !limits.work->spend())) return false;
+    if ((states.size() & 63U) == 0 && out_of_limits(limits)) return false;
     const std::size_t id = states.size();
     seen.emplace(*next, id);
     states.push_back(std::move(*next));
@@ -76,7 +76,8 @@ std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, Relaxed
     const std::size_t n = std::get<2>(open.top());
     open.pop();
     if (satisfies(states[n], goals)) return path_to(nodes, n);
-    if ((++expanded & 63U) == 0 && out_of_limits(limits)) return std::nullopt;
+    // Every expansion: on large tasks (64 trains) one costs a tenth of a second.
+    if (out_of_limits(limits)) return std::nullopt;
     std::vector<MacroId> successors = task.applicable(states[n]);
     if (ff_guided) {
       if (!heuristic.relaxed_plan(states[n], goals, &helpful)) helpful.assign(task.macros().size(), false);
