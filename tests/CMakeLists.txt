@@ -50,7 +50,8 @@ set_tests_properties(bench.parse PROPERTIES LABELS bench)
 add_test(NAME bench.ground COMMAND ${PROJECT_SOURCE_DIR}/tools/bench-ground.sh ${PROJECT_BINARY_DIR}/bench-results/ground.csv)
 set_tests_properties(bench.ground PROPERTIES LABELS bench)
 
-add_executable(encoding_tests encodings/conformance_test.cpp encodings/feature_table_test.cpp)
+add_executable(encoding_tests encodings/conformance_test.cpp encodings/feature_table_test.cpp
+  encodings/timed_literals_test.cpp)
 target_link_libraries(encoding_tests PRIVATE dartplan_test_support dartplan_solve dartplan_options)
 gtest_discover_tests(encoding_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,6 +1,9 @@
 #include "step_encoding.hpp"
 
 #include <algorithm>
+#include <map>
+
+#include "dartplan/core/time_units.hpp"
 
 namespace dartplan::encodings {
 
@@ -34,6 +37,41 @@ StepEncoding::StepEncoding(const ground::GroundTask& task, z3::context& context,
   last_delete_.assign(task_.atoms.size(), no_touch_);
   makespan_ = new_int("makespan");
   add(makespan_ >= 0);
+  make_timed_events();
+}
+
+// Timed literals grouped by time: those of one time are one event, as the validator applies
+// them at one instant. A time finer than the resolution cannot be met by a plan's unit times.
+void StepEncoding::make_timed_events() {
+  std::map<std::int64_t, ground::EffectList> by_time;
+  for (const ground::TimedInitialLiteral& til : task_.timed_literals) {
+    const std::optional<std::int64_t> units = to_units(til.time, Rounding::kNearest);
+    if (!units || !on_unit_grid(til.time)) {
+      throw UnsupportedTask("a timed initial literal at " + til.time.to_decimal(6) +
+                            " is finer than the plan resolution (0.001)");
+    }
+    ground::EffectList& effects = by_time[*units];
+    (til.literal.positive ? effects.adds : effects.deletes).push_back(til.literal.atom);
+  }
+  for (auto& [time, effects] : by_time) {
+    std::vector<ground::AtomTouch> touches;
+    auto touch = [&](AtomId atom, std::uint8_t role) {
+      for (ground::AtomTouch& t : touches) {
+        if (t.atom == atom) {
+          t.roles |= role;
+          return;
+        }
+      }
+      touches.push_back({atom, role});
+    };
+    for (const AtomId a : effects.adds) touch(a, ground::kAdd);
+    for (const AtomId a : effects.deletes) touch(a, ground::kDelete);
+    timed_events_.push_back({time, std::move(effects), std::move(touches), context_.bool_val(false)});
+  }
+}
+
+const std::vector<ground::AtomTouch>& StepEncoding::touches_of(const Occurrence& o) const {
+  return o.event ? timed_events_[*o.event].touches : touches_by_happening_[o.happening];
 }
 
 z3::expr StepEncoding::any_of(const std::vector<z3::expr>& literals) const {
@@ -77,7 +115,12 @@ std::vector<StepEncoding::Occurrence> StepEncoding::make_occurrences(std::size_t
     const Happening& happening = task_.happening(h);
     if (happening.layer + 1 > k || !durations_[happening.action].usable) continue;
     occurrence_index_[h] = occurrences.size();
-    occurrences.push_back({h, new_bool("x" + std::to_string(h.index()) + suffix), occurrence_time(k, h)});
+    occurrences.push_back({h, new_bool("x" + std::to_string(h.index()) + suffix),
+                           occurrence_time(k, "t" + std::to_string(h.index()) + suffix), std::nullopt});
+  }
+  for (std::size_t e = 0; e < timed_events_.size(); ++e) {
+    occurrences.push_back({HappeningId{}, new_bool("til" + std::to_string(e) + suffix),
+                           occurrence_time(k, "ttil" + std::to_string(e) + suffix), e});
   }
   size_.occurrences += occurrences.size();
   return occurrences;
@@ -89,6 +132,16 @@ std::vector<StepEncoding::Firing> StepEncoding::constrain_occurrences(const std:
                                                                      const State& before) {
   std::vector<Firing> firings;
   for (const Occurrence& o : occurrences) {
+    if (o.event) {
+      // A timed event: at its time, once; it does not end the plan, so the makespan ignores it.
+      TimedEvent& event = timed_events_[*o.event];
+      add(z3::implies(o.x, o.t == context_.int_val(event.time) && !event.occurred));
+      const z3::expr occurred = new_bool("tild" + std::to_string(*o.event) + "_" + std::to_string(steps_));
+      add(occurred == (event.occurred || o.x));
+      event.occurred = occurred;
+      firings.push_back({o.x, &event.effects});
+      continue;
+    }
     const Happening& happening = task_.happening(o.happening);
     const ActionId a = happening.action;
     const ground::UnitDuration& d = durations_[a];
@@ -124,7 +177,7 @@ StepEncoding::StepTouches StepEncoding::collect_touches(const std::vector<Occurr
   StepTouches touches;
   touches.by_atom.resize(task_.atoms.size());
   for (std::size_t i = 0; i < occurrences.size(); ++i) {
-    for (const ground::AtomTouch& t : touches_by_happening_[occurrences[i].happening]) {
+    for (const ground::AtomTouch& t : touches_of(occurrences[i])) {
       if (touches.by_atom[t.atom].empty()) touches.touched.push_back(t.atom);
       touches.by_atom[t.atom].push_back({i, t.roles});
     }
@@ -162,6 +215,7 @@ void StepEncoding::carry_executions(const std::vector<Occurrence>& occurrences, 
   };
   auto time_of = [&](HappeningId h) { return occurrences[*occurrence_index_[h]].t; };
   for (const Occurrence& o : occurrences) {
+    if (o.event) continue;
     const ActionId a = task_.happening(o.happening).action;
     const GroundAction& action = task_.action(a);
     if (!action.durative || seen[a]) continue;
@@ -236,6 +290,7 @@ z3::expr StepEncoding::horizon_literal() {
   for (const z3::expr& running : running_) {
     if (!running.is_false()) all.push_back(!running);
   }
+  for (const TimedEvent& event : timed_events_) all.push_back(event.occurred);
   add(z3::implies(literal, z3::mk_and(all)));
   return literal;
 }
@@ -244,7 +299,7 @@ z3::expr StepEncoding::at_most_actions(std::size_t n) const {
   z3::expr_vector starts(context_);
   for (const std::vector<Occurrence>& step : occurrences_) {
     for (const Occurrence& o : step) {
-      if (task_.happening(o.happening).kind != Happening::Kind::kEnd) starts.push_back(o.x);
+      if (!o.event && task_.happening(o.happening).kind != Happening::Kind::kEnd) starts.push_back(o.x);
     }
   }
   return z3::atmost(starts, static_cast<unsigned>(n));
@@ -254,7 +309,7 @@ std::vector<ScheduledHappening> StepEncoding::schedule(const z3::model& model) c
   std::vector<ScheduledHappening> out;
   for (std::size_t k = 1; k < occurrences_.size(); ++k) {
     for (const Occurrence& o : occurrences_[k]) {
-      if (!model.eval(o.x, true).is_true()) continue;
+      if (o.event || !model.eval(o.x, true).is_true()) continue;
       out.push_back({o.happening, model.eval(o.t, true).get_numeral_int64(), k});
     }
   }

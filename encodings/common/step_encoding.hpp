@@ -4,7 +4,8 @@
 // per step with their conditions and effects, running actions with their start time carried
 // forward, invariants, ε-separation through per-atom last-touch times, the makespan and the
 // goal. Subclasses decide the time variable of an occurrence and which occurrences of a step
-// may happen together. See encodings/parallel/README.md for the formulas.
+// may happen together. Timed initial literals are occurrences too, fixed at their time, each
+// exactly once. See encodings/parallel/README.md for the formulas.
 
 #include <z3++.h>
 
@@ -25,8 +26,10 @@ class StepEncoding : public CountedEncoding {
  public:
   StepEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver, const EncodingOptions& options);
 
-  // Conditional effects at start and at end; no timed literals, no numeric fluents.
-  static Capabilities capabilities() { return {{ground::TaskFeature::kConditionalEffects}, false, false}; }
+  // Conditional effects at start and at end, timed initial literals; no numeric fluents.
+  static Capabilities capabilities() {
+    return {{ground::TaskFeature::kConditionalEffects, ground::TaskFeature::kTimedInitialLiterals}, false, false};
+  }
 
   void add_step() override;
   std::size_t steps() const override { return steps_; }
@@ -37,9 +40,10 @@ class StepEncoding : public CountedEncoding {
 
  protected:
   struct Occurrence {
-    ground::HappeningId happening;
-    z3::expr x;  // it happens at this step
-    z3::expr t;  // when (units)
+    ground::HappeningId happening;  // unless it is a timed event
+    z3::expr x;                     // it happens at this step
+    z3::expr t;                     // when (units)
+    std::optional<std::size_t> event;  // index into timed_events_: the timed literals of one time
   };
   // One occurrence's touch of an atom at the step being built.
   struct Touch {
@@ -52,14 +56,22 @@ class StepEncoding : public CountedEncoding {
     IdVector<ground::AtomId, std::vector<Touch>> by_atom;
   };
 
-  // The time variable of happening `h` at step `k`.
-  virtual z3::expr occurrence_time(std::size_t k, ground::HappeningId h) = 0;
+  // The time of an occurrence at step `k`; `name` names it if it is a variable of its own.
+  virtual z3::expr occurrence_time(std::size_t k, const std::string& name) = 0;
   // Constrains which occurrences of step `k` may happen together.
   virtual void exclude_within_step(std::size_t k, const std::vector<Occurrence>& occurrences,
                                    const StepTouches& touches) = 0;
 
  private:
   using State = IdVector<ground::AtomId, z3::expr>;
+  // The timed initial literals of one time: a happening without conditions, fixed at `time`,
+  // that every plan has once (the validator applies them all, even after the last action).
+  struct TimedEvent {
+    std::int64_t time = 0;  // units
+    ground::EffectList effects;
+    std::vector<ground::AtomTouch> touches;
+    z3::expr occurred;  // it has happened at a step so far
+  };
   // An effect list and the literal with which it fires at the step being built.
   struct Firing {
     z3::expr when;
@@ -68,6 +80,8 @@ class StepEncoding : public CountedEncoding {
 
   z3::expr holds(const ground::Conjunction& c, const State& state) const;
   z3::expr any_of(const std::vector<z3::expr>& literals) const;
+  void make_timed_events();
+  const std::vector<ground::AtomTouch>& touches_of(const Occurrence& o) const;
   std::vector<Occurrence> make_occurrences(std::size_t k);
   std::vector<Firing> constrain_occurrences(const std::vector<Occurrence>& occurrences, const State& before);
   StepTouches collect_touches(const std::vector<Occurrence>& occurrences) const;
@@ -79,6 +93,7 @@ class StepEncoding : public CountedEncoding {
 
   IdVector<ground::ActionId, ground::UnitDuration> durations_;
   IdVector<ground::HappeningId, std::vector<ground::AtomTouch>> touches_by_happening_;
+  std::vector<TimedEvent> timed_events_;  // by time
 
   std::size_t steps_ = 0;
   std::vector<State> states_;                         // by step

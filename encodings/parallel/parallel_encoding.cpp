@@ -2,9 +2,7 @@
 
 namespace dartplan::encodings {
 
-z3::expr ParallelEncoding::occurrence_time(std::size_t k, ground::HappeningId h) {
-  return new_int("t" + std::to_string(h.index()) + "_" + std::to_string(k));
-}
+z3::expr ParallelEncoding::occurrence_time(std::size_t /*k*/, const std::string& name) { return new_int(name); }
 
 // For each atom: any number of occurrences that only read it may share a step, or any number
 // that only add it, or only delete it; one that touches it in two ways excludes all others.

@@ -2,7 +2,7 @@
 
 namespace dartplan::encodings {
 
-z3::expr SequentialEncoding::occurrence_time(std::size_t k, ground::HappeningId /*h*/) {
+z3::expr SequentialEncoding::occurrence_time(std::size_t k, const std::string& /*name*/) {
   if (step_times_.size() < k) {
     const z3::expr time = new_int("T_" + std::to_string(k));
     add(step_times_.empty() ? time >= 0 : time >= step_times_.back());

@@ -16,7 +16,7 @@ class SequentialEncoding : public StepEncoding {
   using StepEncoding::StepEncoding;
 
  protected:
-  z3::expr occurrence_time(std::size_t k, ground::HappeningId h) override;
+  z3::expr occurrence_time(std::size_t k, const std::string& name) override;
   void exclude_within_step(std::size_t k, const std::vector<Occurrence>& occurrences, const StepTouches& touches) override;
 
  private:

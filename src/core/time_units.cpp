@@ -14,6 +14,11 @@ std::optional<std::int64_t> to_units(const Rational& seconds, Rounding rounding)
   return static_cast<std::int64_t>(*v);
 }
 
+bool on_unit_grid(const Rational& seconds) {
+  const std::optional<std::int64_t> down = to_units(seconds, Rounding::kDown);
+  return down && down == to_units(seconds, Rounding::kUp);
+}
+
 std::string units_text(std::int64_t units) {
   const bool negative = units < 0;
   const std::int64_t magnitude = negative ? -units : units;

@@ -18,12 +18,15 @@ namespace dartplan::solve {
 
 namespace {
 
+// Whether the empty plan reaches the goal: in the state after every timed literal (the
+// validator applies them all), by its literals alone.
 bool goal_holds_initially(const ground::GroundTask& task) {
-  IdVector<ground::AtomId, bool> initial(task.atoms.size(), false);
-  for (const ground::AtomId a : task.initial_atoms) initial[a] = true;
+  IdVector<ground::AtomId, bool> state(task.atoms.size(), false);
+  for (const ground::AtomId a : task.initial_atoms) state[a] = true;
+  for (const ground::TimedInitialLiteral& til : task.timed_literals) state[til.literal.atom] = til.literal.positive;
   return std::any_of(task.goal.begin(), task.goal.end(), [&](const ground::Conjunction& c) {
-    return std::all_of(c.literals.begin(), c.literals.end(),
-                       [&](const ground::Literal& l) { return initial[l.atom] == l.positive; });
+    return c.numeric.empty() && std::all_of(c.literals.begin(), c.literals.end(),
+                                            [&](const ground::Literal& l) { return state[l.atom] == l.positive; });
   });
 }
 

@@ -143,9 +143,12 @@ TEST(LowerBound, CountsTimedInitialLiteralsFromTheirTime) {
   const ground::GroundTask task = ground::ground(domain, problem);
   // (ship a) needs the window, open from 10, over all: its end an ε after 10 at the earliest.
   EXPECT_EQ(solve::makespan_lower_bound(task, 1), std::optional<std::int64_t>(10001));
+  // And the plan waits for the window: the bound stays below it.
   solve::SolveObserver quiet;
-  solve::Planner planner(task, {}, quiet, [](const solve::TimedPlan&) { return std::string(); });
-  EXPECT_THROW((void)planner.solve(), encodings::UnsupportedTask);
+  solve::Planner planner(task, {}, quiet, solve::validating_checker(domain, problem, task, Rational(1, 1000)));
+  const solve::SolveResult result = planner.solve();
+  ASSERT_EQ(result.outcome, solve::Outcome::kPlan) << result.reason;
+  EXPECT_EQ(result.plan.makespan, 13001);
 }
 
 // Three trucks must cross one bridge, one at a time: the one-machine bound is the optimum

@@ -18,6 +18,9 @@ enum class Rounding { kNearest, kUp, kDown };
 // `seconds` in units, rounded as asked; nullopt if that does not fit in 64 bits.
 std::optional<std::int64_t> to_units(const Rational& seconds, Rounding rounding);
 
+// Whether `seconds` is a whole number of units (a time a plan's happenings can be at).
+bool on_unit_grid(const Rational& seconds);
+
 // "12.345"
 std::string units_text(std::int64_t units);
 

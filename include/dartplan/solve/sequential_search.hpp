@@ -37,13 +37,14 @@ struct SequentialSearchLimits {
 };
 
 // The actions of a plan in execution order, or nullopt if none was found within the limits.
-// Tasks with conditional effects or numeric fluents are not searched (nullopt).
+// Tasks with conditional effects, numeric fluents or timed literals are not searched (nullopt).
 std::optional<std::vector<ground::ActionId>> find_sequential_plan(const ground::GroundTask& task,
                                                                    const SequentialSearchLimits& limits);
 
 // Where the goal falls into groups by object (goal_groups), the groups planned one after another
 // into one timeline, each around the timed happenings of those before (interleaved_planner.hpp);
 // nullopt if the task has fewer than two groups, cannot be searched, or a group finds no plan.
+// Timed literals are fixed happenings of the timeline; with them, one group is the whole goal.
 std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, std::int64_t epsilon_units,
                                                const SequentialSearchLimits& limits);
 

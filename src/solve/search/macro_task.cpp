@@ -56,7 +56,7 @@ MacroAction make_macro(const ground::GroundTask& task, ground::ActionId id) {
 }  // namespace
 
 bool MacroTask::searchable(const ground::GroundTask& task) {
-  if (!task.timed_literals.empty() || !task.fluents.empty()) return false;
+  if (!task.fluents.empty()) return false;
   for (const ground::Happening& h : task.happenings) {
     if (!h.conditional.empty() || !h.condition.numeric.empty() || !h.effects.numeric.empty()) return false;
   }

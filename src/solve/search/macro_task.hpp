@@ -48,7 +48,8 @@ bool satisfies(const State& s, const std::vector<ground::Conjunction>& goals);
 
 class MacroTask {
  public:
-  // Only for tasks without conditional effects, numeric fluents and timed literals (searchable()).
+  // Only for tasks without conditional effects and numeric fluents (searchable()). Timed literals
+  // are not macros: only the timed searches see them (timeline.hpp).
   explicit MacroTask(const ground::GroundTask& task);
   // Only the actions `keep` takes.
   MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep);

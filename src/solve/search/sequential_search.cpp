@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "dartplan/core/time_units.hpp"
+
 #include "goal_groups.hpp"
 #include "greedy_search.hpp"
 #include "interleaved_planner.hpp"
@@ -72,15 +74,23 @@ std::optional<std::vector<ground::ActionId>> run(const ground::GroundTask& task,
 
 std::optional<std::vector<ground::ActionId>> find_sequential_plan(const ground::GroundTask& task,
                                                                    const SequentialSearchLimits& limits) {
-  if (!search::MacroTask::searchable(task) || task.goal.empty()) return std::nullopt;
+  // Its plans are sequences scheduled afterwards: a timed literal's time is not in them.
+  if (!search::MacroTask::searchable(task) || !task.timed_literals.empty() || task.goal.empty()) return std::nullopt;
   return run(task, limits);
 }
 
 std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, std::int64_t epsilon_units,
                                                const SequentialSearchLimits& limits) {
   if (!search::MacroTask::searchable(task) || task.goal.size() != 1) return std::nullopt;
+  const bool on_grid = std::all_of(task.timed_literals.begin(), task.timed_literals.end(),
+                                   [](const ground::TimedInitialLiteral& til) { return on_unit_grid(til.time); });
+  if (!on_grid) return std::nullopt;
   const std::vector<search::ObjectGroup> groups = search::goal_groups(task, task.goal.front());
-  if (groups.size() < 2) return std::nullopt;
+  // With timed literals this is the only search that sees time: the whole goal as one group is
+  // tried first (a group's own actions may not reach its goal where objects share a vehicle).
+  std::vector<std::vector<search::ObjectGroup>> orders;
+  if (!task.timed_literals.empty()) orders.push_back({search::ObjectGroup{std::nullopt, task.goal.front().literals}});
+  if (groups.size() < 2 && orders.empty()) return std::nullopt;
   // Which group goes first matters as in any prioritized planning: the goal's order, the
   // order in which the groups' solo plans get in each other's way least (followers together),
   // and that one reversed; the shortest plan wins. Each order is planned to its end (its
@@ -88,8 +98,8 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
   // strikes.
   const auto cap = cap_of(limits);
   auto left = [&] { return std::chrono::duration<double>(cap - std::chrono::steady_clock::now()).count(); };
-  std::vector<std::vector<search::ObjectGroup>> orders{groups};
-  {
+  if (groups.size() >= 2) orders.push_back(groups);
+  if (groups.size() >= 2) {
     const search::MacroTask macros(task);
     search::RelaxedHeuristic heuristic(macros);
     search::WorkBudget solo_work = work_share(macros, limits.work / 4);

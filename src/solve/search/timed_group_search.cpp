@@ -40,16 +40,22 @@ class PathOverlay {
     const auto it = executions_.find(id.index());
     return it == executions_.end() ? nullptr : &it->second;
   }
-  // The atoms the path writes, with the value of its last write (by time).
-  std::vector<std::pair<AtomId, bool>> own_state() const {
-    std::vector<std::pair<AtomId, bool>> out;
+  // The atoms the path writes, with its last write of each (by time), by atom.
+  std::vector<std::pair<AtomId, AtomWrite>> last_writes() const {
+    std::vector<std::pair<AtomId, AtomWrite>> out;
     for (const auto& [atom, lists] : by_atom_) {
       if (lists.writes.empty()) continue;
       const auto last = std::max_element(lists.writes.begin(), lists.writes.end(),
                                          [](const AtomWrite& a, const AtomWrite& b) { return a.time < b.time; });
-      out.emplace_back(AtomId{atom}, last->value);
+      out.emplace_back(AtomId{atom}, *last);
     }
-    std::sort(out.begin(), out.end());
+    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    return out;
+  }
+  // The atoms the path writes, with the value of its last write.
+  std::vector<std::pair<AtomId, bool>> own_state() const {
+    std::vector<std::pair<AtomId, bool>> out;
+    for (const auto& [atom, write] : last_writes()) out.emplace_back(atom, write.value);
     return out;
   }
 
@@ -251,7 +257,15 @@ constexpr std::int64_t kRemainingWeight = 1;
 struct Fit {
   std::int64_t start;
   std::vector<Obligation> obligations;
+  bool undone = false;  // a timed literal undoes one of its writes later
 };
+
+bool undone_later(const Timeline& base, const ActionShape& shape, std::int64_t start) {
+  auto undone = [&](const std::vector<std::pair<AtomId, bool>>& writes, std::int64_t at) {
+    return std::any_of(writes.begin(), writes.end(), [&](const auto& w) { return base.undone_by_timed_literal(w.first, at, w.second); });
+  };
+  return undone(shape.start_writes, start) || (shape.durative && undone(shape.end_writes, start + shape.duration));
+}
 
 // The starts ≥ not_before at which the action fits, as safe-interval planning takes them: the
 // earliest of each run of times at which it fits with the same obligations after it (a later
@@ -287,18 +301,28 @@ std::vector<Fit> fits_by_interval(const View& view, ActionId id, std::int64_t no
       in_run = false;
       continue;
     }
-    if (in_run && out.back().obligations == *after) continue;
+    const bool undone = undone_later(base, shape, candidates[i]);
+    if (in_run && out.back().obligations == *after && out.back().undone == undone) continue;
     // A later run that owes more than an earlier one is no better than waiting within it.
     const bool owes_more = !out.empty() && std::includes(after->begin(), after->end(), out.back().obligations.begin(),
                                                          out.back().obligations.end()) &&
                            after->size() > out.back().obligations.size();
     in_run = true;
     if (owes_more) continue;
-    out.push_back({candidates[i], std::move(*after)});
-    if (out.back().obligations.empty()) break;  // nothing later can owe less
+    out.push_back({candidates[i], std::move(*after), undone});
+    // Nothing later can owe less; only a later start can outlast a timed literal.
+    if (out.back().obligations.empty() && !undone) break;
   }
   return out;
 }
+
+// An atom the path wrote last to `value`, and whether a timed literal undoes that later.
+struct ChangedAtom {
+  AtomId atom;
+  bool value;
+  bool overridden;
+  auto operator<=>(const ChangedAtom&) const = default;
+};
 
 // The path's actions start in order but may overlap (a turnout thrown while the train drives):
 // everything they do is in the view, so each is checked against the others as against the
@@ -447,11 +471,16 @@ class GroupSearch {
     const std::int64_t finish = std::max(nodes_[n].finish, fit.start + timeline_.shape(id).duration);
     std::vector<PlacedAction> child_path = path;
     child_path.push_back({id, fit.start});
-    const std::vector<std::pair<AtomId, bool>> own = overlay_of(timeline_, child_path).own_state();
-    // The key: what the path changed for good (a turnout thrown and thrown back is no change).
-    std::vector<std::pair<AtomId, bool>> changed;
-    std::copy_if(own.begin(), own.end(), std::back_inserter(changed),
-                 [&](const auto& w) { return timeline_.value(w.first, fit.start) != w.second; });
+    const PathOverlay overlay = overlay_of(timeline_, child_path);
+    const std::vector<std::pair<AtomId, bool>> own = overlay.own_state();
+    // The key: what the path changed for good (a turnout thrown and thrown back is no change),
+    // and which of its last writes a timed literal undoes later (a goal a timed literal takes
+    // away after the path reached it is not reached).
+    std::vector<ChangedAtom> changed;
+    for (const auto& [atom, write] : overlay.last_writes()) {
+      const bool overridden = timeline_.undone_by_timed_literal(atom, write.time, write.value);
+      if (overridden || timeline_.value(atom, fit.start) != write.value) changed.push_back({atom, write.value, overridden});
+    }
     auto key = std::make_pair(std::move(changed), fit.obligations);
     const auto seen = best_.find(key);
     if (seen != best_.end() && seen->second <= fit.start) return;
@@ -475,7 +504,7 @@ class GroupSearch {
   bool every_successor_ = false;
   // By own state and obligations: the earliest start a node had them with (a later one is
   // dominated: it could have waited).
-  std::map<std::pair<std::vector<std::pair<AtomId, bool>>, std::vector<Obligation>>, std::int64_t> best_;
+  std::map<std::pair<std::vector<ChangedAtom>, std::vector<Obligation>>, std::int64_t> best_;
   using Entry = std::tuple<std::int64_t, std::uint64_t, std::size_t>;  // time + remaining, count, node
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
 };

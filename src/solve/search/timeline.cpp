@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "dartplan/core/time_units.hpp"
+
 namespace dartplan::solve::search {
 
 using ground::AtomId;
@@ -28,11 +30,19 @@ void insert_sorted(std::vector<T>& list, T item) {
 Timeline::Timeline(const ground::GroundTask& task, std::int64_t epsilon_units)
     : task_(task), epsilon_(epsilon_units), shapes_(task.actions.size()), usable_(task.actions.size(), false),
       touches_by_happening_(ground::atom_touches(task)), initial_(task.atoms.size(), false), writes_(task.atoms.size()),
-      needs_(task.atoms.size()), touched_(task.atoms.size()), last_true_(task.atoms.size(), -1),
+      needs_(task.atoms.size()), touched_(task.atoms.size()), timed_writes_(task.atoms.size()), last_true_(task.atoms.size(), -1),
       executions_(task.actions.size()) {
   for (const AtomId a : task.initial_atoms) {
     initial_[a] = true;
     last_true_[a] = kForever;
+  }
+  // Timed literals are writes at fixed times, touching their atom there (the searches take
+  // only literals on the unit grid).
+  for (const ground::TimedInitialLiteral& til : task.timed_literals) {
+    const std::int64_t at = to_units(til.time, Rounding::kNearest).value_or(kForever);
+    add_write(til.literal.atom, {at, til.literal.positive});
+    insert_sorted(timed_writes_[til.literal.atom], AtomWrite{at, til.literal.positive});
+    add_touch(til.literal.atom, {at, til.literal.positive ? ground::kAdd : ground::kDelete});
   }
   const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
   for (const ground::ActionId id : task.actions.ids()) {
@@ -83,6 +93,12 @@ bool Timeline::value(AtomId atom, std::int64_t x) const {
   if (after == list.begin()) return initial_[atom];
   // Writes at one time agree (they would interfere otherwise); the last one stands.
   return std::prev(after)->value;
+}
+
+bool Timeline::undone_by_timed_literal(AtomId atom, std::int64_t x, bool value) const {
+  const std::vector<AtomWrite>& list = timed_writes_[atom];
+  auto after = std::upper_bound(list.begin(), list.end(), x, [](std::int64_t t, const AtomWrite& w) { return t < w.time; });
+  return std::any_of(after, list.end(), [&](const AtomWrite& w) { return w.value != value; });
 }
 
 bool Timeline::true_at_or_after(AtomId atom, std::int64_t x) const { return last_true_[atom] >= x; }

@@ -100,6 +100,9 @@ class Timeline {
   bool value(ground::AtomId atom, std::int64_t x) const;
   // Whether the atom is true in some state at a time ≥ x (for optimistic estimates).
   bool true_at_or_after(ground::AtomId atom, std::int64_t x) const;
+  // Whether a timed literal sets the atom other than `value` after time x: a write at x does
+  // not last (nothing else in the timeline overrides a write without a need saying so).
+  bool undone_by_timed_literal(ground::AtomId atom, std::int64_t x, bool value) const;
   // The needs the placed writes do not meet (the first of each atom and value).
   std::vector<Debt> debts() const;
   // The latest time of a placed happening (0 if none).
@@ -125,6 +128,7 @@ class Timeline {
   IdVector<ground::AtomId, std::vector<AtomWrite>> writes_;
   IdVector<ground::AtomId, std::vector<AtomNeed>> needs_;
   IdVector<ground::AtomId, std::vector<AtomTouchAt>> touched_;
+  IdVector<ground::AtomId, std::vector<AtomWrite>> timed_writes_;  // the timed literals' writes, by time
   IdVector<ground::AtomId, std::int64_t> last_true_;  // the latest state in which it is true; -1: none
   IdVector<ground::ActionId, std::vector<std::pair<std::int64_t, std::int64_t>>> executions_;
   std::vector<TimedStep> steps_;
