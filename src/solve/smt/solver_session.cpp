@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <limits>
+#include <string>
 #include <mutex>
 
 namespace dartplan::solve {
@@ -11,8 +14,14 @@ void configure_z3_process(const SolveOptions& options) {
   static std::once_flag once;
   std::call_once(once, [&] {
     // The high watermark makes Z3 give up (unknown) when it is reached; memory_max_size would
-    // make it throw from deep inside, which crashes Z3 4.8.
-    if (options.memory_limit_mb) z3::set_param("memory_high_watermark", static_cast<int>(*options.memory_limit_mb));
+    // make it throw from deep inside, which crashes Z3 4.8. It is in bytes, an unsigned int:
+    // above 4 GB only the process's address-space limit (the CLI's) holds.
+    constexpr std::uint64_t kMiB = 1024 * 1024;
+    constexpr std::uint64_t kMostBytes = std::numeric_limits<unsigned>::max();
+    if (options.memory_limit_mb && *options.memory_limit_mb <= (kMostBytes + 1) / kMiB) {
+      const std::uint64_t bytes = std::min<std::uint64_t>(*options.memory_limit_mb * kMiB, kMostBytes);
+      z3::set_param("memory_high_watermark", std::to_string(bytes).c_str());
+    }
   });
 }
 
