@@ -73,6 +73,7 @@ gtest_discover_tests(railway_tests DISCOVERY_TIMEOUT 60)
 
 # The benchmark runner and report scripts (tools/bench, tools/report) on a tiny generated suite.
 add_test(NAME tools.bench_and_report COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/bench_report_test.sh $<TARGET_FILE:dartplan>)
+add_test(NAME tools.bench_ipc COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/bench_ipc_test.sh $<TARGET_FILE:dartplan>)
 
 # The command line under faults and bad input (signals, memory limits, garbled plans, options out
 # of range, edge numbers), through the binary CMake built.
