@@ -17,6 +17,7 @@ struct IdVisitor {
   }
   void operator()(Conjunction& c) {
     for (Literal& l : c.literals) atom_fn(l.atom);
+    for (AtomId& a : c.also_read) atom_fn(a);
     for (NumericCondition& n : c.numeric) {
       (*this)(n.lhs);
       (*this)(n.rhs);

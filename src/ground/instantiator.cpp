@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <stdexcept>
 
 #include "dartplan/pddl/errors.hpp"
 #include "term_binding.hpp"
@@ -45,6 +46,7 @@ std::optional<Draft> Instantiator::instantiate(const JoinPlan& plan, std::span<c
   for (const NormalLiteral& literal : plan.action->condition) {
     if (literal.time == TimeSpec::kAtStart && !fold(literal, params, fixed, draft.start.condition)) return std::nullopt;
   }
+  mention(plan, params, TimeSpec::kAtStart, draft.start.condition);
   if (!tidy(draft.start.condition) || !ground_effects(plan, params, fixed, TimeSpec::kAtStart, draft)) return std::nullopt;
 
   // The rest, where it can be grounded.
@@ -56,6 +58,8 @@ std::optional<Draft> Instantiator::instantiate(const JoinPlan& plan, std::span<c
       if (literal.time == TimeSpec::kAtStart) continue;
       whole = whole && fold(literal, params, fixed, *at_time[static_cast<int>(literal.time)]);
     }
+    mention(plan, params, TimeSpec::kOverAll, action.invariant);
+    mention(plan, params, TimeSpec::kAtEnd, draft.end.condition);
     whole = whole && tidy(action.invariant) && tidy(draft.end.condition) &&
             ground_effects(plan, params, fixed, TimeSpec::kAtEnd, draft);
   }
@@ -70,8 +74,35 @@ std::optional<Draft> Instantiator::instantiate(const JoinPlan& plan, std::span<c
   return draft;
 }
 
+// The changing atoms the schema's condition mentions at `time` that `out` does not require:
+// read all the same (NormalAction::mentioned).
+void Instantiator::mention(const JoinPlan& plan, std::span<const std::uint32_t> params, TimeSpec time, Conjunction& out) {
+  for (const NormalLiteral& m : plan.action->mentioned) {
+    if (m.time != time) continue;
+    const std::vector<std::uint32_t> args = bind_terms(m.atom.args, params);
+    if (std::find(args.begin(), args.end(), UINT32_MAX) != args.end()) continue;  // bound in a later stage
+    if (statics_.is_static(m.atom.predicate) || !statics_.may_change(m.atom.predicate, args)) continue;
+    const AtomId atom = intern(m.atom.predicate, args);
+    const bool required = std::any_of(out.literals.begin(), out.literals.end(), [&](const Literal& l) { return l.atom == atom; });
+    if (!required) out.also_read.push_back(atom);
+  }
+}
+
 bool Instantiator::fold(const NormalLiteral& literal, std::span<const std::uint32_t> binding,
                                 const std::optional<Rational>& duration, Conjunction& out) {
+  for (const NormalLiteral& g : literal.guard) {
+    Conjunction none;
+    if (fold(g, binding, duration, none)) {
+      if (!none.empty()) throw std::logic_error("a guard literal did not fold to a constant");
+      continue;
+    }
+    // The guard fails: nothing is required, but a changing atom is still read.
+    if (literal.kind == NormalLiteral::Kind::kAtom && !statics_.is_static(literal.atom.predicate)) {
+      const std::vector<std::uint32_t> args = bind_terms(literal.atom.args, binding);
+      if (statics_.may_change(literal.atom.predicate, args)) out.also_read.push_back(intern(literal.atom.predicate, args));
+    }
+    return true;
+  }
   switch (literal.kind) {
     case NormalLiteral::Kind::kEquals: {
       auto value = [&](const pddl::Term& t) { return t.is_variable() ? binding[t.id] : t.id; };
@@ -179,6 +210,51 @@ bool Instantiator::tidy(Conjunction& c) {
   return true;
 }
 
+namespace {
+
+// Whether every effect is guarded by its own atom's opposite ((when (blocked ?s ?a) (not
+// (blocked ?s ?a))): it changes the atom only where it would change), and every literal guards
+// one: then the effect is the same unconditionally.
+bool self_guarded(const Conjunction& c, const EffectList& effects) {
+  if (!c.numeric.empty() || !effects.numeric.empty()) return false;
+  auto guarded = [&](AtomId atom, bool positive) {
+    return std::find(c.literals.begin(), c.literals.end(), Literal{atom, positive}) != c.literals.end();
+  };
+  for (const AtomId a : effects.deletes) {
+    if (!guarded(a, true)) return false;
+  }
+  for (const AtomId a : effects.adds) {
+    if (!guarded(a, false)) return false;
+  }
+  return c.literals.size() == effects.adds.size() + effects.deletes.size();
+}
+
+void read_too(const Conjunction& c, Conjunction& into) {
+  for (const Literal& l : c.literals) into.also_read.push_back(l.atom);
+  into.also_read.insert(into.also_read.end(), c.also_read.begin(), c.also_read.end());
+}
+
+}  // namespace
+
+// A conditional effect of happening `own` whose condition makes no difference — the statics
+// decided it true (airport's `(forall (?s) (when (is-blocked ?s ..) ..))`), or it is
+// self-guarded — becomes a plain effect of `own`, so the searches take the action; what its
+// condition mentions is still read, by `own` (and by `start` for an end effect's at-start part).
+bool Instantiator::make_plain(ConditionalEffect& c, Happening& own, Happening& start) {
+  if (c.effects.empty() || !c.over_all.literals.empty() || !c.over_all.numeric.empty()) return false;
+  const bool end = &own != &start;
+  Conjunction& now = end ? c.at_end : c.at_start;
+  if (end && !c.at_start.empty()) return false;
+  if (!now.empty() && !self_guarded(now, c.effects)) return false;
+  EffectList& plain = own.effects;
+  plain.adds.insert(plain.adds.end(), c.effects.adds.begin(), c.effects.adds.end());
+  plain.deletes.insert(plain.deletes.end(), c.effects.deletes.begin(), c.effects.deletes.end());
+  read_too(now, own.condition);
+  read_too(c.over_all, own.condition);
+  if (end) read_too(c.at_start, start.condition);
+  return true;
+}
+
 // Grounds the effects that happen at `time` (kAtStart: the start, or an instantaneous action's
 // only happening; kAtEnd: the end) into the draft. False if one has no value.
 bool Instantiator::ground_effects(const JoinPlan& plan, std::span<const std::uint32_t> binding,
@@ -215,6 +291,8 @@ bool Instantiator::ground_effects(const JoinPlan& plan, std::span<const std::uin
       }
     }
     if (g == 0) continue;
+    Happening& own = time == TimeSpec::kAtEnd ? draft.end : draft.start;
+    if (time == TimeSpec::kAtEnd ? make_plain(at_end, own, draft.start) : make_plain(at_start, own, own)) continue;
     if (!at_start.effects.empty()) {
       if (!at_start.over_all.empty() || !at_start.at_end.empty()) {
         throw pddl::UnsupportedFeature(groups[g].condition.front().loc,

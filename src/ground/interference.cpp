@@ -9,6 +9,7 @@ IdVector<HappeningId, std::vector<AtomTouch>> atom_touches(const GroundTask& tas
   auto touch = [&](HappeningId h, AtomId a, std::uint8_t role) { touches[h].push_back({a, role}); };
   auto reads = [&](HappeningId h, const Conjunction& c) {
     for (const Literal& l : c.literals) touch(h, l.atom, kRead);
+    for (const AtomId a : c.also_read) touch(h, a, kRead);
   };
   auto changes = [&](HappeningId h, const EffectList& e) {
     for (const AtomId a : e.adds) touch(h, a, kAdd);

@@ -22,6 +22,7 @@ void mark_variables(const NormalLiteral& l, std::vector<bool>& marks) {
   mark_variables({l.lhs, l.rhs}, marks);
   mark_variables(l.left, marks);
   mark_variables(l.right, marks);
+  for (const NormalLiteral& g : l.guard) mark_variables(g, marks);
 }
 
 void mark_variables(const NormalEffect& e, std::vector<bool>& marks) {
@@ -41,7 +42,8 @@ ParameterUse use_of_parameters(JoinPlan& plan, const StaticInfo& statics) {
   ParameterUse use{std::vector<bool>(plan.num_params, false), std::vector<bool>(plan.num_params, false),
                    std::vector<bool>(plan.num_params, false), {}};
   for (const NormalLiteral& lit : plan.action->condition) {
-    const bool joinable = lit.kind == NormalLiteral::Kind::kAtom && lit.positive;
+    // A guarded literal binds nothing: where its guard fails it is not required.
+    const bool joinable = lit.kind == NormalLiteral::Kind::kAtom && lit.positive && lit.guard.empty();
     AtomSource source = AtomSource::kReached;
     if (joinable && statics.is_static(lit.atom.predicate)) {
       source = AtomSource::kStatic;

@@ -16,12 +16,89 @@ struct Normalizer::Scope {
   bool durative;
 };
 
+namespace {
+
+const std::vector<NormalConjunction> kTrue{NormalConjunction{}};
+const std::vector<NormalConjunction> kFalse{};
+
+void mark_written(const Effect& e, std::vector<bool>& changed) {
+  if (e.kind == Effect::Kind::kAdd || e.kind == Effect::Kind::kDelete) changed[e.atom.predicate.index()] = true;
+  for (const Effect& child : e.children) mark_written(child, changed);
+}
+
+}  // namespace
+
 Normalizer::Normalizer(const pddl::Domain& domain, const pddl::Problem& problem)
-    : domain_(domain), problem_(problem) {
+    : domain_(domain), problem_(problem), changed_predicates_(domain.predicates.size(), false) {
   if (!domain.derived.empty()) {
     throw pddl::UnsupportedFeature(domain.derived.front().loc,
                                    "derived predicates (:derived) are not supported by the grounder");
   }
+  for (const pddl::Action& action : domain.actions) mark_written(action.effect, changed_predicates_);
+  for (const pddl::TimedLiteral& til : problem.timed_literals) changed_predicates_[til.atom.predicate.index()] = true;
+}
+
+bool Normalizer::is_static(const NormalLiteral& literal) const {
+  return literal.kind == NormalLiteral::Kind::kEquals ||
+         (literal.kind == NormalLiteral::Kind::kAtom && !changed_predicates_[literal.atom.predicate.index()]);
+}
+
+// The atoms of changing predicates `c` mentions, quantifiers expanded, at their times.
+void Normalizer::mentions(const Condition& c, TimeSpec time, const Scope& scope, Substitution& subst,
+                          std::vector<NormalLiteral>& out) const {
+  switch (c.kind) {
+    case Condition::Kind::kAtom:
+      if (changed_predicates_[c.atom.predicate.index()]) {
+        NormalLiteral literal;
+        literal.time = time;
+        literal.atom = substitute(c.atom, subst);
+        literal.loc = c.loc;
+        out.push_back(std::move(literal));
+      }
+      return;
+    case Condition::Kind::kTimed:
+      mentions(c.children.front(), c.time, scope, subst, out);
+      return;
+    case Condition::Kind::kExists:
+    case Condition::Kind::kForall: {
+      auto expand = [&](auto& self, std::size_t i) -> void {
+        if (i == c.variables.size()) {
+          mentions(c.children.front(), time, scope, subst, out);
+          return;
+        }
+        const pddl::VariableId v = c.variables[i];
+        for (const pddl::ObjectId o : objects_of(scope.variables[v.index()].types)) {
+          subst[v.index()] = packed(o);
+          self(self, i + 1);
+        }
+        subst[v.index()] = kUnbound;
+      };
+      expand(expand, 0);
+      return;
+    }
+    default:
+      for (const Condition& child : c.children) mentions(child, time, scope, subst, out);
+  }
+}
+
+// `(imply a b)` with `a` a conjunction of static literals and `b` a conjunction: b's literals
+// guarded by a, one conjunct instead of the two variants (not a) and b. Airport's "no other
+// segment this one blocks is occupied" over all segments is 2^n variants otherwise, of which
+// the statics leave one. nullopt where the implication is not of that form.
+std::optional<Normalizer::Dnf> Normalizer::guarded_implication(const Condition& c, TimeSpec time, const Scope& scope,
+                                                              Substitution& subst) const {
+  const Dnf antecedent = condition(c.children[0], false, time, scope, subst);
+  if (antecedent.empty()) return kTrue;  // never holds: nothing is required
+  if (antecedent.size() != 1) return std::nullopt;
+  for (const NormalLiteral& l : antecedent.front()) {
+    if (!is_static(l) || !l.guard.empty()) return std::nullopt;
+  }
+  Dnf consequent = condition(c.children[1], false, time, scope, subst);
+  if (consequent.size() != 1) return std::nullopt;
+  for (NormalLiteral& l : consequent.front()) {
+    l.guard.insert(l.guard.end(), antecedent.front().begin(), antecedent.front().end());
+  }
+  return consequent;
 }
 
 const std::vector<pddl::ObjectId>& Normalizer::objects_of(const std::vector<pddl::TypeId>& types) const {
@@ -42,10 +119,12 @@ std::vector<NormalAction> Normalizer::normalize_action(std::uint32_t schema) con
   std::vector<EffectGroup> groups(1);
   effect(action.effect, TimeSpec::kAtStart, false, 0, scope, subst, groups);
 
+  std::vector<NormalLiteral> mentioned;
+  mentions(action.condition, TimeSpec::kAtStart, scope, subst, mentioned);
   std::vector<NormalAction> variants;
   variants.reserve(dnf.size());
   for (std::size_t i = 0; i < dnf.size(); ++i) {
-    variants.push_back({schema, static_cast<std::uint32_t>(i), dnf[i], groups});
+    variants.push_back({schema, static_cast<std::uint32_t>(i), dnf[i], groups, mentioned});
   }
   return variants;
 }
@@ -95,9 +174,6 @@ pddl::Comparison negation(pddl::Comparison c) {
   return c;  // (not (= a b)) is handled by the caller: a < b or a > b
 }
 
-const std::vector<NormalConjunction> kTrue{NormalConjunction{}};
-const std::vector<NormalConjunction> kFalse{};
-
 }  // namespace
 
 Normalizer::Dnf Normalizer::condition(const Condition& c, bool negated, TimeSpec time, const Scope& scope,
@@ -121,6 +197,9 @@ Normalizer::Dnf Normalizer::condition(const Condition& c, bool negated, TimeSpec
     case Condition::Kind::kNot:
       return condition(c.children.front(), !negated, time, scope, subst);
     case Condition::Kind::kImply: {
+      if (!negated) {
+        if (std::optional<Dnf> guarded = guarded_implication(c, time, scope, subst)) return std::move(*guarded);
+      }
       // a -> b is (or (not a) b); its negation is (and a (not b)).
       Dnf antecedent = condition(c.children[0], !negated, time, scope, subst);
       Dnf consequent = condition(c.children[1], negated, time, scope, subst);

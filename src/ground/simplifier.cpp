@@ -25,6 +25,8 @@ bool fold(Conjunction& c, const AtomFlags& changed, const AtomFlags& initial) {
     }
   }
   c.literals = std::move(kept);
+  // What nothing changes cannot interfere.
+  std::erase_if(c.also_read, [&](AtomId a) { return !changed[a]; });
   return true;
 }
 

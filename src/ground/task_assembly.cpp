@@ -51,6 +51,7 @@ void index_task(GroundTask& task) {
   };
   auto read = [&](const Conjunction& c, HappeningId h) {
     for (const Literal& l : c.literals) readers.emplace_back(l.atom, h);
+    for (const AtomId a : c.also_read) readers.emplace_back(a, h);
     for (const NumericCondition& n : c.numeric) {
       read_expr(read_expr, n.lhs, h);
       read_expr(read_expr, n.rhs, h);

@@ -40,12 +40,11 @@ TEST(BenchmarkGrounding, FirstInstanceOfEveryIpcDomain) {
   const std::string shared = shared_dir();
   if (shared.empty()) GTEST_SKIP() << "../shared is absent";
   // The constructs the grounder rejects, by name: durations that depend on changing fluents
-  // (rovers and zenotravel refuel/recharge to a level), and airport's universally quantified
-  // implications over all segments, whose 3^n alternatives exceed the split limit.
+  // (rovers and zenotravel refuel/recharge to a level). Airport's implications over all
+  // segments, guarded by their static antecedents, no longer split.
   const std::map<std::string, std::string> rejected{
       {"ipc-2002-rovers-time-automatic", "depends on (energy"},
       {"ipc-2002-zenotravel-time-automatic", "depends on (fuel"},
-      {"ipc-2004-airport-temporal-adl", "more than 256 alternatives"},
   };
   std::size_t domains = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(shared) / "benchmarks/ipc")) {

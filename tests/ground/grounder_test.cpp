@@ -9,6 +9,7 @@
 #include <string>
 
 #include "dartplan/ground/grounder.hpp"
+#include "dartplan/ground/interference.hpp"
 #include "dartplan/ground/simplifier.hpp"
 #include "support/pddl_fixtures.hpp"
 
@@ -321,16 +322,56 @@ TEST(Grounder, IndexesAgreeWithTheHappenings) {
   }
 }
 
+// Airport's kind of condition: "no other segment this one blocks is occupied", over all
+// segments. The static antecedent guards the consequent instead of splitting the condition, so
+// the ground action requires exactly the blocked segments free; the others it mentions are still
+// read, as the validator counts every atom a condition mentions (so are the atoms of a
+// disjunct its variant does not need).
+TEST(Grounder, GuardsImplicationsByStaticAntecedentsAndReadsWhatTheyMention) {
+  std::string segments, blocks;
+  for (int i = 0; i < 12; ++i) segments += " s" + std::to_string(i);
+  for (int i = 0; i < 3; ++i) blocks += " (blocks s0 s" + std::to_string(i + 1) + ")";
+  const auto g = ground_text(R"((define (domain apron) (:requirements :typing :adl :durative-actions)
+  (:types segment)
+  (:predicates (blocks ?a ?b - segment) (occupied ?s - segment) (lit) (dark) (at ?s - segment))
+  (:durative-action enter :parameters (?to - segment) :duration (= ?duration 2)
+    :condition (and (over all (forall (?s - segment) (imply (and (blocks ?to ?s) (not (= ?s ?to))) (not (occupied ?s)))))
+                    (at start (or (lit) (dark))))
+    :effect (at end (at ?to)))
+  (:action park :parameters (?s - segment) :precondition () :effect (occupied ?s))
+  (:action switch :parameters () :precondition () :effect (and (lit) (not (dark))))))",
+                             "(define (problem p) (:domain apron) (:objects" + segments + " - segment) (:init (dark)" + blocks +
+                                 ") (:goal (at s0)))");
+  std::vector<const GroundAction*> enters;
+  for (const GroundAction& a : g->task.actions) {
+    if (ground::action_name(g->task, a).starts_with("(enter s0)")) enters.push_back(&a);
+  }
+  ASSERT_EQ(enters.size(), 2U);  // (lit) or (dark): two variants, not 2^12 times that
+  const auto touches = ground::atom_touches(g->task);
+  for (const GroundAction* enter : enters) {
+    EXPECT_EQ(literal_names(g->task, enter->invariant),
+              (std::set<std::string>{"(not (occupied s1))", "(not (occupied s2))", "(not (occupied s3))"}));
+    std::set<std::string> read;
+    for (const ground::AtomTouch& t : touches[enter->start]) {
+      if ((t.roles & ground::kRead) != 0) read.insert(ground::atom_name(g->task, g->task.atom(t.atom)));
+    }
+    for (int i = 0; i < 12; ++i) EXPECT_EQ(read.count("(occupied s" + std::to_string(i) + ")"), 1U) << i;
+    EXPECT_EQ(read.count("(lit)"), 1U);
+    EXPECT_EQ(read.count("(dark)"), 1U);
+  }
+}
+
 TEST(Grounder, SplitsDisjunctionsIntoVariantsAndDropsSubsumedOnes) {
   const auto g = ground_fixture("disjunction");
-  // (prepare a1 s1): (lit s1) or (powered); the variants (lit s1)(lit s1) and (powered)(lit s1)
-  // are subsumed by (lit s1); likewise one variant of (prepare a2 s2) and of (power-up a2 s2).
+  // (prepare a1 s1): (lit s1) or (powered); (imply (key ?s) (lit ?s)) on the static `key` does
+  // not split (its consequent is guarded by it); the variant (powered)(lit s1) of (prepare a2 s2),
+  // where key holds, is subsumed by (lit s2), and so is one variant of (power-up a2 s2).
   std::vector<std::set<std::string>> variants;
   for (const GroundAction& a : g->task.actions) {
     if (ground::action_name(g->task, a) == "(prepare a1 s1)") variants.push_back(literal_names(g->task, g->task.happening(a.start).condition));
   }
   EXPECT_EQ(variants, (std::vector<std::set<std::string>>{{"(lit s1)"}, {"(powered)"}}));
-  EXPECT_EQ(g->stats.dropped_subsumed, 4U);
+  EXPECT_EQ(g->stats.dropped_subsumed, 2U);
 }
 
 }  // namespace

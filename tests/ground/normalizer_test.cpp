@@ -95,18 +95,18 @@ bool holds(const pddl::Condition& c, std::vector<std::uint32_t>& binding, const 
 bool holds(const std::vector<ground::NormalConjunction>& dnf, const std::vector<std::uint32_t>& binding,
            const std::set<std::string>& true_atoms, const pddl::Domain& domain, const pddl::Problem& problem) {
   auto value = [&](const pddl::Term& t) { return t.is_variable() ? binding[t.id] : t.id; };
+  auto truth = [&](const NormalLiteral& l) {
+    if (l.kind == NormalLiteral::Kind::kEquals) return (value(l.lhs) == value(l.rhs)) == l.positive;
+    std::string key = domain.predicates[l.atom.predicate.index()].name;
+    for (const pddl::Term& t : l.atom.args) key += " " + problem.objects[value(t)].name;
+    return (true_atoms.count(key) != 0U) == l.positive;
+  };
   for (const ground::NormalConjunction& conjunction : dnf) {
     bool all = true;
     for (const NormalLiteral& l : conjunction) {
-      bool truth = false;
-      if (l.kind == NormalLiteral::Kind::kEquals) {
-        truth = value(l.lhs) == value(l.rhs);
-      } else {
-        std::string key = domain.predicates[l.atom.predicate.index()].name;
-        for (const pddl::Term& t : l.atom.args) key += " " + problem.objects[value(t)].name;
-        truth = true_atoms.count(key) != 0U;
-      }
-      all = all && truth == l.positive;
+      // A guarded literal is required only where its whole guard holds.
+      const bool required = std::all_of(l.guard.begin(), l.guard.end(), truth);
+      all = all && (!required || truth(l));
     }
     if (all) return true;
   }

@@ -72,6 +72,10 @@ struct NumericEffect {
 struct Conjunction {
   std::vector<Literal> literals;
   std::vector<NumericCondition> numeric;
+  // Atoms the lifted condition mentions but this grounding does not require (an implication's
+  // consequent whose static antecedent is false): still read, for interference, as the validator
+  // (and VAL) count every atom a condition mentions.
+  std::vector<AtomId> also_read;
   bool empty() const { return literals.empty() && numeric.empty(); }
 };
 

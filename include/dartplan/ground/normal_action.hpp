@@ -26,6 +26,10 @@ struct NormalLiteral {
   pddl::Term lhs, rhs;                   // kEquals
   pddl::Comparison comparison = pddl::Comparison::kEqual;  // kCompare (never negated)
   pddl::NumericExpr left, right;         // kCompare
+  // Required only where all of these hold: literals of static predicates and equalities, the
+  // antecedent of an implication (`(imply (is-blocked ?s ..) (not (occupied ?s)))`), decided
+  // once the parameters are bound instead of splitting the condition into two variants.
+  std::vector<NormalLiteral> guard;
   pddl::SourceLoc loc;
 };
 
@@ -56,6 +60,9 @@ struct NormalAction {
   std::uint32_t variant = 0;
   NormalConjunction condition;
   std::vector<EffectGroup> effects;  // effects[0] is the unconditional group
+  // Every atom the schema's condition mentions, at its time, whatever this variant requires: the
+  // validator (and VAL) count them all as read, so the ground action reads them too.
+  std::vector<NormalLiteral> mentioned;
 };
 
 }  // namespace dartplan::ground

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "dartplan/ground/normal_action.hpp"
@@ -43,6 +44,11 @@ class Normalizer {
   void effect(const pddl::Effect& e, pddl::TimeSpec time, bool timed, std::size_t group,
               const Scope& scope, Substitution& subst, std::vector<EffectGroup>& groups) const;
   Dnf conjoin(const Dnf& a, const Dnf& b, const pddl::SourceLoc& loc) const;
+  std::optional<Dnf> guarded_implication(const pddl::Condition& c, pddl::TimeSpec time, const Scope& scope,
+                                         Substitution& subst) const;
+  bool is_static(const NormalLiteral& literal) const;
+  void mentions(const pddl::Condition& c, pddl::TimeSpec time, const Scope& scope, Substitution& subst,
+                std::vector<NormalLiteral>& out) const;
 
   pddl::Term substitute(const pddl::Term& t, const Substitution& subst) const;
   pddl::Atom substitute(const pddl::Atom& a, const Substitution& subst) const;
@@ -52,6 +58,7 @@ class Normalizer {
   const pddl::Domain& domain_;
   const pddl::Problem& problem_;
   mutable std::map<std::vector<pddl::TypeId>, std::vector<pddl::ObjectId>> objects_by_type_;
+  std::vector<bool> changed_predicates_;  // by PredicateId: some effect or timed literal writes it
 };
 
 }  // namespace dartplan::ground
