@@ -65,7 +65,11 @@ z3::check_result SolverSession::check(const z3::expr_vector& assumptions, double
   const z3::check_result r = solver_.check(assumptions);
   if (!options_.dump_smt2.empty()) dump(assumptions);
   last_unknown_ = r == z3::unknown ? solver_.reason_unknown() : std::string();
-  if (r == z3::unknown && solver_.assertions().size() < held.size()) lost_from_ = std::move(held);
+  // After an `unknown`, Z3 4.8.12's solver is not to be trusted: it has dropped assertions
+  // (121929 -> 33052 on a railway twin) and, holding them all, answered sat with a model that
+  // fails validation (airport 4: the bound probe timed out, then `horizon 39: sat` on a plan
+  // whose goal does not hold, 2 runs of 3; with a new solver: 0 of 3).
+  if (r == z3::unknown) lost_from_ = std::move(held);
   return r;
 }
 

@@ -53,7 +53,8 @@ class SolverSession {
   std::size_t& checks_;
   std::size_t guards_ = 0;
   std::string last_unknown_;
-  // What the solver held before a check that was cut short and lost some of it.
+  // What the solver held before a check that was cut short: the next check starts from a new
+  // solver holding it (Z3 4.8.12 leaves a solver unsound after such a check).
   std::optional<z3::expr_vector> lost_from_;
 };
 
