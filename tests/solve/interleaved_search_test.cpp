@@ -99,3 +99,36 @@ TEST(SearchBudget, WorkDecidesAndTheClockOnlyCaps) {
 
 }  // namespace
 }  // namespace dartplan::testing
+
+namespace dartplan::testing {
+namespace {
+
+// Required concurrency, as in IPC 2011 match-cellar: a fuse is mended only while a match burns
+// (over all), one at a time (the hand), and a match burns 5 for two mends of 2. The sequential
+// search cannot do it (a match has burnt out when its action ends); the interleaving search
+// weaves each mend into a burning match, or lights the next one after everything.
+TEST(InterleavedSearch, MendsFusesWhileAMatchBurns) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain cellar) (:requirements :typing :durative-actions)
+  (:types match fuse)
+  (:predicates (handfree) (unused ?m - match) (mended ?f - fuse) (light ?m - match))
+  (:durative-action light_match :parameters (?m - match) :duration (= ?duration 5)
+    :condition (at start (unused ?m))
+    :effect (and (at start (not (unused ?m))) (at start (light ?m)) (at end (not (light ?m)))))
+  (:durative-action mend_fuse :parameters (?f - fuse ?m - match) :duration (= ?duration 2)
+    :condition (and (at start (handfree)) (over all (light ?m)))
+    :effect (and (at start (not (handfree))) (at end (mended ?f)) (at end (handfree))))))");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, R"((define (problem p) (:domain cellar)
+  (:objects m0 m1 m2 - match f0 f1 f2 f3 f4 f5 - fuse)
+  (:init (handfree) (unused m0) (unused m1) (unused m2))
+  (:goal (and (mended f0) (mended f1) (mended f2) (mended f3) (mended f4) (mended f5)))))");
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  EXPECT_FALSE(solve::find_sequential_plan(task, kGenerous));
+  const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(task, 1, kGenerous);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << solve::plan_text(task, *plan);
+  // Three matches, two mends each: no more than 3 matches x 5 plus the gaps.
+  EXPECT_LE(plan->makespan, 15100);
+}
+
+}  // namespace
+}  // namespace dartplan::testing

@@ -52,6 +52,16 @@ class PathOverlay {
     std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     return out;
   }
+  // The atoms the path makes true at some time from x on (a match lit, to burn out later).
+  std::vector<AtomId> true_from(std::int64_t x) const {
+    std::vector<AtomId> out;
+    for (const auto& [atom, lists] : by_atom_) {
+      if (std::any_of(lists.writes.begin(), lists.writes.end(), [&](const AtomWrite& w) { return w.value && w.time >= x; })) {
+        out.push_back(AtomId{atom});
+      }
+    }
+    return out;
+  }
   // The atoms the path writes, with the value of its last write.
   std::vector<std::pair<AtomId, bool>> own_state() const {
     std::vector<std::pair<AtomId, bool>> out;
@@ -417,26 +427,57 @@ class GroupSearch {
     const PathOverlay overlay = overlay_of(timeline_, path);
     const View view(timeline_, overlay);
     if (nodes_[n].obligations.empty() && goal_reached(view, goal_.front().literals)) return path;
-    const State state = estimate_state(timeline_, overlay.own_state(), nodes_[n].start);
+    const State state = estimate(overlay, nodes_[n].start);
     IdVector<MacroId, bool> helpful;
     const std::optional<std::uint64_t> count =
         heuristic_.relaxed_plan(state, goal_, &helpful, RelaxedHeuristic::Marks::kFirstLayer);
     if (!count) return std::nullopt;
-    for (const MacroId m : successors(state, helpful, nodes_[n])) {
-      const ActionId id = macros_.macro(m).action;
-      for (Fit& fit : fits_by_interval(view, id, nodes_[n].start, nodes_[n].obligations, kIntervalsPerAction)) {
-        add_child(n, path, id, std::move(fit), *count);
+    // The second round also tries what the state at the node's own time allows, before its
+    // path's later effects: an action that must run while another does (a fuse mended while
+    // the match lit just before still burns).
+    std::optional<State> now;
+    if (every_successor_) {
+      now = state;
+      for (const AtomId a : timeline_.task().atoms.ids()) {
+        if (view.value(a, nodes_[n].start)) set(*now, a, true);
       }
+    }
+    const std::size_t before = nodes_.size();
+    const std::vector<MacroId> preferred = successors(state, now ? &*now : nullptr, helpful, nodes_[n]);
+    auto try_all = [&](const std::vector<MacroId>& list) {
+      for (const MacroId m : list) {
+        const ActionId id = macros_.macro(m).action;
+        for (Fit& fit : fits_by_interval(view, id, nodes_[n].start, nodes_[n].obligations, kIntervalsPerAction)) {
+          add_child(n, path, id, std::move(fit), *count);
+        }
+      }
+    };
+    try_all(preferred);
+    // In the second round, where none of those fits (the match the relaxed plan picks is burnt
+    // out), every applicable action is tried.
+    if (every_successor_ && nodes_.size() == before) {
+      std::vector<MacroId> rest;
+      for (const MacroId m : macros_.applicable(state)) {
+        if (std::find(preferred.begin(), preferred.end(), m) == preferred.end()) rest.push_back(m);
+      }
+      try_all(rest);
     }
     return std::nullopt;
   }
 
   // FF's helpful actions among the applicable ones, and those that write back what is owed;
   // every applicable one where neither is. In the second round (every_successor_), also those
-  // that touch what the node's action touched: stepping aside, setting the turnout one is at.
-  std::vector<MacroId> successors(const State& state, const IdVector<MacroId, bool>& helpful, const Node& node) const {
+  // that touch what the node's action touched: stepping aside, setting the turnout one is at;
+  // and the ones applicable in `now`, the state at the node's time.
+  std::vector<MacroId> successors(const State& state, const State* now, const IdVector<MacroId, bool>& helpful,
+                                  const Node& node) const {
     const std::vector<Obligation>& owed = node.obligations;
     std::vector<MacroId> all = macros_.applicable(state);
+    if (now != nullptr) {
+      for (const MacroId m : macros_.applicable(*now)) {
+        if (std::find(all.begin(), all.end(), m) == all.end()) all.push_back(m);
+      }
+    }
     auto pays = [&](MacroId m) {
       const ActionShape& shape = timeline_.shape(macros_.macro(m).action);
       auto writes = [&](const Obligation& o, const std::vector<std::pair<AtomId, bool>>& list) {
@@ -484,13 +525,24 @@ class GroupSearch {
     auto key = std::make_pair(std::move(changed), fit.obligations);
     const auto seen = best_.find(key);
     if (seen != best_.end() && seen->second <= fit.start) return;
-    const std::optional<std::int64_t> left = remaining_.time_to_goal(estimate_state(timeline_, own, fit.start), goal_);
+    const std::optional<std::int64_t> left = remaining_.time_to_goal(estimate(overlay, fit.start), goal_);
     if (!left) return;
     best_[std::move(key)] = fit.start;
     // Ties go to fewer actions left (the parent's FF count) and less owed.
     const std::uint64_t count = parent_count + fit.obligations.size();
     nodes_.push_back({n, id, fit.start, finish, std::move(fit.obligations)});
     open_.emplace(finish + kRemainingWeight * *left, count, nodes_.size() - 1);
+  }
+
+  // The state the heuristics see at time x. In the second round it is more optimistic: what the
+  // path makes true at x or later counts, though a later write of its own takes it away (a fuse
+  // can still be mended while the match lit before burns).
+  State estimate(const PathOverlay& overlay, std::int64_t x) const {
+    State s = estimate_state(timeline_, overlay.own_state(), x);
+    if (every_successor_) {
+      for (const AtomId a : overlay.true_from(x)) set(s, a, true);
+    }
+    return s;
   }
 
   static constexpr std::size_t kIntervalsPerAction = 3;
