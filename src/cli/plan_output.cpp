@@ -142,6 +142,13 @@ void PlanOutput::write_no_plan(const ground::GroundTask& task, const solve::Solv
   write_final_json(task, result);
 }
 
+void PlanOutput::write_abandoned(const std::string& why) const {
+  if (!json_) return;
+  nlohmann::json j{{"status", "no plan"}, {"reason", why}, {"plan", nullptr}, {"makespan", nullptr}};
+  if (anytime_) j["event"] = "final";
+  emit(anytime_ ? j.dump() + "\n" : j.dump(2) + "\n", true);
+}
+
 // The answer as one object: indented, or as the last of the --anytime lines.
 void PlanOutput::write_final_json(const ground::GroundTask& task, const solve::SolveResult& result) const {
   nlohmann::json j = to_json(task, result);

@@ -28,6 +28,9 @@ class PlanOutput {
   // Without a plan (unsolvable, none within the limits): with --json, the status object (plan
   // and makespan null, status, reason, bound, statistics); in IPC format, nothing.
   void write_no_plan(const ground::GroundTask& task, const solve::SolveResult& result) const;
+  // With --json, the answer when the solver was abandoned before any plan: status and reason
+  // only (its statistics are not known then).
+  void write_abandoned(const std::string& why) const;
   // An improvement, if streaming (--anytime); safe to call from the planner's thread.
   void write_improvement(const ground::GroundTask& task, const solve::TimedPlan& plan, const std::string& found_by,
                          double seconds) const;

@@ -181,6 +181,7 @@ void write_certificate(const std::string& path, const solve::SolveResult& result
 ExitCode print_best(const SolveJob& job, const PlanOutput& output, const std::string& why) {
   const std::optional<solve::SolveResult> best = job.progress.best();
   if (!best) {
+    output.write_abandoned(why);  // --json answers with an object even so
     std::cerr << "no plan: " << why << "\n";
     return ExitCode::kNoPlanInLimits;
   }

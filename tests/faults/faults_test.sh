@@ -59,6 +59,12 @@ for limit in "" "--memory-limit 4096" "--memory-limit 8000"; do
   grep -q '^10.001: (ship) \[3.000\]' "$dir/out" || fail "the formula alone with '$limit': $(cat "$dir/out") $(tail -c 200 "$dir/err")"
 done
 
+# --json answers with an object even when the busy solver is abandoned at the limit, no plan.
+run "$dartplan" solve "$domain" "$dir/route8.pddl" --no-search --time-limit 2 --json -q
+expect "--json, abandoned without a plan" 4
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["status"] == "no plan" and j["plan"] is None and j["reason"], j' "$dir/out" ||
+  fail "--json, abandoned without a plan: $(head -c 300 "$dir/out")"
+
 # --out that cannot be written is refused before solving, with the system's reason.
 run "$dartplan" solve "$domain" "$example" --out /nonexistent/dir/x.plan
 expect "--out into a missing folder" 1
