@@ -52,14 +52,14 @@ class Instantiator {
   std::optional<Draft> instantiate(const JoinPlan& plan, std::span<const std::uint32_t> params, InstanceMode mode);
 
   // Folds one literal under `binding` into `out`. False if it makes `out` unsatisfiable.
-  static bool make_plain(ConditionalEffect& c, Happening& own, Happening& start);
-  void mention(const JoinPlan& plan, std::span<const std::uint32_t> params, pddl::TimeSpec time, Conjunction& out);
   bool fold(const NormalLiteral& literal, std::span<const std::uint32_t> binding,
             const std::optional<Rational>& duration, Conjunction& out);
   ExpressionGrounder& expressions() { return expressions_; }
   const std::vector<GroundingWarning>& warnings() const { return warnings_; }
 
  private:
+  static bool make_plain(ConditionalEffect& c, Happening& own, Happening& start);
+  void mention(const JoinPlan& plan, std::span<const std::uint32_t> params, pddl::TimeSpec time, Conjunction& out);
   std::optional<DurationBounds> duration(const JoinPlan& plan, std::span<const std::uint32_t> binding);
   // Sorts a conjunction's literals and drops repeats; false if it holds an atom and its negation.
   static bool tidy(Conjunction& c);

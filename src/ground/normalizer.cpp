@@ -1,5 +1,6 @@
 #include "dartplan/ground/normalizer.hpp"
 
+#include <functional>
 #include <string>
 
 #include "dartplan/pddl/errors.hpp"
@@ -43,6 +44,25 @@ bool Normalizer::is_static(const NormalLiteral& literal) const {
          (literal.kind == NormalLiteral::Kind::kAtom && !changed_predicates_[literal.atom.predicate.index()]);
 }
 
+// Binds `variables` to every tuple of objects of their types in turn and calls `visit`, until it
+// returns false; false then. The variables are unbound again afterwards.
+bool Normalizer::for_each_binding(const std::vector<pddl::VariableId>& variables, const Scope& scope, Substitution& subst,
+                                  const std::function<bool()>& visit) const {
+  auto expand = [&](auto& self, std::size_t i) -> bool {
+    if (i == variables.size()) return visit();
+    const pddl::VariableId v = variables[i];
+    bool go_on = true;
+    for (const pddl::ObjectId o : objects_of(scope.variables[v.index()].types)) {
+      subst[v.index()] = packed(o);
+      go_on = self(self, i + 1);
+      if (!go_on) break;
+    }
+    subst[v.index()] = kUnbound;
+    return go_on;
+  };
+  return expand(expand, 0);
+}
+
 // The atoms of changing predicates `c` mentions, quantifiers expanded, at their times.
 void Normalizer::mentions(const Condition& c, TimeSpec time, const Scope& scope, Substitution& subst,
                           std::vector<NormalLiteral>& out) const {
@@ -60,22 +80,12 @@ void Normalizer::mentions(const Condition& c, TimeSpec time, const Scope& scope,
       mentions(c.children.front(), c.time, scope, subst, out);
       return;
     case Condition::Kind::kExists:
-    case Condition::Kind::kForall: {
-      auto expand = [&](auto& self, std::size_t i) -> void {
-        if (i == c.variables.size()) {
-          mentions(c.children.front(), time, scope, subst, out);
-          return;
-        }
-        const pddl::VariableId v = c.variables[i];
-        for (const pddl::ObjectId o : objects_of(scope.variables[v.index()].types)) {
-          subst[v.index()] = packed(o);
-          self(self, i + 1);
-        }
-        subst[v.index()] = kUnbound;
-      };
-      expand(expand, 0);
+    case Condition::Kind::kForall:
+      for_each_binding(c.variables, scope, subst, [&] {
+        mentions(c.children.front(), time, scope, subst, out);
+        return true;
+      });
       return;
-    }
     default:
       for (const Condition& child : c.children) mentions(child, time, scope, subst, out);
   }
@@ -259,25 +269,15 @@ Normalizer::Dnf Normalizer::condition(const Condition& c, bool negated, TimeSpec
 Normalizer::Dnf Normalizer::quantified(const Condition& c, bool conjunctive, bool negated, TimeSpec time,
                                        const Scope& scope, Substitution& subst) const {
   Dnf result = conjunctive ? kTrue : kFalse;
-  auto expand = [&](auto& self, std::size_t i) -> void {
-    if (i == c.variables.size()) {
-      Dnf part = condition(c.children.front(), negated, time, scope, subst);
-      if (conjunctive) {
-        result = conjoin(result, part, c.loc);
-      } else {
-        append(result, std::move(part), c.loc);
-      }
-      return;
+  for_each_binding(c.variables, scope, subst, [&] {
+    Dnf part = condition(c.children.front(), negated, time, scope, subst);
+    if (conjunctive) {
+      result = conjoin(result, part, c.loc);
+    } else {
+      append(result, std::move(part), c.loc);
     }
-    const pddl::VariableId v = c.variables[i];
-    for (const pddl::ObjectId o : objects_of(scope.variables[v.index()].types)) {
-      subst[v.index()] = packed(o);
-      self(self, i + 1);
-      if (conjunctive && result.empty()) break;  // already false
-    }
-    subst[v.index()] = kUnbound;
-  };
-  expand(expand, 0);
+    return !(conjunctive && result.empty());  // already false
+  });
   return result;
 }
 
@@ -312,23 +312,12 @@ void Normalizer::effect(const Effect& e, TimeSpec time, bool timed, std::size_t 
     case Effect::Kind::kTimed:
       for (const Effect& child : e.children) effect(child, e.time, true, group, scope, subst, groups);
       return;
-    case Effect::Kind::kForall: {
-      const Effect& body = e.children.front();
-      auto expand = [&](auto& self, std::size_t i) -> void {
-        if (i == e.variables.size()) {
-          effect(body, time, timed, group, scope, subst, groups);
-          return;
-        }
-        const pddl::VariableId v = e.variables[i];
-        for (const pddl::ObjectId o : objects_of(scope.variables[v.index()].types)) {
-          subst[v.index()] = packed(o);
-          self(self, i + 1);
-        }
-        subst[v.index()] = kUnbound;
-      };
-      expand(expand, 0);
+    case Effect::Kind::kForall:
+      for_each_binding(e.variables, scope, subst, [&] {
+        effect(e.children.front(), time, timed, group, scope, subst, groups);
+        return true;
+      });
       return;
-    }
     case Effect::Kind::kWhen: {
       const Dnf guard = condition(e.condition, false, time, scope, subst);
       for (const NormalConjunction& disjunct : guard) {

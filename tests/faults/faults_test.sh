@@ -47,14 +47,9 @@ printed_plan_valid "memory limit 20 MB after a plan" "$dir/route8.pddl"
 
 # A generous memory limit changes nothing: Z3 decides the same (its watermark is in bytes; 4096
 # taken as bytes made every check give up at once). The formula alone, no search.
-cat > "$dir/window-domain.pddl" <<'PDDL'
-(define (domain window) (:requirements :durative-actions :timed-initial-literals)
-  (:predicates (open) (shipped))
-  (:durative-action ship :parameters () :duration (= ?duration 3) :condition (over all (open)) :effect (at end (shipped))))
-PDDL
-echo "(define (problem p) (:domain window) (:init (at 10 (open)) (at 20 (not (open)))) (:goal (shipped)))" > "$dir/window.pddl"
+window="$root/tests/fixtures/solve/window"
 for limit in "" "--memory-limit 4096" "--memory-limit 8000"; do
-  run "$dartplan" solve "$dir/window-domain.pddl" "$dir/window.pddl" --no-search --time-limit 20 $limit
+  run "$dartplan" solve "$window-domain.pddl" "$window-problem.pddl" --no-search --time-limit 20 $limit
   expect "the formula alone with '$limit'" 0
   grep -q '^10.001: (ship) \[3.000\]' "$dir/out" || fail "the formula alone with '$limit': $(cat "$dir/out") $(tail -c 200 "$dir/err")"
 done

@@ -12,12 +12,8 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 suite="$work/ipc"
 mkdir -p "$suite/window/instances" "$suite/per-instance/domains" "$suite/per-instance/instances" "$suite/tank/instances"
-cat > "$suite/window/domain.pddl" <<'PDDL'
-(define (domain window) (:requirements :durative-actions :timed-initial-literals)
-  (:predicates (open) (shipped))
-  (:durative-action ship :parameters () :duration (= ?duration 3) :condition (over all (open)) :effect (at end (shipped))))
-PDDL
-echo "(define (problem p1) (:domain window) (:init (at 10 (open)) (at 20 (not (open)))) (:goal (shipped)))" > "$suite/window/instances/instance-1.pddl"
+cp "$root/tests/fixtures/solve/window-domain.pddl" "$suite/window/domain.pddl"
+cp "$root/tests/fixtures/solve/window-problem.pddl" "$suite/window/instances/instance-1.pddl"
 echo "(define (problem p2) (:domain window) (:init (open) (at 2 (not (open)))) (:goal (shipped)))" > "$suite/window/instances/instance-2.pddl"
 for k in 1 2; do
   cat > "$suite/per-instance/domains/domain-$k.pddl" <<PDDL

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <vector>
@@ -47,6 +48,8 @@ class Normalizer {
   std::optional<Dnf> guarded_implication(const pddl::Condition& c, pddl::TimeSpec time, const Scope& scope,
                                          Substitution& subst) const;
   bool is_static(const NormalLiteral& literal) const;
+  bool for_each_binding(const std::vector<pddl::VariableId>& variables, const Scope& scope, Substitution& subst,
+                        const std::function<bool()>& visit) const;
   void mentions(const pddl::Condition& c, pddl::TimeSpec time, const Scope& scope, Substitution& subst,
                 std::vector<NormalLiteral>& out) const;
 

@@ -30,7 +30,7 @@ std::optional<std::vector<std::vector<MacroId>>> separable_solo_plans(const Macr
   }
   std::vector<std::vector<MacroId>> out;
   for (std::size_t g = 0; g < groups.size(); ++g) {
-    const std::vector<ground::Conjunction> goals{ground::Conjunction{groups[g].goals, {}}};
+    const std::vector<ground::Conjunction> goals{ground::Conjunction{groups[g].goals, {}, {}}};
     std::optional<std::vector<MacroId>> plan =
         greedy_search(task, heuristic, initial, goals, Guidance::kHelpfulActionsOnly, limits);
     if (!plan) return std::nullopt;

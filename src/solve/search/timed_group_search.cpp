@@ -392,7 +392,7 @@ class GroupSearch {
   GroupSearch(const Timeline& timeline, const MacroTask& macros, RelaxedHeuristic& heuristic, RelaxedDuration& remaining,
               const std::vector<ground::Literal>& goals)
       : timeline_(timeline), macros_(macros), heuristic_(heuristic), remaining_(remaining),
-        goal_{ground::Conjunction{goals, {}}} {}
+        goal_{ground::Conjunction{goals, {}, {}}} {}
 
   // With helpful actions first; where that runs out of nodes (a train that must step aside
   // into a siding its relaxed plan does not need), again with every applicable action.
@@ -513,7 +513,6 @@ class GroupSearch {
     std::vector<PlacedAction> child_path = path;
     child_path.push_back({id, fit.start});
     const PathOverlay overlay = overlay_of(timeline_, child_path);
-    const std::vector<std::pair<AtomId, bool>> own = overlay.own_state();
     // The key: what the path changed for good (a turnout thrown and thrown back is no change),
     // and which of its last writes a timed literal undoes later (a goal a timed literal takes
     // away after the path reached it is not reached).
