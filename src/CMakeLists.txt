@@ -30,6 +30,7 @@ add_library(dartplan_ground
   ground/ground_task.cpp
   ground/grounder.cpp
   ground/instantiator.cpp
+  ground/fluent_values.cpp
   ground/interference.cpp
   ground/join_plan.cpp
   ground/normalizer.cpp

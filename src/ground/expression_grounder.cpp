@@ -44,14 +44,6 @@ std::vector<GroundFluent> ExpressionGrounder::fluents() const {
   return out;
 }
 
-const pddl::FunctionTerm* ExpressionGrounder::first_changing_fluent(const pddl::NumericExpr& expr) const {
-  if (expr.kind == Kind::kFluent && !statics_.is_static(expr.fluent.function)) return &expr.fluent;
-  for (const pddl::NumericExpr& arg : expr.args) {
-    if (const pddl::FunctionTerm* found = first_changing_fluent(arg)) return found;
-  }
-  return nullptr;
-}
-
 std::string ExpressionGrounder::term_text(const pddl::FunctionTerm& term, std::span<const std::uint32_t> binding) const {
   std::string text = "(" + domain_.functions[term.function.index()].name;
   for (const std::uint32_t o : bind_terms(term.args, binding)) {

@@ -29,8 +29,6 @@ class ExpressionGrounder {
                 const std::optional<Rational>& duration) const;
 
   FluentId fluent(pddl::FunctionId function, std::span<const std::uint32_t> args);
-  // The first changing fluent `expr` mentions, as its function term, if any.
-  const pddl::FunctionTerm* first_changing_fluent(const pddl::NumericExpr& expr) const;
   // "(distance a b)" for a function term under a binding.
   std::string term_text(const pddl::FunctionTerm& term, std::span<const std::uint32_t> binding) const;
 

@@ -42,7 +42,10 @@ struct IdVisitor {
     }
   }
   void operator()(GroundTask& task) {
-    for (GroundAction& a : task.actions) (*this)(a.invariant);
+    for (GroundAction& a : task.actions) {
+      (*this)(a.invariant);
+      for (StateDuration& d : a.duration.by_state) (*this)(d.value);
+    }
     for (Happening& h : task.happenings) (*this)(h);
     for (AtomId& a : task.initial_atoms) atom_fn(a);
     for (TimedInitialLiteral& til : task.timed_literals) atom_fn(til.literal.atom);

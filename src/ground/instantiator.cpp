@@ -136,6 +136,11 @@ bool Instantiator::fold(const NormalLiteral& literal, std::span<const std::uint3
 
 namespace {
 
+bool mentions_duration(const GroundExpr& e) {
+  return e.kind == GroundExpr::Kind::kDuration ||
+         std::any_of(e.args.begin(), e.args.end(), [](const GroundExpr& arg) { return mentions_duration(arg); });
+}
+
 // Plans are timed in thousandths in 64-bit integers (core/time_units.hpp): a duration beyond
 // 10^12 s leaves no room for a plan's sums, and a fixed one below half a thousandth would be
 // printed as 0.001, which VAL's doubles reject. Both are named, with the constraint's position.
@@ -176,15 +181,20 @@ std::optional<DurationBounds> Instantiator::duration(const JoinPlan& plan,
     return std::optional<DurationBounds>{};
   };
   for (const pddl::DurationConstraint& constraint : schema.duration) {
-    if (const pddl::FunctionTerm* fluent = expressions_.first_changing_fluent(constraint.value)) {
-      throw pddl::UnsupportedFeature(
-          constraint.loc, "the duration of " + name() + " depends on " + expressions_.term_text(*fluent, binding) +
-                              ", which effects change; only durations of static functions are supported");
-    }
-    const auto value = expressions_.ground(constraint.value, binding, std::nullopt);
+    auto value = expressions_.ground(constraint.value, binding, std::nullopt);
     if (!value.expr) return drop(constraint, "is undefined", value.why_undefined);
-    if (!value.expr->is_constant()) {
+    if (mentions_duration(*value.expr)) {
       throw pddl::UnsupportedFeature(constraint.loc, "the duration of " + name() + " refers to ?duration itself");
+    }
+    if (!value.expr->is_constant()) {
+      // On fluents the plan changes: read when the action starts. An end's constraint would need
+      // the duration before the state it is read in exists.
+      if (constraint.time == pddl::TimeSpec::kAtEnd) {
+        throw pddl::UnsupportedFeature(constraint.loc, "the at-end duration constraint of " + name() +
+                                                           " depends on fluents the plan changes");
+      }
+      bounds.by_state.push_back({constraint.comparison, std::move(*value.expr), constraint.loc});
+      continue;
     }
     const Rational& v = value.expr->constant;
     check_time_range(constraint, v, name);

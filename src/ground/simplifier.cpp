@@ -99,18 +99,33 @@ void fold_goal(GroundTask& task, const AtomFlags& changed, const AtomFlags& init
 }
 
 // The live actions that can matter to the goal: backwards from it, those that add an atom needed
-// true or delete one needed false, and what their conditions need in turn.
+// true or delete one needed false, or write a fluent a needed condition, duration or fluent's
+// update reads (a recharge that only raises energy is what later moves need), and what their
+// conditions need in turn.
 ActionFlags relevant_actions(const GroundTask& task, const ActionFlags& alive) {
   AtomFlags need_true(task.atoms.size(), false);
   AtomFlags need_false(task.atoms.size(), false);
+  IdVector<FluentId, bool> need_fluent(task.fluents.size(), false);
   ActionFlags relevant(task.actions.size(), false);
   std::vector<AtomId> work;
+  std::vector<FluentId> fluent_work;
+  auto need_expr = [&](auto& self, const GroundExpr& e) -> void {
+    if (e.kind == GroundExpr::Kind::kFluent && !need_fluent[e.fluent]) {
+      need_fluent[e.fluent] = true;
+      fluent_work.push_back(e.fluent);
+    }
+    for (const GroundExpr& arg : e.args) self(self, arg);
+  };
   auto need = [&](const Conjunction& c) {
     for (const Literal& l : c.literals) {
       AtomFlags& set = l.positive ? need_true : need_false;
       if (set[l.atom]) continue;
       set[l.atom] = true;
       work.push_back(l.atom);
+    }
+    for (const NumericCondition& n : c.numeric) {
+      need_expr(need_expr, n.lhs);
+      need_expr(need_expr, n.rhs);
     }
   };
   for (const Conjunction& disjunct : task.goal) need(disjunct);
@@ -120,6 +135,7 @@ ActionFlags relevant_actions(const GroundTask& task, const ActionFlags& alive) {
     relevant[a] = true;
     const GroundAction& action = task.action(a);
     need(action.invariant);
+    for (const StateDuration& d : action.duration.by_state) need_expr(need_expr, d.value);
     for_each_happening(task, action, [&](const Happening& happening) {
       need(happening.condition);
       for (const ConditionalEffect& c : happening.conditional) {
@@ -129,7 +145,24 @@ ActionFlags relevant_actions(const GroundTask& task, const ActionFlags& alive) {
       }
     });
   };
-  while (!work.empty()) {
+  while (!work.empty() || !fluent_work.empty()) {
+    if (!fluent_work.empty()) {
+      const FluentId fluent = fluent_work.back();
+      fluent_work.pop_back();
+      for (const HappeningId h : task.fluent_writers[fluent]) {
+        make_relevant(h);
+        // The new value is computed from what the update reads.
+        auto reads_into = [&](const EffectList& effects) {
+          for (const NumericEffect& n : effects.numeric) {
+            if (n.fluent == fluent) need_expr(need_expr, n.value);
+          }
+        };
+        const Happening& happening = task.happening(h);
+        reads_into(happening.effects);
+        for (const ConditionalEffect& c : happening.conditional) reads_into(c.effects);
+      }
+      continue;
+    }
     const AtomId atom = work.back();
     work.pop_back();
     if (need_true[atom]) {

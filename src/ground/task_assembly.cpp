@@ -69,6 +69,7 @@ void index_task(GroundTask& task) {
     // The invariant is read at both ends, as the validator counts it.
     read(action.invariant, action.start);
     if (action.durative) read(action.invariant, action.end);
+    for (const StateDuration& d : action.duration.by_state) read_expr(read_expr, d.value, action.start);
     for (const HappeningId h : {action.start, action.end}) {
       const Happening& happening = task.happening(h);
       read(happening.condition, h);

@@ -11,13 +11,15 @@ const char* to_string(TaskFeature feature) {
     case TaskFeature::kNumericFluents: return "numeric fluents";
     case TaskFeature::kConditionalEffects: return "conditional effects";
     case TaskFeature::kConditionalOverAll: return "'over all' conditions of conditional effects";
+    case TaskFeature::kStateDurations: return "durations on fluents the plan changes";
   }
   return "?";
 }
 
 const std::vector<TaskFeature>& all_task_features() {
   static const std::vector<TaskFeature> kAll{TaskFeature::kTimedInitialLiterals, TaskFeature::kNumericFluents,
-                                             TaskFeature::kConditionalEffects, TaskFeature::kConditionalOverAll};
+                                             TaskFeature::kConditionalEffects, TaskFeature::kConditionalOverAll,
+                                             TaskFeature::kStateDurations};
   return kAll;
 }
 
@@ -46,6 +48,12 @@ std::vector<FeatureUse> task_features(const GroundTask& task) {
   for (const GroundAction& action : task.actions) {
     const auto name = [&] { return action_name(task, action); };
     if (!action.invariant.numeric.empty()) note(TaskFeature::kNumericFluents, name);
+    if (action.duration.depends_on_state()) {
+      note(TaskFeature::kStateDurations, [&] {
+        const pddl::SourceLoc& loc = action.duration.by_state.front().loc;
+        return name() + (loc.known() ? ", " + loc.file->path + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.col) : "");
+      });
+    }
     for (const HappeningId id : {action.start, action.end}) {
       const Happening& h = task.happening(id);
       if (numeric(h)) note(TaskFeature::kNumericFluents, name);

@@ -81,10 +81,14 @@ void happening_text(const GroundTask& task, const ground::Happening& h, const ch
   }
 }
 
-std::string duration_text(const ground::DurationBounds& d) {
+std::string duration_text(const GroundTask& task, const ground::DurationBounds& d) {
   if (d.fixed()) return exact_text(*d.lower);
-  return "[" + (d.lower ? exact_text(*d.lower) : std::string("0")) + ", " +
-         (d.upper ? exact_text(*d.upper) : std::string("inf")) + "]";
+  std::string text = "[" + (d.lower ? exact_text(*d.lower) : std::string("0")) + ", " +
+                     (d.upper ? exact_text(*d.upper) : std::string("inf")) + "]";
+  for (const ground::StateDuration& s : d.by_state) {
+    text += fmt::format(" ({} ?duration {}) at start", pddl::to_string(s.comparison), expr_text(task, s.value));
+  }
+  return text;
 }
 
 std::string megabytes(std::size_t bytes) { return fmt::format("{:.1f} MB", static_cast<double>(bytes) / 1e6); }
@@ -113,7 +117,7 @@ std::string format_ground_task(const GroundTask& task) {
   for (const ground::GroundAction& action : task.actions) {
     out += "  " + ground::action_name(task, action);
     if (action.variant != 0) out += fmt::format("  variant {}", action.variant);
-    if (action.durative) out += "  duration " + duration_text(action.duration);
+    if (action.durative) out += "  duration " + duration_text(task, action.duration);
     out += "\n";
     if (!action.durative) {
       happening_text(task, task.happening(action.start), "instant", out);

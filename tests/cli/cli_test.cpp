@@ -157,14 +157,14 @@ TEST(Cli, GroundExitsThreeWhenTheGoalIsUnreachable) {
 }
 
 TEST(Cli, GroundNamesAnUnsupportedConstructWithItsPosition) {
-  const std::string domain = write_temp("domain.pddl", R"((define (domain d) (:requirements :durative-actions :numeric-fluents)
+  const std::string domain = write_temp("domain.pddl", R"((define (domain d) (:requirements :durative-actions :numeric-fluents :duration-inequalities)
   (:predicates (q)) (:functions (fuel))
-  (:durative-action burn :parameters () :duration (= ?duration (fuel)) :condition (at start (q))
+  (:durative-action burn :parameters () :duration (at end (<= ?duration (fuel))) :condition (at start (q))
     :effect (at end (decrease (fuel) 1)))))");
   const std::string problem = write_temp("problem.pddl", "(define (problem p) (:domain d) (:init (q) (= (fuel) 3)) (:goal (q)))");
   const CommandResult r = run("ground " + domain + " " + problem);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("domain.pddl:3:51: error: the duration of (burn) depends on (fuel)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("domain.pddl:3:59: error: the at-end duration constraint of (burn) depends on fluents the plan changes"), std::string::npos) << r.err;
 }
 
 TEST(Cli, SolvePrintsAValidatedPlanForTheSixPointExample) {

@@ -64,6 +64,13 @@ const std::vector<FeatureFixture>& feature_fixtures() {
     :effect (and (at end (flag)) (when (over all (power)) (at end (lit)))))
   (:durative-action switch :parameters () :duration (= ?duration 1) :condition () :effect (at end (power)))))",
        "(define (problem p) (:domain lamp) (:init) (:goal (lit)))"},
+      // Filling lasts as long as the level is short of 10 when it starts.
+      {ground::TaskFeature::kStateDurations, R"((define (domain top-up) (:requirements :durative-actions :numeric-fluents)
+  (:predicates (full))
+  (:functions (level))
+  (:durative-action fill :parameters () :duration (= ?duration (- 10 (level))) :condition (at start (< (level) 10))
+    :effect (and (at end (assign (level) 10)) (at end (full))))))",
+       "(define (problem p) (:domain top-up) (:init (= (level) 4)) (:goal (full)))"},
   };
   return kFixtures;
 }

@@ -3,8 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
-#include <map>
+#include <set>
 #include <string>
 
 #include "dartplan/ground/grounder.hpp"
@@ -39,13 +40,10 @@ TEST(BenchmarkGrounding, AllPublishedRailwayInstancesGroundWithAReachableGoal) {
 TEST(BenchmarkGrounding, FirstInstanceOfEveryIpcDomain) {
   const std::string shared = shared_dir();
   if (shared.empty()) GTEST_SKIP() << "../shared is absent";
-  // The constructs the grounder rejects, by name: durations that depend on changing fluents
-  // (rovers and zenotravel refuel/recharge to a level). Airport's implications over all
-  // segments, guarded by their static antecedents, no longer split.
-  const std::map<std::string, std::string> rejected{
-      {"ipc-2002-rovers-time-automatic", "depends on (energy"},
-      {"ipc-2002-zenotravel-time-automatic", "depends on (fuel"},
-  };
+  // Every domain grounds. Rovers and zenotravel recharge and refuel to a level: their durations
+  // stay read from the state (energy, fuel) where the action starts. Airport's implications over
+  // all segments, guarded by their static antecedents, do not split.
+  const std::set<std::string> state_durations{"ipc-2002-rovers-time-automatic", "ipc-2002-zenotravel-time-automatic"};
   std::size_t domains = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(shared) / "benchmarks/ipc")) {
     if (!entry.is_directory()) continue;
@@ -55,16 +53,12 @@ TEST(BenchmarkGrounding, FirstInstanceOfEveryIpcDomain) {
     const pddl::Domain domain = pddl::parse_domain_file(domain_file.string());
     const pddl::Problem problem = pddl::parse_problem_file(domain, (entry.path() / "instances/instance-1.pddl").string());
     ++domains;
-    const auto expected = rejected.find(name);
-    try {
-      const ground::GroundTask task = ground::ground(domain, problem);
-      EXPECT_EQ(expected, rejected.end()) << name << " grounds now: update this test";
-      EXPECT_FALSE(task.actions.empty()) << name;
-      EXPECT_TRUE(task.solvable_in_relaxation()) << name;
-    } catch (const pddl::UnsupportedFeature& error) {
-      ASSERT_NE(expected, rejected.end()) << name << ": " << error.what();
-      EXPECT_NE(error.message().find(expected->second), std::string::npos) << error.what();
-    }
+    const ground::GroundTask task = ground::ground(domain, problem);
+    EXPECT_FALSE(task.actions.empty()) << name;
+    EXPECT_TRUE(task.solvable_in_relaxation()) << name;
+    const bool by_state = std::any_of(task.actions.begin(), task.actions.end(),
+                                      [](const ground::GroundAction& a) { return a.duration.depends_on_state(); });
+    EXPECT_EQ(by_state, state_durations.count(name) == 1) << name;
   }
   EXPECT_EQ(domains, 27U);
 }

@@ -8,9 +8,11 @@
 #include <set>
 #include <string>
 
+#include "dartplan/ground/fluent_values.hpp"
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/interference.hpp"
 #include "dartplan/ground/simplifier.hpp"
+#include "dartplan/ground/unit_durations.hpp"
 #include "support/pddl_fixtures.hpp"
 
 namespace dartplan::testing {
@@ -257,12 +259,13 @@ TEST(Grounder, NamesWhatItDoesNotSupportAndWhere) {
   (:durative-action fill :parameters (?x) :duration (= ?duration 2) :condition (at start (q ?x))
     :effect (increase (level) (* #t 2)))))", kPlainProblem, 5, 13, "continuous effects");
 
-  expect_grounding_error<pddl::UnsupportedFeature>(R"((define (domain d) (:requirements :durative-actions :numeric-fluents)
+  expect_grounding_error<pddl::UnsupportedFeature>(R"((define (domain d)
+  (:requirements :durative-actions :numeric-fluents :duration-inequalities)
   (:predicates (q ?x)) (:functions (fuel))
-  (:durative-action burn :parameters (?x) :duration (= ?duration (fuel)) :condition (at start (q ?x))
+  (:durative-action burn :parameters (?x) :duration (at end (<= ?duration (fuel))) :condition (at start (q ?x))
     :effect (at end (decrease (fuel) 1)))))",
                                                    "(define (problem p) (:domain d) (:objects a) (:init (q a) (= (fuel) 3)) (:goal (q a)))",
-                                                   3, 53, "the duration of (burn a) depends on (fuel), which effects change");
+                                                   4, 61, "the at-end duration constraint of (burn a) depends on fluents the plan changes");
 
   expect_grounding_error<pddl::UnsupportedFeature>(R"((define (domain d) (:requirements :adl)
   (:predicates (q ?x) (r ?x) (s))
@@ -397,6 +400,73 @@ TEST(Simplifier, KeepsWhatAConditionalEffectNeedsOverAll) {
   ASSERT_NE(glow, nullptr);
   ASSERT_EQ(simplified.happening(glow->end).conditional.size(), 1U);
   EXPECT_EQ(simplified.happening(glow->end).conditional[0].over_all.literals.size(), 1U);
+}
+
+// A duration on a fluent the plan changes is read where the action starts: kept as an
+// expression beside the static bounds, and read by the start, so it interferes there.
+TEST(Grounder, KeepsDurationsReadFromTheStateForTheStart) {
+  const auto g = ground_files(source_dir() + "/tests/fixtures/solve/recharge-domain.pddl",
+                              source_dir() + "/tests/fixtures/solve/recharge-problem.pddl");
+  const GroundAction* recharge = find_action(g->task, "(recharge r b)");
+  ASSERT_NE(recharge, nullptr);
+  EXPECT_FALSE(recharge->duration.lower);
+  EXPECT_FALSE(recharge->duration.fixed());
+  ASSERT_EQ(recharge->duration.by_state.size(), 1U);
+  const ground::StateDuration& d = recharge->duration.by_state[0];
+  EXPECT_EQ(d.comparison, pddl::Comparison::kEqual);
+  ground::FluentValues values = ground::initial_fluent_values(g->task);
+  EXPECT_EQ(ground::evaluate(d.value, values), Rational(3, 2));  // (10 - 7) / 2
+  EXPECT_EQ(ground::duration_in_state(recharge->duration, 1, ground::kUnboundedUnits, values), 1500);
+  bool start_reads_energy = false;
+  const auto touches = ground::fluent_touches(g->task);
+  for (const ground::FluentTouch& t : touches[recharge->start]) {
+    start_reads_energy = start_reads_energy ||
+                         (ground::fluent_name(g->task, g->task.fluent(t.fluent)) == "(energy r)" && t.roles == ground::kFluentRead);
+  }
+  EXPECT_TRUE(start_reads_energy);
+  // The update uses the duration as the plan prints it: 4.5 at rate 2 from energy 1 is 9.
+  const ground::Happening& end = g->task.happening(recharge->end);
+  for (auto& v : values) v = Rational(1);
+  ASSERT_TRUE(ground::apply(end.effects.numeric, values, Rational(9, 2)));
+  EXPECT_EQ(values[end.effects.numeric[0].fluent.index()], Rational(10));
+}
+
+// The recharge changes no atom the goal needs, only the energy the moves read: it stays.
+TEST(Simplifier, KeepsWhatChangesAFluentAConditionReads) {
+  const auto g = ground_files(source_dir() + "/tests/fixtures/solve/recharge-domain.pddl",
+                              source_dir() + "/tests/fixtures/solve/recharge-problem.pddl");
+  const GroundTask simplified = ground::simplify(g->task);
+  EXPECT_NE(find_action(simplified, "(recharge r a)"), nullptr);
+  EXPECT_NE(find_action(simplified, "(recharge r b)"), nullptr);
+}
+
+TEST(FluentValues, RoundDurationsAsPrintedAndApplyUpdatesFromTheStateBefore) {
+  const auto g = ground_text(R"((define (domain d) (:requirements :durative-actions :numeric-fluents :duration-inequalities)
+  (:predicates (q))
+  (:functions (x) (y))
+  (:durative-action swap :parameters () :duration (and (>= ?duration (/ (x) 3)) (<= ?duration (y)))
+    :condition (at start (q)) :effect (and (at end (assign (x) (y))) (at end (assign (y) (x))) (at end (increase (x) 1))))))",
+                             "(define (problem p) (:domain d) (:init (q) (= (x) 1) (= (y) 5)) (:goal (q)))");
+  const GroundAction* swap = find_action(g->task, "(swap)");
+  ASSERT_NE(swap, nullptr);
+  ground::FluentValues values = ground::initial_fluent_values(g->task);
+  // At least 1/3 (up to 0.334), at most 5: the shortest.
+  EXPECT_EQ(ground::duration_in_state(swap->duration, 1, ground::kUnboundedUnits, values), 334);
+  EXPECT_EQ(ground::duration_in_state(swap->duration, 1, 300, values), std::nullopt);  // a static bound below it
+  // Both amounts from before: x := 5 then + 1, y := 1.
+  ASSERT_TRUE(ground::apply(g->task.happening(swap->end).effects.numeric, values, std::nullopt));
+  std::map<std::string, Rational> named;
+  for (const ground::FluentId f : g->task.fluents.ids()) named[ground::fluent_name(g->task, g->task.fluent(f))] = *values[f.index()];
+  EXPECT_EQ(named["(x)"], Rational(6));
+  EXPECT_EQ(named["(y)"], Rational(1));
+  // A comparison of a fluent without a value fails, as the validator counts it.
+  ground::NumericCondition positive;
+  positive.comparison = pddl::Comparison::kGreater;
+  positive.lhs.kind = ground::GroundExpr::Kind::kFluent;
+  positive.lhs.fluent = ground::FluentId{std::size_t{0}};
+  EXPECT_TRUE(ground::holds({positive}, values));
+  values[0].reset();
+  EXPECT_FALSE(ground::holds({positive}, values));
 }
 
 }  // namespace

@@ -24,10 +24,10 @@ PDDL
   echo "(define (problem q$k) (:domain step$k) (:init) (:goal (done)))" > "$suite/per-instance/instances/instance-$k.pddl"
 done
 cat > "$suite/tank/domain.pddl" <<'PDDL'
-(define (domain tank) (:requirements :durative-actions :numeric-fluents)
+(define (domain tank) (:requirements :durative-actions :numeric-fluents :duration-inequalities)
   (:predicates (full))
   (:functions (level))
-  (:durative-action fill :parameters () :duration (= ?duration (level)) :condition ()
+  (:durative-action fill :parameters () :duration (at end (<= ?duration (level))) :condition ()
     :effect (and (at end (increase (level) 5)) (at end (full)))))
 PDDL
 echo "(define (problem t1) (:domain tank) (:init (= (level) 1)) (:goal (full)))" > "$suite/tank/instances/instance-1.pddl"

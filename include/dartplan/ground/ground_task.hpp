@@ -107,11 +107,24 @@ struct Happening {
   std::uint32_t layer = 0;  // first relaxed layer it can happen in
 };
 
+// A duration constraint on fluents the plan changes, `(= ?duration (/ (- 80 (energy r)) 2))`:
+// its value is read in the state the action starts in, as PDDL 2.1 says.
+struct StateDuration {
+  pddl::Comparison comparison = pddl::Comparison::kEqual;
+  GroundExpr value;
+  pddl::SourceLoc loc;
+};
+
 // Bounds on a durative action's duration, exact. Both set and equal for `(= ?duration e)`.
+// `lower` and `upper` come from the constraints on static values alone; those in `by_state`
+// bound it further in each state it starts in (what holds in every state, as the bounds and
+// relaxations need, is then only `lower`, `upper`).
 struct DurationBounds {
   std::optional<Rational> lower;  // inclusive; nullopt: any positive duration
   std::optional<Rational> upper;  // inclusive; nullopt: unbounded
-  bool fixed() const { return lower && upper && *lower == *upper; }
+  std::vector<StateDuration> by_state;
+  bool fixed() const { return lower && upper && *lower == *upper && by_state.empty(); }
+  bool depends_on_state() const { return !by_state.empty(); }
 };
 
 struct GroundAction {

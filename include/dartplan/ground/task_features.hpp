@@ -15,6 +15,7 @@ enum class TaskFeature {
   kNumericFluents,  // a numeric condition or effect on a fluent some effect changes
   kConditionalEffects,
   kConditionalOverAll,  // `over all` conditions of a conditional effect
+  kStateDurations,      // a duration read from fluents the plan changes
 };
 
 // "timed initial literals", "numeric fluents", ...
