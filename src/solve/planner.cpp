@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "dartplan/core/alarm.hpp"
+#include "dartplan/encodings/registry.hpp"
 #include "dartplan/solve/bound_prover.hpp"
 #include "deadline.hpp"
 #include "improve/large_neighbourhood_search.hpp"
@@ -134,6 +135,14 @@ SolveResult Planner::solve() {
         context_->interrupt();
       });
     }
+    // What the encoding cannot express (numeric fluents, say) leaves the search alone: its plan
+    // is the answer.
+    std::optional<std::string> refused;
+    try {
+      if (const encodings::EncodingInfo* info = encodings::find_encoding(options_.encoding)) encodings::require_supported(*info, task_);
+    } catch (const encodings::UnsupportedTask& error) {
+      refused = error.what();
+    }
     if (options_.search_first && !options_.horizon) {
       std::optional<Stop> stop;
       const bool capped = search_seeds(task_, options_, epsilon, interrupted_, [&](SeedSource source, TimedPlan seed) {
@@ -150,7 +159,12 @@ SolveResult Planner::solve() {
       if (auto proof = proven()) return finish(std::move(*proof));
       if (capped) observer_.on_search_capped(deadline.elapsed());
       if (stop) return finish(std::move(*stop));
+      if (refused && incumbent.seed()) {
+        incumbent.adopt_seed();
+        return finish(Stop::plan(StopReason::kNoEncoding, "the search's plan; " + *refused, MakespanStatus::kBestFound));
+      }
     }
+    if (refused) throw encodings::UnsupportedTask(*refused);
     // Z3 does not always look at its timeout (a large formula's first check overran a 60 s limit
     // by 90 s): at the limit an alarm interrupts it.
     z3::context& context = context_->get();

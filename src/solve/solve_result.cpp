@@ -24,6 +24,7 @@ const char* to_string(StopReason reason) {
     case StopReason::kSolverGaveUp: return "solver gave up";
     case StopReason::kProvenUnsolvable: return "proven unsolvable";
     case StopReason::kPlanRejected: return "plan rejected";
+    case StopReason::kNoEncoding: return "no encoding";
   }
   return "?";
 }

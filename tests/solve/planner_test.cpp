@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "dartplan/encodings/encoding.hpp"
 #include "dartplan/ground/decomposition.hpp"
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/simplifier.hpp"
@@ -124,6 +125,21 @@ TEST(Planner, LargeNeighbourhoodSearchImprovesOnTheSearchPlan) {
   ASSERT_EQ(result.outcome, solve::Outcome::kPlan) << result.reason;  // validated as printed
   EXPECT_LE(result.plan.makespan * 5, woven->makespan * 4) << result.plan.makespan << " vs " << woven->makespan;
   EXPECT_GT(observer.calls, 0U);
+}
+
+// No encoding expresses numeric fluents: the search's plan is the answer, and the reason says
+// what the encoding lacks; without the search, the task is refused by name.
+TEST(Planner, AnswersWithTheSearchsPlanWhereTheEncodingCannotExpressTheTask) {
+  const std::string dir = source_dir() + "/tests/fixtures/solve/";
+  const auto s = solve_with(pddl::parse_domain_file(dir + "recharge-domain.pddl"), "", "parallel", dir + "recharge-problem.pddl");
+  ASSERT_EQ(s->result.outcome, solve::Outcome::kPlan) << s->result.reason;  // validated as printed
+  EXPECT_EQ(s->result.stop, solve::StopReason::kNoEncoding);
+  EXPECT_EQ(s->result.status, solve::MakespanStatus::kBestFound);
+  EXPECT_NE(s->result.reason.find("numeric fluents"), std::string::npos) << s->result.reason;
+  EXPECT_NE(s->text.find("(recharge r b)"), std::string::npos) << s->text;
+  EXPECT_THROW((void)solve_with(pddl::parse_domain_file(dir + "recharge-domain.pddl"), "", "parallel",
+                                dir + "recharge-problem.pddl", false),
+               encodings::UnsupportedTask);
 }
 
 TEST(Planner, SolvesPublishedInstanceP1Optimally) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 
 #include "dartplan/ground/grounder.hpp"
@@ -78,6 +79,47 @@ TEST(SequentialSearch, FindsNothingWhereActionsMustOverlap) {
     :effect (and (at start (not (handfree))) (at end (handfree)) (at end (mended))))))"),
                             "(define (problem p) (:domain match) (:init (unused) (handfree)) (:goal (mended)))");
   EXPECT_FALSE(s.actions);
+}
+
+// Fluents are part of the search's state: energy runs out after one road, so the robot must
+// recharge, for as long as its energy then needs, before the second.
+TEST(SequentialSearch, RechargesForAsLongAsTheEnergyItStartsWithNeeds) {
+  const std::string root = source_dir();
+  const Searched s = search(pddl::parse_domain_file(root + "/tests/fixtures/solve/recharge-domain.pddl"), "",
+                            root + "/tests/fixtures/solve/recharge-problem.pddl");
+  ASSERT_TRUE(s.actions);
+  EXPECT_EQ(validate(s), "");
+  const solve::TimedPlan plan = solve::earliest_schedule(s.task, *s.actions, 1);
+  std::map<std::string, std::int64_t> durations;
+  for (const solve::TimedStep& step : plan.steps) durations[ground::action_name(s.task, s.task.action(step.action))] = step.duration;
+  // Recharging at b from 1 to 10 at rate 2 takes 4.5; at a, from 7, 1.5 (and b again from 4, 3).
+  ASSERT_EQ(durations.count("(recharge r b)"), 1U) << solve::plan_text(s.task, plan);
+  if (durations.count("(recharge r a)") == 0) {
+    EXPECT_EQ(durations["(recharge r b)"], 4500);
+    EXPECT_EQ(plan.makespan, 8502);  // move, ε, recharge, ε, move
+  } else {
+    EXPECT_EQ(durations["(recharge r a)"], 1500);
+    EXPECT_EQ(durations["(recharge r b)"], 3000);
+  }
+}
+
+// Updates that add up may happen together (two workers count themselves done at once); what
+// reads the sum waits an ε after both.
+TEST(SequentialSearch, SchedulesAdditiveUpdatesTogetherAndReadsAfterThem) {
+  const Searched s = search(pddl::parse_domain_text(R"((define (domain tally) (:requirements :typing :durative-actions :fluents)
+  (:types worker)
+  (:predicates (idle ?w - worker) (closed))
+  (:functions (done))
+  (:durative-action work :parameters (?w - worker) :duration (= ?duration 5)
+    :condition (at start (idle ?w)) :effect (and (at start (not (idle ?w))) (at end (increase (done) 1))))
+  (:durative-action close :parameters () :duration (= ?duration 1)
+    :condition (at start (>= (done) 2)) :effect (at end (closed)))))"),
+                            "(define (problem p) (:domain tally) (:objects w1 w2 - worker)"
+                            " (:init (idle w1) (idle w2) (= (done) 0)) (:goal (closed)))");
+  ASSERT_TRUE(s.actions);
+  EXPECT_EQ(validate(s), "");
+  const solve::TimedPlan plan = solve::earliest_schedule(s.task, *s.actions, 1);
+  EXPECT_EQ(plan.makespan, 6001);  // both work 0..5, close starts at 5.001
 }
 
 // The six-point example and a route through two passing loops: valid plans, validated as printed.

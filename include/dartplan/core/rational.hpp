@@ -31,6 +31,8 @@ class Rational {
   std::strong_ordering operator<=>(const Rational& o) const;
 
   bool is_zero() const { return value_ == 0; }
+  // Equal values hash equally (states holding values are hashed: the search's).
+  std::size_t hash() const { return boost::multiprecision::hash_value(value_); }
   Rational abs() const { return value_ < 0 ? -*this : *this; }
   double to_double() const;
   // Decimal with `places` digits after the point, rounded half away from zero.

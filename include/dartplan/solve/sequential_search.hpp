@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "dartplan/ground/fluent_values.hpp"
 #include "dartplan/ground/ground_task.hpp"
 #include "dartplan/ground/interference.hpp"
 #include "dartplan/ground/unit_durations.hpp"
@@ -37,20 +38,23 @@ struct SequentialSearchLimits {
 };
 
 // The actions of a plan in execution order, or nullopt if none was found within the limits.
-// Tasks with conditional effects, numeric fluents or timed literals are not searched (nullopt).
+// Tasks with conditional effects or timed literals are not searched (nullopt). Numeric fluents
+// are: each state holds their values, and a duration read from them is the one its start reads.
 std::optional<std::vector<ground::ActionId>> find_sequential_plan(const ground::GroundTask& task,
                                                                    const SequentialSearchLimits& limits);
 
 // Where the goal falls into groups by object (goal_groups), the groups planned one after another
 // into one timeline, each around the timed happenings of those before (interleaved_planner.hpp);
-// nullopt if the task has fewer than two groups, cannot be searched, or a group finds no plan.
+// nullopt if the task has fewer than two groups, cannot be searched, has numeric conditions,
+// updates or durations, or a group finds no plan.
 // Timed literals are fixed happenings of the timeline; with them, one group is the whole goal.
 std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, std::int64_t epsilon_units,
                                                const SequentialSearchLimits& limits);
 
 // Those actions in that order, each as early as the order allows: an event comes an ε after every
 // earlier event it interferes with (so every state the order gives is kept), an execution an ε
-// after the previous one of the same action. Durations are the encodings'. A plan valid one
+// after the previous one of the same action. Durations are the encodings' (a duration read from
+// fluents: as the order leaves them where the action starts). A plan valid one
 // action at a time stays valid, usually much shorter. Steps sorted by start time.
 TimedPlan earliest_schedule(const ground::GroundTask& task, const std::vector<ground::ActionId>& actions,
                             std::int64_t epsilon_units);
@@ -63,10 +67,15 @@ class EarliestScheduler {
   TimedPlan schedule(const std::vector<ground::ActionId>& actions) const;
 
  private:
+  // Each action's duration in units where it comes in `actions`.
+  std::vector<std::int64_t> durations_of(const std::vector<ground::ActionId>& actions) const;
+
   const ground::GroundTask& task_;
   std::int64_t epsilon_units_;
   IdVector<ground::ActionId, ground::UnitDuration> durations_;
   IdVector<ground::HappeningId, std::vector<ground::AtomTouch>> touches_;
+  IdVector<ground::HappeningId, std::vector<ground::FluentTouch>> fluent_touches_;
+  bool state_durations_ = false;  // some duration is read from fluents
 };
 
 }  // namespace dartplan::solve

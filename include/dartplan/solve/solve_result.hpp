@@ -40,6 +40,7 @@ enum class StopReason {
   kSolverGaveUp,      // Z3 answered `unknown` for another reason (the result's reason says which)
   kProvenUnsolvable,  // a bound or relaxation proves no plan exists
   kPlanRejected,      // a plan failed validation
+  kNoEncoding,        // the search's plan is the answer: the encoding cannot express the task
 };
 const char* to_string(StopReason reason);
 

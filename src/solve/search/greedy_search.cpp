@@ -75,7 +75,7 @@ std::optional<std::vector<MacroId>> greedy_search(const MacroTask& task, Relaxed
     }
     const std::size_t n = std::get<2>(open.top());
     open.pop();
-    if (satisfies(states[n], goals)) return path_to(nodes, n);
+    if (task.satisfies(states[n], goals)) return path_to(nodes, n);
     // Every expansion: on large tasks (64 trains) one costs a tenth of a second.
     if (out_of_limits(limits)) return std::nullopt;
     std::vector<MacroId> successors = task.applicable(states[n]);

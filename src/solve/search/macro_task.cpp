@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "dartplan/core/time_units.hpp"
 #include "dartplan/ground/unit_durations.hpp"
 
 namespace dartplan::solve::search {
@@ -13,10 +14,6 @@ bool holds(const State& s, const std::vector<Literal>& literals) {
   return std::all_of(literals.begin(), literals.end(), [&](const Literal& l) { return test(s, l.atom) == l.positive; });
 }
 
-bool satisfies(const State& s, const std::vector<ground::Conjunction>& goals) {
-  return std::any_of(goals.begin(), goals.end(), [&](const ground::Conjunction& g) { return holds(s, g.literals); });
-}
-
 namespace {
 
 void apply(State& s, const std::vector<AtomId>& deletes, const std::vector<AtomId>& adds) {
@@ -24,7 +21,55 @@ void apply(State& s, const std::vector<AtomId>& deletes, const std::vector<AtomI
   for (const AtomId a : adds) set(s, a, true);
 }
 
-MacroAction make_macro(const ground::GroundTask& task, ground::ActionId id) {
+void mark_reads(const ground::GroundExpr& e, std::vector<bool>& read) {
+  if (e.kind == ground::GroundExpr::Kind::kFluent) read[e.fluent.index()] = true;
+  for (const ground::GroundExpr& arg : e.args) mark_reads(arg, read);
+}
+
+// The fluents a condition or a duration reads, those the updates of such fluents read in turn,
+// and those undefined at first.
+std::vector<ground::FluentId> tracked_fluents(const ground::GroundTask& task) {
+  std::vector<bool> tracked(task.fluents.size(), false);
+  auto conditions = [&](const ground::Conjunction& c) {
+    for (const ground::NumericCondition& n : c.numeric) {
+      mark_reads(n.lhs, tracked);
+      mark_reads(n.rhs, tracked);
+    }
+  };
+  ground::for_each_condition(task, conditions);
+  for (const ground::GroundAction& a : task.actions) {
+    for (const ground::StateDuration& d : a.duration.by_state) mark_reads(d.value, tracked);
+  }
+  for (const ground::FluentId f : task.fluents.ids()) {
+    if (!task.fluent(f).initial) tracked[f.index()] = true;
+  }
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const ground::Happening& h : task.happenings) {
+      for (const ground::NumericEffect& n : h.effects.numeric) {
+        if (!tracked[n.fluent.index()]) continue;
+        std::vector<bool> before = tracked;
+        mark_reads(n.value, tracked);
+        grew = grew || before != tracked;
+      }
+    }
+  }
+  std::vector<ground::FluentId> out;
+  for (const ground::FluentId f : task.fluents.ids()) {
+    if (tracked[f.index()]) out.push_back(f);
+  }
+  return out;
+}
+
+std::vector<ground::NumericEffect> updates_of(const ground::EffectList& effects, const std::vector<ground::FluentId>& tracked) {
+  std::vector<ground::NumericEffect> out;
+  for (const ground::NumericEffect& n : effects.numeric) {
+    if (std::binary_search(tracked.begin(), tracked.end(), n.fluent)) out.push_back(n);
+  }
+  return out;
+}
+
+MacroAction make_macro(const ground::GroundTask& task, ground::ActionId id, const std::vector<ground::FluentId>& tracked) {
   const ground::GroundAction& a = task.action(id);
   MacroAction m;
   m.action = id;
@@ -32,12 +77,18 @@ MacroAction make_macro(const ground::GroundTask& task, ground::ActionId id) {
   m.before = start.condition.literals;
   m.start_adds = start.effects.adds;
   m.start_deletes = start.effects.deletes;
+  m.numeric_before = start.condition.numeric;
+  m.state_duration = a.duration.depends_on_state();
+  m.start_updates = updates_of(start.effects, tracked);
   if (a.durative) {
     const ground::Happening& end = task.happening(a.end);
     m.during = a.invariant.literals;
     m.during.insert(m.during.end(), end.condition.literals.begin(), end.condition.literals.end());
     m.end_adds = end.effects.adds;
     m.end_deletes = end.effects.deletes;
+    m.numeric_during = a.invariant.numeric;
+    m.numeric_during.insert(m.numeric_during.end(), end.condition.numeric.begin(), end.condition.numeric.end());
+    m.end_updates = updates_of(end.effects, tracked);
   }
   auto need = [&](const Literal& l, bool after_start) {
     if (!l.positive) return;
@@ -53,27 +104,109 @@ MacroAction make_macro(const ground::GroundTask& task, ground::ActionId id) {
   return m;
 }
 
+// How an expression moves as fluent `f` grows: kUp, kDown, both (unknown) or neither.
+enum Trend : std::uint8_t { kFlat = 0, kUp = 1, kDown = 2, kEither = 3 };
+
+Trend flip(std::uint8_t t) { return static_cast<Trend>(((t & kUp) != 0 ? kDown : 0) | ((t & kDown) != 0 ? kUp : 0)); }
+
+Trend trend(const ground::GroundExpr& e, ground::FluentId f) {
+  using Kind = ground::GroundExpr::Kind;
+  switch (e.kind) {
+    case Kind::kFluent: return e.fluent == f ? kUp : kFlat;
+    case Kind::kConstant:
+    case Kind::kDuration:
+    case Kind::kTotalTime: return kFlat;
+    case Kind::kNegate: return flip(trend(e.args[0], f));
+    case Kind::kSubtract: return static_cast<Trend>(trend(e.args[0], f) | flip(trend(e.args[1], f)));
+    case Kind::kAdd: {
+      std::uint8_t t = kFlat;
+      for (const ground::GroundExpr& arg : e.args) t |= trend(arg, f);
+      return static_cast<Trend>(t);
+    }
+    case Kind::kMultiply: {
+      // One factor that moves with f, the others constant: its trend, flipped by a negative
+      // product. A moving factor times one whose sign is unknown: either way.
+      std::optional<Trend> moving;
+      bool negative = false;
+      bool all_constant_otherwise = true;
+      for (const ground::GroundExpr& arg : e.args) {
+        const Trend t = trend(arg, f);
+        if (t != kFlat) {
+          if (moving) return kEither;
+          moving = t;
+        } else if (arg.is_constant()) {
+          negative = negative != (arg.constant < Rational(0));
+        } else {
+          all_constant_otherwise = false;
+        }
+      }
+      if (!moving) return kFlat;
+      if (!all_constant_otherwise) return kEither;
+      return negative ? flip(*moving) : *moving;
+    }
+    case Kind::kDivide: {
+      const Trend top = trend(e.args[0], f);
+      if (trend(e.args[1], f) != kFlat) return kEither;
+      if (top == kFlat) return kFlat;
+      if (!e.args[1].is_constant()) return kEither;
+      return e.args[1].constant < Rational(0) ? flip(top) : top;
+    }
+  }
+  return kEither;
+}
+
+// Which way an update moves its fluent.
+Trend direction(const ground::NumericEffect& n) {
+  if (n.op != pddl::AssignOp::kIncrease && n.op != pddl::AssignOp::kDecrease) return kEither;
+  if (!n.value.is_constant()) return kEither;
+  const Trend up = n.value.constant < Rational(0) ? kDown : (n.value.constant.is_zero() ? kFlat : kUp);
+  return n.op == pddl::AssignOp::kIncrease ? up : flip(up);
+}
+
+// Whether `update` may move `condition` from false towards true.
+bool may_help(const ground::NumericEffect& update, const ground::NumericCondition& condition) {
+  const std::uint8_t gap = trend(condition.lhs, update.fluent) | flip(trend(condition.rhs, update.fluent));
+  const Trend moves = direction(update);
+  const std::uint8_t effect = ((gap & kUp) != 0 ? moves : 0) | ((gap & kDown) != 0 ? flip(moves) : 0);
+  std::uint8_t wanted = kEither;
+  if (condition.comparison == pddl::Comparison::kGreater || condition.comparison == pddl::Comparison::kGreaterEqual) wanted = kUp;
+  if (condition.comparison == pddl::Comparison::kLess || condition.comparison == pddl::Comparison::kLessEqual) wanted = kDown;
+  return (effect & wanted) != 0;
+}
+
 }  // namespace
 
 bool MacroTask::searchable(const ground::GroundTask& task) {
-  if (!task.fluents.empty()) return false;
-  for (const ground::Happening& h : task.happenings) {
-    if (!h.conditional.empty() || !h.condition.numeric.empty() || !h.effects.numeric.empty()) return false;
-  }
-  for (const ground::GroundAction& a : task.actions) {
-    if (!a.invariant.numeric.empty()) return false;
-  }
-  return std::all_of(task.goal.begin(), task.goal.end(), [](const ground::Conjunction& g) { return g.numeric.empty(); });
+  return std::all_of(task.happenings.begin(), task.happenings.end(),
+                     [](const ground::Happening& h) { return h.conditional.empty(); });
 }
 
 MacroTask::MacroTask(const ground::GroundTask& task) : MacroTask(task, [](ground::ActionId) { return true; }) {}
 
-MacroTask::MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep) : task_(task) {
-  const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
+MacroTask::MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep)
+    : task_(task), durations_(ground::unit_durations(task)), tracked_(tracked_fluents(task)),
+      atom_words_((task.atoms.size() + 63) / 64) {
   for (const ground::ActionId a : task.actions.ids()) {
-    if (durations[a].usable && keep(a)) macros_.push_back(make_macro(task, a));
+    if (durations_[a].usable && keep(a)) macros_.push_back(make_macro(task, a, tracked_));
   }
-  needed_by_.resize(task.atoms.size());
+  // Each macro's numeric start conditions become facts of the relaxation.
+  for (MacroAction& m : macros_) {
+    for (const ground::NumericCondition& c : m.numeric_before) {
+      m.relaxed_needs.emplace_back(task.atoms.size() + numeric_facts_.size());
+      numeric_facts_.push_back(c);
+    }
+  }
+  for (std::size_t k = 0; k < numeric_facts_.size(); ++k) {
+    const ground::AtomId fact{task.atoms.size() + k};
+    for (MacroAction& m : macros_) {
+      auto helps = [&](const ground::NumericEffect& n) { return may_help(n, numeric_facts_[k]); };
+      if (std::any_of(m.start_updates.begin(), m.start_updates.end(), helps) ||
+          std::any_of(m.end_updates.begin(), m.end_updates.end(), helps)) {
+        m.relaxed_adds.push_back(fact);
+      }
+    }
+  }
+  needed_by_.resize(relaxed_facts());
   keyed_by_.resize(task.atoms.size());
   for (const MacroId m : macros_.ids()) {
     for (const AtomId a : macros_[m].relaxed_needs) needed_by_[a].push_back(m);
@@ -88,9 +221,46 @@ MacroTask::MacroTask(const ground::GroundTask& task, const std::function<bool(gr
 }
 
 State MacroTask::initial_state() const {
-  State initial((task_.atoms.size() + 63) / 64, 0);
+  State initial(atom_words_, 0);
   for (const AtomId a : task_.initial_atoms) set(initial, a, true);
+  if (tracks_fluents()) initial.push_back(intern(ground::initial_fluent_values(task_)));
   return initial;
+}
+
+std::size_t MacroTask::TrackedHash::operator()(const ground::FluentValues& values) const {
+  std::size_t h = 1469598103934665603ULL;
+  for (const std::optional<Rational>& v : values) h = (h ^ (v ? v->hash() : 0x9e3779b97f4a7c15ULL)) * 1099511628211ULL;
+  return h;
+}
+
+std::uint64_t MacroTask::intern(ground::FluentValues values) const {
+  ground::FluentValues key;
+  key.reserve(tracked_.size());
+  for (const ground::FluentId f : tracked_) key.push_back(values[f.index()]);
+  const auto [it, fresh] = valuation_index_.emplace(std::move(key), valuations_.size());
+  if (fresh) valuations_.push_back(std::move(values));
+  return it->second;
+}
+
+const std::vector<AtomId>& MacroTask::numeric_facts_holding(const State& s) const {
+  static const std::vector<AtomId> kNone;
+  if (numeric_facts_.empty()) return kNone;
+  const std::uint64_t valuation = s.back();
+  if (facts_holding_.size() <= valuation) facts_holding_.resize(valuations_.size());
+  std::optional<std::vector<AtomId>>& facts = facts_holding_[valuation];
+  if (!facts) {
+    facts.emplace();
+    for (std::size_t k = 0; k < numeric_facts_.size(); ++k) {
+      if (ground::holds({numeric_facts_[k]}, valuations_[valuation])) facts->emplace_back(task_.atoms.size() + k);
+    }
+  }
+  return *facts;
+}
+
+bool MacroTask::satisfies(const State& s, const std::vector<ground::Conjunction>& goals) const {
+  return std::any_of(goals.begin(), goals.end(), [&](const ground::Conjunction& g) {
+    return holds(s, g.literals) && (g.numeric.empty() || ground::holds(g.numeric, values(s)));
+  });
 }
 
 std::vector<MacroId> MacroTask::applicable(const State& s) const {
@@ -99,7 +269,7 @@ std::vector<MacroId> MacroTask::applicable(const State& s) const {
     if (holds(s, macros_[m].before)) out.push_back(m);
   };
   for (const MacroId m : unkeyed_) consider(m);
-  for (std::size_t w = 0; w < s.size(); ++w) {
+  for (std::size_t w = 0; w < atom_words_; ++w) {
     for (std::uint64_t bits = s[w]; bits != 0; bits &= bits - 1) {
       const AtomId atom{w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))};
       if (atom.index() < keyed_by_.size()) {
@@ -111,19 +281,37 @@ std::vector<MacroId> MacroTask::applicable(const State& s) const {
   return out;
 }
 
-std::optional<State> MacroTask::successor(const State& s, MacroId m) const {
-  const MacroAction& macro = macros_[m];
-  State next = s;
-  search::apply(next, macro.start_deletes, macro.start_adds);
-  if (!holds(next, macro.during)) return std::nullopt;
-  search::apply(next, macro.end_deletes, macro.end_adds);
-  return next;
-}
+std::optional<State> MacroTask::successor(const State& s, MacroId m) const { return step(s, m, true); }
 
 void MacroTask::apply(State& s, MacroId m) const {
+  if (std::optional<State> next = step(s, m, false)) s = std::move(*next);
+}
+
+std::optional<State> MacroTask::step(const State& s, MacroId m, bool check) const {
   const MacroAction& macro = macros_[m];
-  search::apply(s, macro.start_deletes, macro.start_adds);
-  search::apply(s, macro.end_deletes, macro.end_adds);
+  State next = s;
+  if (!macro.numeric()) {
+    search::apply(next, macro.start_deletes, macro.start_adds);
+    if (check && !holds(next, macro.during)) return std::nullopt;
+    search::apply(next, macro.end_deletes, macro.end_adds);
+    return next;
+  }
+  // The duration is read where the action starts; the updates use it as the plan prints it.
+  ground::FluentValues v = values(s);
+  const ground::UnitDuration& unit = durations_[macro.action];
+  const ground::GroundAction& action = task_.action(macro.action);
+  std::optional<std::int64_t> units =
+      action.duration.depends_on_state() ? ground::duration_in_state(action.duration, unit.lower, unit.upper, v) : unit.lower;
+  if (!units) return std::nullopt;
+  const Rational duration(*units, kUnitsPerSecond);
+  if (check && !ground::holds(macro.numeric_before, v, duration)) return std::nullopt;
+  search::apply(next, macro.start_deletes, macro.start_adds);
+  if (!ground::apply(macro.start_updates, v, duration)) return std::nullopt;
+  if (check && !(holds(next, macro.during) && ground::holds(macro.numeric_during, v, duration))) return std::nullopt;
+  search::apply(next, macro.end_deletes, macro.end_adds);
+  if (!ground::apply(macro.end_updates, v, duration)) return std::nullopt;
+  next.back() = intern(std::move(v));
+  return next;
 }
 
 bool MacroTask::reaches(const std::vector<MacroId>& plan, const std::vector<ground::Conjunction>& goals) const {

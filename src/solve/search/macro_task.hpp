@@ -1,19 +1,24 @@
 #pragma once
 
-// The ground task as the sequential search sees it: a state is one bit per atom, and each
-// ground action is a macro that runs from start to end with nothing in between.
+// The ground task as the sequential search sees it: a state is one bit per atom (and, where
+// fluents matter, one more word naming their values), and each ground action is a macro that
+// runs from start to end with nothing in between.
 
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "dartplan/core/strong_id.hpp"
+#include "dartplan/ground/fluent_values.hpp"
 #include "dartplan/ground/ground_task.hpp"
+#include "dartplan/ground/unit_durations.hpp"
 
 namespace dartplan::solve::search {
 
-using State = std::vector<std::uint64_t>;  // one bit per atom
+// One bit per atom; with tracked fluents, a last word: the index of their values (MacroTask).
+using State = std::vector<std::uint64_t>;
 
 inline bool test(const State& s, ground::AtomId atom) { return ((s[atom.index() / 64] >> (atom.index() % 64)) & 1U) != 0; }
 inline void set(State& s, ground::AtomId atom, bool value) {
@@ -38,37 +43,61 @@ struct MacroAction {
   std::vector<ground::Literal> before;  // read before the start
   std::vector<ground::Literal> during;  // read after the start's effects (invariant and end condition)
   std::vector<ground::AtomId> start_adds, start_deletes, end_adds, end_deletes;
-  std::vector<ground::AtomId> relaxed_needs;  // positive atoms it needs from before it starts
+  // Positive atoms it needs from before it starts, and its numeric start conditions as facts of
+  // the relaxation (relaxed_facts()); what it adds, with the numeric facts its updates may make
+  // true.
+  std::vector<ground::AtomId> relaxed_needs;
   std::vector<ground::AtomId> relaxed_adds;
+  // On the tracked fluents: comparisons read before the start and after it, each half's updates.
+  std::vector<ground::NumericCondition> numeric_before, numeric_during;
+  std::vector<ground::NumericEffect> start_updates, end_updates;
+  bool state_duration = false;  // read from the tracked fluents where it starts
+  bool numeric() const {
+    return state_duration || !numeric_before.empty() || !numeric_during.empty() || !start_updates.empty() ||
+           !end_updates.empty();
+  }
 };
 
 bool holds(const State& s, const std::vector<ground::Literal>& literals);
-// Some disjunct of `goals` holds in `s`.
-bool satisfies(const State& s, const std::vector<ground::Conjunction>& goals);
 
 class MacroTask {
  public:
-  // Only for tasks without conditional effects and numeric fluents (searchable()). Timed literals
-  // are not macros: only the timed searches see them (timeline.hpp).
+  // Only for tasks without conditional effects (searchable()). Timed literals are not macros:
+  // only the timed searches see them (timeline.hpp). Fluents are tracked where a condition or a
+  // duration reads them, or an update of a tracked one does (not total-fuel-used, which only the
+  // metric reads), and where they start undefined (an update of one would fail).
   explicit MacroTask(const ground::GroundTask& task);
   // Only the actions `keep` takes.
   MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep);
   static bool searchable(const ground::GroundTask& task);
+  // Whether the task has fluents the search tracks (the timed searches take none).
+  bool tracks_fluents() const { return !tracked_.empty(); }
+  // The words of a state that hold atoms (the rest name fluent values).
+  std::size_t atom_words() const { return atom_words_; }
 
   const ground::GroundTask& task() const { return task_; }
   const IdVector<MacroId, MacroAction>& macros() const { return macros_; }
   const MacroAction& macro(MacroId m) const { return macros_[m]; }
-  // The macros needing this atom before they start (relaxed_needs).
+  // The macros needing this atom or numeric fact before they start (relaxed_needs).
   const std::vector<MacroId>& needing(ground::AtomId atom) const { return needed_by_[atom]; }
+  // The relaxation's facts: the task's atoms, then one per numeric start condition of a macro
+  // (AtomId{atoms + k}), true in a state where it holds and added by every macro whose updates
+  // may move it towards holding (a recharge for `(>= (energy r) 8)`, not a move).
+  std::size_t relaxed_facts() const { return task_.atoms.size() + numeric_facts_.size(); }
+  // The numeric facts that hold in `s`.
+  const std::vector<ground::AtomId>& numeric_facts_holding(const State& s) const;
   State initial_state() const;
 
   // The macros whose start conditions hold in `s`, in id order; found through one positive
   // condition atom each instead of testing every macro.
   std::vector<MacroId> applicable(const State& s) const;
-  // `m` run in `s`: nullopt if its conditions after the start fail.
+  // `m` run in `s`: nullopt if its numeric start conditions, its duration or its conditions
+  // after the start fail.
   std::optional<State> successor(const State& s, MacroId m) const;
   // Both halves of `m`, without checking conditions.
   void apply(State& s, MacroId m) const;
+  // Some disjunct of `goals` holds in `s`.
+  bool satisfies(const State& s, const std::vector<ground::Conjunction>& goals) const;
 
   // Does running these macros one after another from the initial state reach `goals`?
   bool reaches(const std::vector<MacroId>& plan, const std::vector<ground::Conjunction>& goals) const;
@@ -78,8 +107,26 @@ class MacroTask {
   std::vector<ground::ActionId> actions(const std::vector<MacroId>& plan) const;
 
  private:
+  std::optional<State> step(const State& s, MacroId m, bool check) const;
+  const ground::FluentValues& values(const State& s) const { return valuations_[s.back()]; }
+  std::uint64_t intern(ground::FluentValues values) const;
+
   const ground::GroundTask& task_;
+  IdVector<ground::ActionId, ground::UnitDuration> durations_;
+  std::vector<ground::FluentId> tracked_;
+  std::size_t atom_words_ = 0;
+  // Every valuation of the tracked fluents a state has named, and its index: states stay words
+  // to hash and compare. Growing them does not change what a state means.
+  struct TrackedHash {
+    std::size_t operator()(const ground::FluentValues& values) const;
+  };
+  mutable std::vector<ground::FluentValues> valuations_;
+  // By valuation: the numeric facts that hold in it, once asked for (the heuristic asks for
+  // every state, and many states share their values).
+  mutable std::vector<std::optional<std::vector<ground::AtomId>>> facts_holding_;
+  mutable std::unordered_map<ground::FluentValues, std::uint64_t, TrackedHash> valuation_index_;  // tracked ones only
   IdVector<MacroId, MacroAction> macros_;
+  std::vector<ground::NumericCondition> numeric_facts_;
   IdVector<ground::AtomId, std::vector<MacroId>> needed_by_;
   IdVector<ground::AtomId, std::vector<MacroId>> keyed_by_;  // by one positive start condition
   std::vector<MacroId> unkeyed_;                             // no positive start condition

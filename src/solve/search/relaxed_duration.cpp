@@ -24,7 +24,7 @@ RelaxedDuration::RelaxedDuration(const MacroTask& task) : task_(task), duration_
 std::optional<std::int64_t> RelaxedDuration::time_to_goal(const State& s, const std::vector<ground::Conjunction>& goals) {
   const ground::GroundTask& task = task_.task();
   const IdVector<MacroId, MacroAction>& macros = task_.macros();
-  time_.assign(task.atoms.size(), kNever);
+  time_.assign(task_.relaxed_facts(), kNever);
   missing_.resize(macros.size());
   ready_.assign(macros.size(), 0);
   using Item = std::pair<std::int64_t, std::size_t>;  // time, atom index
@@ -43,11 +43,12 @@ std::optional<std::int64_t> RelaxedDuration::time_to_goal(const State& s, const 
   for (const AtomId a : task.atoms.ids()) {
     if (test(s, a)) reach(a, 0);
   }
+  for (const AtomId a : task_.numeric_facts_holding(s)) reach(a, 0);
   for (const MacroId m : macros.ids()) {
     missing_[m] = static_cast<std::uint32_t>(macros[m].relaxed_needs.size());
     if (missing_[m] == 0) fire(m);
   }
-  IdVector<AtomId, bool> done(task.atoms.size(), false);
+  IdVector<AtomId, bool> done(task_.relaxed_facts(), false);
   while (!queue.empty()) {
     const auto [t, index] = queue.top();
     queue.pop();

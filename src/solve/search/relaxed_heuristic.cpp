@@ -12,8 +12,9 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
     const State& s, const std::vector<ground::Conjunction>& goals) {
   const ground::GroundTask& task = task_.task();
   const IdVector<MacroId, MacroAction>& macros = task_.macros();
-  cost_.assign(task.atoms.size(), kInfinite);
-  supporter_.assign(task.atoms.size(), std::nullopt);
+  const std::size_t facts = task_.relaxed_facts();
+  cost_.assign(facts, kInfinite);
+  supporter_.assign(facts, std::nullopt);
   missing_.resize(macros.size());
   accumulated_.assign(macros.size(), 0);
   using Item = std::pair<std::uint64_t, std::size_t>;  // cost, atom index
@@ -21,13 +22,17 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
   // The state's atoms cost nothing: set, by their bits, without the queue (most atoms of a
   // large task are true in every state: free points, connections).
   std::vector<AtomId> present;
-  for (std::size_t word = 0; word < s.size(); ++word) {
+  for (std::size_t word = 0; word < task_.atom_words(); ++word) {
     for (std::uint64_t bits = s[word]; bits != 0; bits &= bits - 1) {
       const AtomId a{word * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))};
       if (a.index() >= task.atoms.size()) break;
       cost_[a] = 0;
       present.push_back(a);
     }
+  }
+  for (const AtomId a : task_.numeric_facts_holding(s)) {
+    cost_[a] = 0;
+    present.push_back(a);
   }
   auto fire = [&](MacroId m) {
     const std::uint64_t c = 1 + accumulated_[m];
@@ -45,7 +50,7 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
   }
   // Once every goal atom has its final cost, the rest of the graph changes no estimate: the
   // relaxed plan is read off supporters of atoms cheaper than the goal's, all final by then.
-  IdVector<AtomId, bool> wanted(task.atoms.size(), false);
+  IdVector<AtomId, bool> wanted(facts, false);
   std::size_t unsettled = 0;
   for (const ground::Conjunction& g : goals) {
     for (const ground::Literal& l : g.literals) {
@@ -55,7 +60,7 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
       }
     }
   }
-  IdVector<AtomId, bool> done(task.atoms.size(), false);
+  IdVector<AtomId, bool> done(facts, false);
   for (const AtomId a : present) {
     done[a] = true;
     if (wanted[a]) --unsettled;
@@ -103,7 +108,7 @@ std::optional<std::uint64_t> RelaxedHeuristic::relaxed_plan(const State& s, cons
   const auto estimate = evaluate(s, goals);
   if (!estimate) return std::nullopt;
   IdVector<MacroId, bool> in_plan(task_.macros().size(), false);
-  IdVector<AtomId, bool> visited(task_.task().atoms.size(), false);
+  IdVector<AtomId, bool> visited(task_.relaxed_facts(), false);
   std::uint64_t size = 0;
   std::vector<AtomId> stack;
   for (const ground::Literal& l : estimate->first->literals) {
@@ -124,7 +129,7 @@ std::optional<std::uint64_t> RelaxedHeuristic::relaxed_plan(const State& s, cons
   if (marks == Marks::kWholePlan) {
     *marked = std::move(in_plan);
   } else {
-    IdVector<AtomId, bool> wanted(task_.task().atoms.size(), false);
+    IdVector<AtomId, bool> wanted(task_.relaxed_facts(), false);
     for (const ground::Literal& l : estimate->first->literals) {
       if (l.positive && cost_[l.atom] == 1) wanted[l.atom] = true;
     }

@@ -23,9 +23,14 @@ namespace {
 // the groups that weave in do so within a few hundred; the others are planned after everything).
 constexpr std::size_t kExpansionsPerGroup = 3000;
 
-// What a generated state costs: computing its estimate walks the task's atoms and actions.
+// What a generated state costs: computing its estimate walks the task's atoms and actions, and
+// tests each numeric start condition in exact arithmetic, about ten units each (measured on IPC
+// rovers-time 3: 40 k states a second at 44 atoms, 80 actions and 80 numeric conditions).
+constexpr std::uint64_t kUnitsPerNumericFact = 10;
 search::WorkBudget work_share(const search::MacroTask& macros, std::uint64_t work) {
-  return {work, std::max<std::uint64_t>(1, macros.task().atoms.size() + macros.macros().size())};
+  const std::uint64_t numeric_facts = macros.relaxed_facts() - macros.task().atoms.size();
+  return {work, std::max<std::uint64_t>(1, macros.task().atoms.size() + macros.macros().size() +
+                                               kUnitsPerNumericFact * numeric_facts)};
 }
 
 std::chrono::steady_clock::time_point cap_of(const SequentialSearchLimits& limits) {
@@ -81,7 +86,14 @@ std::optional<std::vector<ground::ActionId>> find_sequential_plan(const ground::
 
 std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, std::int64_t epsilon_units,
                                                const SequentialSearchLimits& limits) {
-  if (!search::MacroTask::searchable(task) || task.goal.size() != 1) return std::nullopt;
+  // Its timeline holds atoms only: fluents, and durations read from them, are the sequential
+  // search's.
+  const bool numeric = std::any_of(task.happenings.begin(), task.happenings.end(), [](const ground::Happening& h) {
+    return !h.condition.numeric.empty() || !h.effects.numeric.empty();
+  }) || std::any_of(task.actions.begin(), task.actions.end(), [](const ground::GroundAction& a) {
+    return !a.invariant.numeric.empty() || a.duration.depends_on_state();
+  }) || std::any_of(task.goal.begin(), task.goal.end(), [](const ground::Conjunction& g) { return !g.numeric.empty(); });
+  if (!search::MacroTask::searchable(task) || numeric || task.goal.size() != 1) return std::nullopt;
   const bool on_grid = std::all_of(task.timed_literals.begin(), task.timed_literals.end(),
                                    [](const ground::TimedInitialLiteral& til) { return on_unit_grid(til.time); });
   if (!on_grid) return std::nullopt;
