@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 #include <string>
 
 #include "dartplan/ground/grounder.hpp"
@@ -120,6 +121,53 @@ TEST(SequentialSearch, SchedulesAdditiveUpdatesTogetherAndReadsAfterThem) {
   EXPECT_EQ(validate(s), "");
   const solve::TimedPlan plan = solve::earliest_schedule(s.task, *s.actions, 1);
   EXPECT_EQ(plan.makespan, 6001);  // both work 0..5, close starts at 5.001
+}
+
+// Random numeric tasks: tanks filled for as long as their level is short of a random cap (a
+// duration read from the state), drained by jobs that need a level and may share a counter they
+// increase; goals are jobs done. Every plan the search finds is validated as printed, and most
+// tasks (all are solvable: each job's tank can be refilled) get one.
+TEST(SequentialSearch, PlansOfRandomNumericTasksAreValid) {
+  std::mt19937 rng(11);
+  int planned = 0;
+  constexpr int kTasks = 60;
+  for (int t = 0; t < kTasks; ++t) {
+    const int tanks = 1 + static_cast<int>(rng() % 3);
+    const int jobs = 1 + static_cast<int>(rng() % 4);
+    std::string domain = "(define (domain tanks) (:requirements :durative-actions :numeric-fluents)"
+                         " (:predicates (ready)";
+    for (int j = 0; j < jobs; ++j) domain += " (done" + std::to_string(j) + ")";
+    domain += ") (:functions (count)";
+    for (int k = 0; k < tanks; ++k) domain += " (level" + std::to_string(k) + ")";
+    domain += ")";
+    std::string init = "(ready) (= (count) 0)";
+    for (int k = 0; k < tanks; ++k) {
+      const std::string level = "(level" + std::to_string(k) + ")";
+      const int cap = 6 + static_cast<int>(rng() % 10);
+      domain += " (:durative-action fill" + std::to_string(k) + " :parameters () :duration (= ?duration (/ (- " +
+                std::to_string(cap) + " " + level + ") 3)) :condition (at start (< " + level + " " + std::to_string(cap) +
+                ")) :effect (at end (assign " + level + " " + std::to_string(cap) + ")))";
+      init += " (= " + level + " " + std::to_string(rng() % 6) + ")";
+    }
+    std::string goal;
+    for (int j = 0; j < jobs; ++j) {
+      const std::string level = "(level" + std::to_string(rng() % tanks) + ")";
+      const int need = 1 + static_cast<int>(rng() % 6);
+      const bool counts = rng() % 2 == 0;
+      domain += " (:durative-action job" + std::to_string(j) + " :parameters () :duration (= ?duration " +
+                std::to_string(1 + rng() % 4) + ") :condition (and (at start (ready)) (at start (>= " + level + " " +
+                std::to_string(need) + "))) :effect (and (at start (decrease " + level + " " + std::to_string(need) +
+                ")) (at end (done" + std::to_string(j) + "))" + (counts ? " (at end (increase (count) 1))" : "") + "))";
+      goal += " (done" + std::to_string(j) + ")";
+    }
+    domain += ")";
+    const std::string problem = "(define (problem p) (:domain tanks) (:init " + init + ") (:goal (and" + goal + ")))";
+    const Searched s = search(pddl::parse_domain_text(domain), problem);
+    if (!s.actions) continue;
+    ++planned;
+    EXPECT_EQ(validate(s), "") << domain << "\n" << problem;
+  }
+  EXPECT_GE(planned, kTasks * 9 / 10);
 }
 
 // The six-point example and a route through two passing loops: valid plans, validated as printed.
