@@ -32,9 +32,10 @@ bool search_seeds(const ground::GroundTask& task, const SolveOptions& options, s
   const double seconds = search_seconds(options);
   bool cut_short = false;
   const SequentialSearchLimits limits{std::min(options.time_limit_seconds, 2 * seconds), options.search_max_states,
-                                      &interrupted, static_cast<std::uint64_t>(seconds * kWorkPerSecond), &cut_short};
-  if (const auto actions = find_sequential_plan(task, limits)) {
-    if (!take(SeedSource::kSequential, earliest_schedule(task, *actions, epsilon_units))) return cut_short;
+                                      &interrupted, static_cast<std::uint64_t>(seconds * kWorkPerSecond), &cut_short,
+                                      epsilon_units};
+  if (const auto sequence = find_sequential_plan(task, limits)) {
+    if (!take(SeedSource::kSequential, earliest_schedule(task, *sequence, epsilon_units))) return cut_short;
   }
   if (interrupted) return cut_short;
   if (std::optional<TimedPlan> woven = find_interleaved_plan(task, epsilon_units, limits)) {

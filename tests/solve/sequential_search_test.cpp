@@ -1,5 +1,6 @@
 // The quick sequential search: its plans are validated as printed, it drops what the goal does
-// not need, and it finds nothing where actions must overlap.
+// not need, runs an action inside another where only that gives what it needs, and finds
+// nothing where actions must overlap otherwise.
 
 #include <gtest/gtest.h>
 
@@ -20,7 +21,7 @@ struct Searched {
   pddl::Domain domain;
   pddl::Problem problem;
   ground::GroundTask task;
-  std::optional<std::vector<ground::ActionId>> actions;
+  std::optional<solve::SequentialPlan> actions;
 };
 
 Searched search(pddl::Domain domain, const std::string& problem_text, const std::string& problem_path = "") {
@@ -46,8 +47,8 @@ TEST(SequentialSearch, FindsAChainInOrderOneAfterAnother) {
   (:durative-action make-noise :parameters () :duration (= ?duration 1) :condition () :effect (at end (noise)))))"),
                             "(define (problem p) (:domain chain) (:init) (:goal (c)))");
   ASSERT_TRUE(s.actions);
-  ASSERT_EQ(s.actions->size(), 3U);  // nothing the goal does not need
-  EXPECT_EQ(ground::action_name(s.task, s.task.action(s.actions->back())), "(do-c)");
+  ASSERT_EQ(s.actions->actions.size(), 3U);  // nothing the goal does not need
+  EXPECT_EQ(ground::action_name(s.task, s.task.action(s.actions->actions.back())), "(do-c)");
   const solve::TimedPlan plan = solve::earliest_schedule(s.task, *s.actions, 1);
   EXPECT_EQ(plan.makespan, 9002);  // each waits for the one before: 2 + 3 + 4 seconds and two ε gaps
   EXPECT_EQ(validate(s), "");
@@ -69,15 +70,37 @@ TEST(SequentialSearch, SchedulesWhatDoesNotInterfereAtOnce) {
   EXPECT_EQ(validate(s), "");
 }
 
-TEST(SequentialSearch, FindsNothingWhereActionsMustOverlap) {
-  // Mending needs the match burning throughout, and the match goes out at its own end.
-  const Searched s = search(pddl::parse_domain_text(R"((define (domain match) (:requirements :durative-actions)
+// Mending needs the match burning throughout, and the match goes out at its own end: the
+// light only ever holds while a match burns, so mending runs inside lighting (an envelope).
+const char* const kMatchDomain = R"((define (domain match) (:requirements :durative-actions)
   (:predicates (unused) (light) (handfree) (mended))
   (:durative-action light-match :parameters () :duration (= ?duration 8) :condition (at start (unused))
     :effect (and (at start (not (unused))) (at start (light)) (at end (not (light)))))
-  (:durative-action mend :parameters () :duration (= ?duration 5)
+  (:durative-action mend :parameters () :duration (= ?duration MEND)
     :condition (and (at start (handfree)) (over all (light)))
-    :effect (and (at start (not (handfree))) (at end (handfree)) (at end (mended))))))"),
+    :effect (and (at start (not (handfree))) (at end (handfree)) (at end (mended))))))";
+
+std::string match_domain(const std::string& mend) {
+  std::string text = kMatchDomain;
+  text.replace(text.find("MEND"), 4, mend);
+  return text;
+}
+
+TEST(SequentialSearch, RunsAnActionInsideTheOneWhoseStartGivesWhatItNeeds) {
+  const Searched s = search(pddl::parse_domain_text(match_domain("5")),
+                            "(define (problem p) (:domain match) (:init (unused) (handfree)) (:goal (mended)))");
+  ASSERT_TRUE(s.actions);
+  ASSERT_EQ(s.actions->actions.size(), 2U);
+  EXPECT_TRUE(s.actions->inside(1));
+  EXPECT_EQ(validate(s), "");
+  const solve::TimedPlan plan = solve::earliest_schedule(s.task, *s.actions, 1);
+  EXPECT_EQ(plan.makespan, 8000);  // the match burns 0..8, mending 0.001..5.001
+  EXPECT_EQ(solve::plan_text(s.task, plan), "0.000: (light-match) [8.000]\n0.001: (mend) [5.000]\n");
+}
+
+TEST(SequentialSearch, FindsNothingWhereActionsMustOverlapLongerThanAnEnvelopeAllows) {
+  // Mending as long as the match burns cannot fit inside it with an ε on each side.
+  const Searched s = search(pddl::parse_domain_text(match_domain("8")),
                             "(define (problem p) (:domain match) (:init (unused) (handfree)) (:goal (mended)))");
   EXPECT_FALSE(s.actions);
 }

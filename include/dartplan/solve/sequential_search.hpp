@@ -30,6 +30,7 @@ struct SequentialSearchLimits {
   const std::atomic<bool>* interrupted = nullptr;
   std::uint64_t work = kDefaultSearchWork;
   bool* cut_short = nullptr;
+  std::int64_t epsilon_units = 1;  // how far apart the scheduler puts interfering happenings
 
   // About 4 s of the greedy search on this project's reference machine (2 cores) when it was
   // calibrated: 8 loops x 8 trains, 2343 units a state, 17 k states a second (40 M units a
@@ -37,11 +38,23 @@ struct SequentialSearchLimits {
   static constexpr std::uint64_t kDefaultSearchWork = 160'000'000;
 };
 
-// The actions of a plan in execution order, or nullopt if none was found within the limits.
-// Tasks with conditional effects or timed literals are not searched (nullopt). Numeric fluents
-// are: each state holds their values, and a duration read from them is the one its start reads.
-std::optional<std::vector<ground::ActionId>> find_sequential_plan(const ground::GroundTask& task,
-                                                                   const SequentialSearchLimits& limits);
+// Actions in execution order, each from start to end before the next, except where one runs
+// inside the one before it (an envelope): it starts an ε after that one's start and ends an ε
+// or more before its end, living on what the outer action's start gives and its end takes away
+// (mending a fuse while a match burns).
+struct SequentialPlan {
+  std::vector<ground::ActionId> actions;
+  std::vector<bool> inside_previous;  // by action; empty: none
+  bool inside(std::size_t i) const { return i < inside_previous.size() && inside_previous[i]; }
+  void append(const SequentialPlan& other);
+};
+
+// A plan, or nullopt if none was found within the limits. Tasks with conditional effects or
+// timed literals are not searched (nullopt). Numeric fluents are: each state holds their values,
+// and a duration read from them is the one its start reads. Where an atom only ever holds while
+// the action whose start gives it runs (a match's light, a turned doorknob), the actions needing
+// it are searched inside those (envelopes).
+std::optional<SequentialPlan> find_sequential_plan(const ground::GroundTask& task, const SequentialSearchLimits& limits);
 
 // Where the goal falls into groups by object (goal_groups), the groups planned one after another
 // into one timeline, each around the timed happenings of those before (interleaved_planner.hpp);
@@ -54,17 +67,17 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
 // Those actions in that order, each as early as the order allows: an event comes an ε after every
 // earlier event it interferes with (so every state the order gives is kept), an execution an ε
 // after the previous one of the same action. Durations are the encodings' (a duration read from
-// fluents: as the order leaves them where the action starts). A plan valid one
+// fluents: as the order leaves them where the action starts). An action inside the one before it
+// starts an ε after that one's start, the pair placed as early as both allow. A plan valid one
 // action at a time stays valid, usually much shorter. Steps sorted by start time.
-TimedPlan earliest_schedule(const ground::GroundTask& task, const std::vector<ground::ActionId>& actions,
-                            std::int64_t epsilon_units);
+TimedPlan earliest_schedule(const ground::GroundTask& task, const SequentialPlan& plan, std::int64_t epsilon_units);
 
 // The same for many orders of one task: the durations and atom touches, which take a pass over
 // every action, are computed once (ordering goal groups schedules every pair of them).
 class EarliestScheduler {
  public:
   EarliestScheduler(const ground::GroundTask& task, std::int64_t epsilon_units);
-  TimedPlan schedule(const std::vector<ground::ActionId>& actions) const;
+  TimedPlan schedule(const SequentialPlan& plan) const;
 
  private:
   // Each action's duration in units where it comes in `actions`.

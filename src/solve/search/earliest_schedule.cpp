@@ -9,9 +9,17 @@
 
 namespace dartplan::solve {
 
-TimedPlan earliest_schedule(const ground::GroundTask& task, const std::vector<ground::ActionId>& actions,
-                            std::int64_t epsilon_units) {
-  return EarliestScheduler(task, epsilon_units).schedule(actions);
+void SequentialPlan::append(const SequentialPlan& other) {
+  if (!inside_previous.empty() || !other.inside_previous.empty()) {
+    inside_previous.resize(actions.size(), false);
+    inside_previous.insert(inside_previous.end(), other.inside_previous.begin(), other.inside_previous.end());
+    inside_previous.resize(actions.size() + other.actions.size(), false);
+  }
+  actions.insert(actions.end(), other.actions.begin(), other.actions.end());
+}
+
+TimedPlan earliest_schedule(const ground::GroundTask& task, const SequentialPlan& plan, std::int64_t epsilon_units) {
+  return EarliestScheduler(task, epsilon_units).schedule(plan);
 }
 
 EarliestScheduler::EarliestScheduler(const ground::GroundTask& task, std::int64_t epsilon_units)
@@ -44,7 +52,8 @@ std::vector<std::int64_t> EarliestScheduler::durations_of(const std::vector<grou
   return out;
 }
 
-TimedPlan EarliestScheduler::schedule(const std::vector<ground::ActionId>& actions) const {
+TimedPlan EarliestScheduler::schedule(const SequentialPlan& sequence) const {
+  const std::vector<ground::ActionId>& actions = sequence.actions;
   const ground::GroundTask& task = task_;
   const std::int64_t epsilon_units = epsilon_units_;
   const IdVector<ground::HappeningId, std::vector<ground::AtomTouch>>& touches = touches_;
@@ -93,18 +102,24 @@ TimedPlan EarliestScheduler::schedule(const std::vector<ground::ActionId>& actio
     }
   };
   const std::vector<std::int64_t> lengths = durations_of(actions);
+  // The earliest start of action i as every happening placed so far allows, each of its own
+  // happenings `offset` after the start.
+  auto earliest = [&](std::size_t i, std::int64_t offset) {
+    const ground::GroundAction& action = task.action(actions[i]);
+    const std::int64_t d = lengths[i];
+    std::int64_t start = std::max(after_interfering(touches[action.start]), after_fluents(action.start)) - offset;
+    if (last_end[actions[i]] != kNone) start = std::max(start, last_end[actions[i]] + epsilon_units - offset);
+    if (action.durative) {
+      start = std::max(start, std::max(after_interfering(touches[action.end]), after_fluents(action.end)) - d - offset);
+    }
+    return start;
+  };
   TimedPlan plan;
-  for (std::size_t i = 0; i < actions.size(); ++i) {
+  auto put = [&](std::size_t i, std::int64_t start) {
     const ground::ActionId a = actions[i];
     const ground::GroundAction& action = task.action(a);
     const std::int64_t d = lengths[i];
-    const std::vector<ground::AtomTouch>& at_start = touches[action.start];
-    std::int64_t start = std::max(after_interfering(at_start), after_fluents(action.start));
-    if (last_end[a] != kNone) start = std::max(start, last_end[a] + epsilon_units);
-    if (action.durative) {
-      start = std::max(start, std::max(after_interfering(touches[action.end]), after_fluents(action.end)) - d);
-    }
-    place(at_start, start);
+    place(touches[action.start], start);
     place_fluents(action.start, start);
     if (action.durative) {
       place(touches[action.end], start + d);
@@ -113,6 +128,18 @@ TimedPlan EarliestScheduler::schedule(const std::vector<ground::ActionId>& actio
     last_end[a] = start + d;
     plan.steps.push_back({a, start, d});
     plan.makespan = std::max(plan.makespan, start + d);
+  };
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    // An envelope is placed as a pair: the inner action an ε after the outer's start. Its
+    // happenings come between the outer's (the search checked the durations let them).
+    if (sequence.inside(i + 1) && lengths[i + 1] + 2 * epsilon_units <= lengths[i]) {
+      const std::int64_t start = std::max({earliest(i, 0), earliest(i + 1, epsilon_units), std::int64_t{0}});
+      put(i, start);
+      put(i + 1, start + epsilon_units);
+      ++i;
+      continue;
+    }
+    put(i, std::max<std::int64_t>(0, earliest(i, 0)));
   }
   std::stable_sort(plan.steps.begin(), plan.steps.end(),
                    [](const TimedStep& x, const TimedStep& y) { return x.start < y.start; });

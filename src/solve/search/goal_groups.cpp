@@ -50,9 +50,8 @@ std::vector<std::size_t> least_interfering_order(const MacroTask& task, const st
   std::vector<std::int64_t> alone;
   for (const auto& plan : solo) alone.push_back(scheduler.schedule(task.actions(plan)).makespan);
   auto extra = [&](std::size_t a, std::size_t b) {
-    std::vector<ground::ActionId> both = task.actions(solo[a]);
-    const std::vector<ground::ActionId> second = task.actions(solo[b]);
-    both.insert(both.end(), second.begin(), second.end());
+    SequentialPlan both = task.actions(solo[a]);
+    both.append(task.actions(solo[b]));
     return scheduler.schedule(both).makespan - std::max(alone[a], alone[b]);
   };
   std::vector<std::size_t> order{0};

@@ -1,6 +1,7 @@
 #include "macro_task.hpp"
 
 #include <algorithm>
+#include <set>
 
 #include "dartplan/core/time_units.hpp"
 #include "dartplan/ground/unit_durations.hpp"
@@ -206,8 +207,13 @@ MacroTask::MacroTask(const ground::GroundTask& task, const std::function<bool(gr
       }
     }
   }
-  needed_by_.resize(relaxed_facts());
-  keyed_by_.resize(task.atoms.size());
+  index_macros();
+}
+
+void MacroTask::index_macros() {
+  needed_by_.assign(relaxed_facts(), {});
+  keyed_by_.assign(task_.atoms.size(), {});
+  unkeyed_.clear();
   for (const MacroId m : macros_.ids()) {
     for (const AtomId a : macros_[m].relaxed_needs) needed_by_[a].push_back(m);
     const std::vector<Literal>& before = macros_[m].before;
@@ -218,6 +224,86 @@ MacroTask::MacroTask(const ground::GroundTask& task, const std::function<bool(gr
       keyed_by_[key->atom].push_back(m);
     }
   }
+}
+
+MacroTask MacroTask::with_envelopes(const ground::GroundTask& task, std::int64_t epsilon_units) {
+  MacroTask macros(task);
+  macros.add_envelopes(epsilon_units);
+  return macros;
+}
+
+void MacroTask::add_envelopes(std::int64_t epsilon_units) {
+  const ground::GroundTask& task = task_;
+  IdVector<ground::ActionId, std::optional<MacroId>> macro_of(task.actions.size());
+  for (const MacroId m : macros_.ids()) macro_of[macros_[m].action] = m;
+  auto plain = [&](ground::ActionId a) -> const MacroAction* {
+    const std::optional<MacroId> m = macro_of[a];
+    if (!m || macros_[*m].numeric() || !task.action(a).durative || !durations_[a].fixed()) return nullptr;
+    return &macros_[*m];
+  };
+  IdVector<AtomId, bool> initial(task.atoms.size(), false);
+  for (const AtomId a : task.initial_atoms) initial[a] = true;
+  const std::size_t cap = 4 * macros_.size();
+  std::vector<MacroAction> envelopes;
+  std::set<std::pair<ground::ActionId, ground::ActionId>> paired;
+  for (const AtomId p : task.atoms.ids()) {
+    if (initial[p] || task.atom_adders[p].empty()) continue;
+    // Held only while its adder runs: every adder is a start whose own end deletes it.
+    const bool only_while_running = std::all_of(task.atom_adders[p].begin(), task.atom_adders[p].end(), [&](ground::HappeningId h) {
+      const ground::Happening& happening = task.happening(h);
+      if (happening.kind != ground::Happening::Kind::kStart) return false;
+      const std::vector<AtomId>& deletes = task.happening(task.action(happening.action).end).effects.deletes;
+      return std::find(deletes.begin(), deletes.end(), p) != deletes.end();
+    });
+    if (!only_while_running) continue;
+    for (const ground::HappeningId adder : task.atom_adders[p]) {
+      const ground::ActionId outer_id = task.happening(adder).action;
+      const MacroAction* outer = plain(outer_id);
+      if (outer == nullptr) continue;
+      for (const ground::HappeningId reader : task.atom_readers[p]) {
+        const ground::ActionId inner_id = task.happening(reader).action;
+        const MacroAction* inner = plain(inner_id);
+        if (inner == nullptr || inner_id == outer_id || !paired.emplace(outer_id, inner_id).second) continue;
+        if (durations_[inner_id].lower + 2 * epsilon_units > durations_[outer_id].lower) continue;
+        const std::vector<Literal>& outer_invariant = task.action(outer_id).invariant.literals;
+        const std::vector<Literal>& inner_invariant = task.action(inner_id).invariant.literals;
+        MacroAction e = *outer;
+        e.inner = inner_id;
+        e.inner_before = inner->before;
+        e.inner_before.insert(e.inner_before.end(), inner_invariant.begin(), inner_invariant.end());
+        e.inner_before.insert(e.inner_before.end(), outer_invariant.begin(), outer_invariant.end());
+        e.inner_during = inner->during;  // its invariant and end condition
+        e.inner_during.insert(e.inner_during.end(), outer_invariant.begin(), outer_invariant.end());
+        e.inner_start_adds = inner->start_adds;
+        e.inner_start_deletes = inner->start_deletes;
+        e.inner_end_adds = inner->end_adds;
+        e.inner_end_deletes = inner->end_deletes;
+        // The relaxation: what any part needs that no earlier part adds; what every part adds.
+        std::set<AtomId> given(outer->start_adds.begin(), outer->start_adds.end());
+        std::set<AtomId> needs(outer->relaxed_needs.begin(), outer->relaxed_needs.end());
+        auto need = [&](const std::vector<Literal>& literals) {
+          for (const Literal& l : literals) {
+            if (l.positive && given.count(l.atom) == 0) needs.insert(l.atom);
+          }
+        };
+        need(e.inner_before);
+        given.insert(inner->start_adds.begin(), inner->start_adds.end());
+        need(e.inner_during);
+        given.insert(inner->end_adds.begin(), inner->end_adds.end());
+        need(outer->during);
+        e.relaxed_needs.assign(needs.begin(), needs.end());
+        e.relaxed_adds = outer->relaxed_adds;
+        e.relaxed_adds.insert(e.relaxed_adds.end(), inner->relaxed_adds.begin(), inner->relaxed_adds.end());
+        envelopes.push_back(std::move(e));
+        if (envelopes.size() >= cap) break;
+      }
+      if (envelopes.size() >= cap) break;
+    }
+    if (envelopes.size() >= cap) break;
+  }
+  if (envelopes.empty()) return;
+  for (MacroAction& e : envelopes) macros_.push_back(std::move(e));
+  index_macros();
 }
 
 State MacroTask::initial_state() const {
@@ -292,6 +378,12 @@ std::optional<State> MacroTask::step(const State& s, MacroId m, bool check) cons
   State next = s;
   if (!macro.numeric()) {
     search::apply(next, macro.start_deletes, macro.start_adds);
+    if (macro.inner) {
+      if (check && !holds(next, macro.inner_before)) return std::nullopt;
+      search::apply(next, macro.inner_start_deletes, macro.inner_start_adds);
+      if (check && !holds(next, macro.inner_during)) return std::nullopt;
+      search::apply(next, macro.inner_end_deletes, macro.inner_end_adds);
+    }
     if (check && !holds(next, macro.during)) return std::nullopt;
     search::apply(next, macro.end_deletes, macro.end_adds);
     return next;
@@ -325,7 +417,7 @@ bool MacroTask::reaches(const std::vector<MacroId>& plan, const std::vector<grou
   return satisfies(s, goals);
 }
 
-std::vector<ground::ActionId> MacroTask::without_useless_actions(std::vector<MacroId> plan) const {
+SequentialPlan MacroTask::without_useless_actions(std::vector<MacroId> plan) const {
   for (std::size_t i = plan.size(); i-- > 0;) {
     std::vector<MacroId> shorter = plan;
     shorter.erase(shorter.begin() + static_cast<std::ptrdiff_t>(i));
@@ -334,9 +426,15 @@ std::vector<ground::ActionId> MacroTask::without_useless_actions(std::vector<Mac
   return actions(plan);
 }
 
-std::vector<ground::ActionId> MacroTask::actions(const std::vector<MacroId>& plan) const {
-  std::vector<ground::ActionId> out;
-  for (const MacroId m : plan) out.push_back(macros_[m].action);
+SequentialPlan MacroTask::actions(const std::vector<MacroId>& plan) const {
+  SequentialPlan out;
+  for (const MacroId m : plan) {
+    out.actions.push_back(macros_[m].action);
+    if (!macros_[m].inner) continue;
+    out.inside_previous.resize(out.actions.size(), false);
+    out.actions.push_back(*macros_[m].inner);
+    out.inside_previous.push_back(true);
+  }
   return out;
 }
 

@@ -14,6 +14,7 @@
 #include "dartplan/ground/fluent_values.hpp"
 #include "dartplan/ground/ground_task.hpp"
 #include "dartplan/ground/unit_durations.hpp"
+#include "dartplan/solve/sequential_search.hpp"
 
 namespace dartplan::solve::search {
 
@@ -51,6 +52,12 @@ struct MacroAction {
   // On the tracked fluents: comparisons read before the start and after it, each half's updates.
   std::vector<ground::NumericCondition> numeric_before, numeric_during;
   std::vector<ground::NumericEffect> start_updates, end_updates;
+  // An envelope: `inner` runs within this action, an ε after its start, on what its start gives
+  // and its end takes away (mending while a match burns). Its conditions before its start and
+  // after it include the outer action's invariant.
+  std::optional<ground::ActionId> inner;
+  std::vector<ground::Literal> inner_before, inner_during;
+  std::vector<ground::AtomId> inner_start_adds, inner_start_deletes, inner_end_adds, inner_end_deletes;
   bool state_duration = false;  // read from the tracked fluents where it starts
   bool numeric() const {
     return state_duration || !numeric_before.empty() || !numeric_during.empty() || !start_updates.empty() ||
@@ -69,6 +76,11 @@ class MacroTask {
   explicit MacroTask(const ground::GroundTask& task);
   // Only the actions `keep` takes.
   MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep);
+  // With envelopes (MacroAction::inner) for the sequential search: where an atom only holds while
+  // the action whose start adds it runs (never initially, every adder a start whose end deletes
+  // it), each action needing it runs inside each such adder that outlasts it by two ε. Capped
+  // at four envelopes an action.
+  static MacroTask with_envelopes(const ground::GroundTask& task, std::int64_t epsilon_units);
   static bool searchable(const ground::GroundTask& task);
   // Whether the task has fluents the search tracks (the timed searches take none).
   bool tracks_fluents() const { return !tracked_.empty(); }
@@ -103,10 +115,12 @@ class MacroTask {
   bool reaches(const std::vector<MacroId>& plan, const std::vector<ground::Conjunction>& goals) const;
   // Drops, latest first, every macro the plan reaches the task's goal without: what is left is
   // needed, each establishing something a later one or the goal reads.
-  std::vector<ground::ActionId> without_useless_actions(std::vector<MacroId> plan) const;
-  std::vector<ground::ActionId> actions(const std::vector<MacroId>& plan) const;
+  SequentialPlan without_useless_actions(std::vector<MacroId> plan) const;
+  SequentialPlan actions(const std::vector<MacroId>& plan) const;
 
  private:
+  void add_envelopes(std::int64_t epsilon_units);
+  void index_macros();
   std::optional<State> step(const State& s, MacroId m, bool check) const;
   const ground::FluentValues& values(const State& s) const { return valuations_[s.back()]; }
   std::uint64_t intern(ground::FluentValues values) const;

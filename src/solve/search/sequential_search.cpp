@@ -43,8 +43,8 @@ std::chrono::steady_clock::time_point cap_of(const SequentialSearchLimits& limit
 // (the published instances) they do so with a small part of that quarter; where they do not
 // (trains meeting on a line), the groups need the work: a train that must let another pass
 // before it can go costs a failed try.
-std::optional<std::vector<ground::ActionId>> run(const ground::GroundTask& task, const SequentialSearchLimits& limits) {
-  const search::MacroTask macros(task);
+std::optional<SequentialPlan> run(const ground::GroundTask& task, const SequentialSearchLimits& limits) {
+  const search::MacroTask macros = search::MacroTask::with_envelopes(task, limits.epsilon_units);
   search::RelaxedHeuristic heuristic(macros);
   const auto cap = cap_of(limits);
   search::WorkBudget all_goals = work_share(macros, limits.work / 4);
@@ -77,8 +77,7 @@ std::optional<std::vector<ground::ActionId>> run(const ground::GroundTask& task,
 
 }  // namespace
 
-std::optional<std::vector<ground::ActionId>> find_sequential_plan(const ground::GroundTask& task,
-                                                                   const SequentialSearchLimits& limits) {
+std::optional<SequentialPlan> find_sequential_plan(const ground::GroundTask& task, const SequentialSearchLimits& limits) {
   // Its plans are sequences scheduled afterwards: a timed literal's time is not in them.
   if (!search::MacroTask::searchable(task) || !task.timed_literals.empty() || task.goal.empty()) return std::nullopt;
   return run(task, limits);
