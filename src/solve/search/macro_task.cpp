@@ -243,12 +243,13 @@ void MacroTask::add_envelopes(std::int64_t epsilon_units) {
   };
   IdVector<AtomId, bool> initial(task.atoms.size(), false);
   for (const AtomId a : task.initial_atoms) initial[a] = true;
-  const std::size_t cap = 4 * macros_.size();
-  std::vector<MacroAction> envelopes;
-  std::set<std::pair<ground::ActionId, ground::ActionId>> paired;
+  // Atoms held only while their adder runs: never initially, every adder a start whose own end
+  // deletes it. Between whole macros they are always false, so no macro gives them in the
+  // relaxation either: only inside an envelope are they there (a kiln ready only while fired).
+  std::vector<AtomId> transient;
+  IdVector<AtomId, bool> is_transient(task.atoms.size(), false);
   for (const AtomId p : task.atoms.ids()) {
     if (initial[p] || task.atom_adders[p].empty()) continue;
-    // Held only while its adder runs: every adder is a start whose own end deletes it.
     const bool only_while_running = std::all_of(task.atom_adders[p].begin(), task.atom_adders[p].end(), [&](ground::HappeningId h) {
       const ground::Happening& happening = task.happening(h);
       if (happening.kind != ground::Happening::Kind::kStart) return false;
@@ -256,6 +257,17 @@ void MacroTask::add_envelopes(std::int64_t epsilon_units) {
       return std::find(deletes.begin(), deletes.end(), p) != deletes.end();
     });
     if (!only_while_running) continue;
+    transient.push_back(p);
+    is_transient[p] = true;
+  }
+  if (transient.empty()) return;
+  for (MacroAction& m : macros_) {
+    std::erase_if(m.relaxed_adds, [&](AtomId a) { return a.index() < task.atoms.size() && is_transient[a]; });
+  }
+  const std::size_t cap = 4 * macros_.size();
+  std::vector<MacroAction> envelopes;
+  std::set<std::pair<ground::ActionId, ground::ActionId>> paired;
+  for (const AtomId p : transient) {
     for (const ground::HappeningId adder : task.atom_adders[p]) {
       const ground::ActionId outer_id = task.happening(adder).action;
       const MacroAction* outer = plain(outer_id);
@@ -301,7 +313,6 @@ void MacroTask::add_envelopes(std::int64_t epsilon_units) {
     }
     if (envelopes.size() >= cap) break;
   }
-  if (envelopes.empty()) return;
   for (MacroAction& e : envelopes) macros_.push_back(std::move(e));
   index_macros();
 }

@@ -79,7 +79,8 @@ class MacroTask {
   // With envelopes (MacroAction::inner) for the sequential search: where an atom only holds while
   // the action whose start adds it runs (never initially, every adder a start whose end deletes
   // it), each action needing it runs inside each such adder that outlasts it by two ε. Capped
-  // at four envelopes an action.
+  // at four envelopes an action. Such atoms are then given by no macro in the relaxation (they
+  // never hold between whole actions), except inside envelopes.
   static MacroTask with_envelopes(const ground::GroundTask& task, std::int64_t epsilon_units);
   static bool searchable(const ground::GroundTask& task);
   // Whether the task has fluents the search tracks (the timed searches take none).
