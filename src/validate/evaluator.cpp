@@ -273,6 +273,10 @@ void Evaluator::effects_inside(const Effect& e, Binding& binding, const WorldSta
     case Effect::Kind::kNumeric:
       if (in_phase) {
         const GroundKey fluent = ground(e.fluent, binding);
+        // Only an assignment gives a fluent without a value one; increasing it is undefined.
+        if (e.op != pddl::AssignOp::kAssign && state.values.count(fluent) == 0) {
+          throw EvaluationError(fluent_text(fluent) + " has no value to " + pddl::to_string(e.op));
+        }
         changes.assignments.push_back({fluent, e.op, value(e.value, binding, state, duration)});
         reads(e.value, binding, footprint);
         const bool additive = e.op == pddl::AssignOp::kIncrease || e.op == pddl::AssignOp::kDecrease;

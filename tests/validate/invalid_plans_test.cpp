@@ -162,6 +162,21 @@ TEST_F(InvalidPlans, NumericEffectsAreApplied) {
   EXPECT_TRUE(report.valid()) << report.explanation;
 }
 
+TEST(InvalidPlan, UpdatingAFluentWithoutAValue) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain count) (:requirements :numeric-fluents)
+  (:predicates (done)) (:functions (ticks))
+  (:action tick :parameters () :precondition () :effect (and (done) (increase (ticks) 1)))
+  (:action reset :parameters () :precondition () :effect (assign (ticks) 0))))");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, "(define (problem p) (:domain count) (:init) (:goal (done)))");
+  const ValidationReport report = validate_plan(domain, problem, parse_plan_text(domain, problem, "0.000: (tick)\n"));
+  EXPECT_EQ(report.failure, Failure::kNumeric) << report.explanation;
+  EXPECT_NE(report.explanation.find("(ticks) has no value to increase"), std::string::npos) << report.explanation;
+  // An assignment gives it one.
+  const ValidationReport assigned =
+      validate_plan(domain, problem, parse_plan_text(domain, problem, "0.000: (reset)\n0.001: (tick)\n"));
+  EXPECT_TRUE(assigned.valid()) << assigned.explanation;
+}
+
 TEST_F(InvalidPlans, SameActionTwiceAtOnce) {
   expect_rejected("0.000: (switch-on)\n0.000: (switch-on)\n", Failure::kInterference, "happens twice at 0.000");
 }
