@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "dartplan/core/time_units.hpp"
+#include "expression_grounder.hpp"
 
 namespace dartplan::ground {
 
@@ -41,27 +42,12 @@ std::optional<Rational> evaluate(const GroundExpr& e, const FluentValues& values
   return value;
 }
 
-namespace {
-
-bool compare(pddl::Comparison comparison, const Rational& lhs, const Rational& rhs) {
-  switch (comparison) {
-    case pddl::Comparison::kLess: return lhs < rhs;
-    case pddl::Comparison::kLessEqual: return lhs <= rhs;
-    case pddl::Comparison::kEqual: return lhs == rhs;
-    case pddl::Comparison::kGreaterEqual: return lhs >= rhs;
-    case pddl::Comparison::kGreater: return lhs > rhs;
-  }
-  return false;
-}
-
-}  // namespace
-
 bool holds(const std::vector<NumericCondition>& conditions, const FluentValues& values,
            const std::optional<Rational>& duration) {
   return std::all_of(conditions.begin(), conditions.end(), [&](const NumericCondition& c) {
     const std::optional<Rational> lhs = evaluate(c.lhs, values, duration);
     const std::optional<Rational> rhs = evaluate(c.rhs, values, duration);
-    return lhs && rhs && compare(c.comparison, *lhs, *rhs);
+    return lhs && rhs && ExpressionGrounder::compare(c.comparison, *lhs, *rhs);
   });
 }
 
@@ -117,58 +103,6 @@ std::optional<std::int64_t> duration_in_state(const DurationBounds& bounds, std:
   }
   if (upper < lower) return std::nullopt;
   return lower;
-}
-
-IdVector<HappeningId, std::vector<FluentTouch>> fluent_touches(const GroundTask& task) {
-  IdVector<HappeningId, std::vector<FluentTouch>> touches(task.happenings.size());
-  auto touch = [&](HappeningId h, FluentId f, std::uint8_t role) { touches[h].push_back({f, role}); };
-  auto read_expr = [&](auto& self, HappeningId h, const GroundExpr& e) -> void {
-    if (e.kind == GroundExpr::Kind::kFluent) touch(h, e.fluent, kFluentRead);
-    for (const GroundExpr& arg : e.args) self(self, h, arg);
-  };
-  auto reads = [&](HappeningId h, const Conjunction& c) {
-    for (const NumericCondition& n : c.numeric) {
-      read_expr(read_expr, h, n.lhs);
-      read_expr(read_expr, h, n.rhs);
-    }
-  };
-  auto changes = [&](HappeningId h, const EffectList& e) {
-    for (const NumericEffect& n : e.numeric) {
-      const bool additive = n.op == pddl::AssignOp::kIncrease || n.op == pddl::AssignOp::kDecrease;
-      touch(h, n.fluent, additive ? kFluentAdditive : kFluentAssign);
-      read_expr(read_expr, h, n.value);
-    }
-  };
-  for (const GroundAction& action : task.actions) {
-    for (const StateDuration& d : action.duration.by_state) read_expr(read_expr, action.start, d.value);
-    for (const HappeningId h : {action.start, action.end}) {
-      const Happening& happening = task.happening(h);
-      reads(h, happening.condition);
-      reads(h, action.invariant);
-      changes(h, happening.effects);
-      for (const ConditionalEffect& c : happening.conditional) {
-        reads(h, c.at_start);
-        reads(h, c.over_all);
-        reads(h, c.at_end);
-        if (happening.kind == Happening::Kind::kEnd) reads(action.start, c.at_start);
-        changes(h, c.effects);
-      }
-      if (!action.durative) break;
-    }
-  }
-  for (std::vector<FluentTouch>& list : touches) {
-    std::sort(list.begin(), list.end(), [](const FluentTouch& a, const FluentTouch& b) { return a.fluent < b.fluent; });
-    std::vector<FluentTouch> merged;
-    for (const FluentTouch& t : list) {
-      if (!merged.empty() && merged.back().fluent == t.fluent) {
-        merged.back().roles |= t.roles;
-      } else {
-        merged.push_back(t);
-      }
-    }
-    list = std::move(merged);
-  }
-  return touches;
 }
 
 }  // namespace dartplan::ground

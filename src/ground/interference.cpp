@@ -4,17 +4,13 @@
 
 namespace dartplan::ground {
 
-IdVector<HappeningId, std::vector<AtomTouch>> atom_touches(const GroundTask& task) {
-  IdVector<HappeningId, std::vector<AtomTouch>> touches(task.happenings.size());
-  auto touch = [&](HappeningId h, AtomId a, std::uint8_t role) { touches[h].push_back({a, role}); };
-  auto reads = [&](HappeningId h, const Conjunction& c) {
-    for (const Literal& l : c.literals) touch(h, l.atom, kRead);
-    for (const AtomId a : c.also_read) touch(h, a, kRead);
-  };
-  auto changes = [&](HappeningId h, const EffectList& e) {
-    for (const AtomId a : e.adds) touch(h, a, kAdd);
-    for (const AtomId a : e.deletes) touch(h, a, kDelete);
-  };
+namespace {
+
+// Every condition a happening reads and every effect list it applies, as interference counts
+// them: an action's invariant at both its start and its end, the conditions of conditional
+// effects (an end's at-start conditions are read by the start too).
+template <class Reads, class Changes>
+void for_each_touch(const GroundTask& task, Reads reads, Changes changes) {
   for (const GroundAction& action : task.actions) {
     for (const HappeningId h : {action.start, action.end}) {
       const Happening& happening = task.happening(h);
@@ -30,11 +26,16 @@ IdVector<HappeningId, std::vector<AtomTouch>> atom_touches(const GroundTask& tas
       if (!action.durative) break;
     }
   }
-  for (std::vector<AtomTouch>& list : touches) {
-    std::sort(list.begin(), list.end(), [](const AtomTouch& a, const AtomTouch& b) { return a.atom < b.atom; });
-    std::vector<AtomTouch> merged;
-    for (const AtomTouch& t : list) {
-      if (!merged.empty() && merged.back().atom == t.atom) {
+}
+
+// Each list sorted by what it touches, one entry per atom or fluent with the union of roles.
+template <class Touch, class Key>
+void merge_roles(IdVector<HappeningId, std::vector<Touch>>& touches, Key key) {
+  for (std::vector<Touch>& list : touches) {
+    std::sort(list.begin(), list.end(), [&](const Touch& a, const Touch& b) { return key(a) < key(b); });
+    std::vector<Touch> merged;
+    for (const Touch& t : list) {
+      if (!merged.empty() && key(merged.back()) == key(t)) {
         merged.back().roles |= t.roles;
       } else {
         merged.push_back(t);
@@ -42,6 +43,51 @@ IdVector<HappeningId, std::vector<AtomTouch>> atom_touches(const GroundTask& tas
     }
     list = std::move(merged);
   }
+}
+
+}  // namespace
+
+IdVector<HappeningId, std::vector<AtomTouch>> atom_touches(const GroundTask& task) {
+  IdVector<HappeningId, std::vector<AtomTouch>> touches(task.happenings.size());
+  auto touch = [&](HappeningId h, AtomId a, std::uint8_t role) { touches[h].push_back({a, role}); };
+  auto reads = [&](HappeningId h, const Conjunction& c) {
+    for (const Literal& l : c.literals) touch(h, l.atom, kRead);
+    for (const AtomId a : c.also_read) touch(h, a, kRead);
+  };
+  auto changes = [&](HappeningId h, const EffectList& e) {
+    for (const AtomId a : e.adds) touch(h, a, kAdd);
+    for (const AtomId a : e.deletes) touch(h, a, kDelete);
+  };
+  for_each_touch(task, reads, changes);
+  merge_roles(touches, [](const AtomTouch& t) { return t.atom; });
+  return touches;
+}
+
+IdVector<HappeningId, std::vector<FluentTouch>> fluent_touches(const GroundTask& task) {
+  IdVector<HappeningId, std::vector<FluentTouch>> touches(task.happenings.size());
+  auto touch = [&](HappeningId h, FluentId f, std::uint8_t role) { touches[h].push_back({f, role}); };
+  auto read_expr = [&](auto& self, HappeningId h, const GroundExpr& e) -> void {
+    if (e.kind == GroundExpr::Kind::kFluent) touch(h, e.fluent, kFluentRead);
+    for (const GroundExpr& arg : e.args) self(self, h, arg);
+  };
+  auto reads = [&](HappeningId h, const Conjunction& c) {
+    for (const NumericCondition& n : c.numeric) {
+      read_expr(read_expr, h, n.lhs);
+      read_expr(read_expr, h, n.rhs);
+    }
+  };
+  auto changes = [&](HappeningId h, const EffectList& e) {
+    for (const NumericEffect& n : e.numeric) {
+      const bool additive = n.op == pddl::AssignOp::kIncrease || n.op == pddl::AssignOp::kDecrease;
+      touch(h, n.fluent, additive ? kFluentAdditive : kFluentAssign);
+      read_expr(read_expr, h, n.value);
+    }
+  };
+  for (const GroundAction& action : task.actions) {
+    for (const StateDuration& d : action.duration.by_state) read_expr(read_expr, action.start, d.value);
+  }
+  for_each_touch(task, reads, changes);
+  merge_roles(touches, [](const FluentTouch& t) { return t.fluent; });
   return touches;
 }
 

@@ -2,7 +2,7 @@
 
 // The values of a ground task's fluents in one state, and what conditions, updates and durations
 // read from them, exactly as the validator computes them: the search and the scheduler step a
-// plan's numeric state with it.
+// plan's numeric state with it. How happenings touch fluents is in interference.hpp.
 
 #include <cstdint>
 #include <optional>
@@ -34,22 +34,5 @@ bool apply(const std::vector<NumericEffect>& effects, FluentValues& values, cons
 // allow, a fixed one rounded to the nearest unit as unit_durations rounds; nullopt if none does.
 std::optional<std::int64_t> duration_in_state(const DurationBounds& bounds, std::int64_t static_lower,
                                               std::int64_t static_upper, const FluentValues& values);
-
-// The fluents touched by each happening, with how: read (conditions, update values, the
-// invariant at both ends, a state duration at the start), updated additively (increase,
-// decrease), or assigned.
-enum FluentRole : std::uint8_t { kFluentRead = 1, kFluentAdditive = 2, kFluentAssign = 4 };
-struct FluentTouch {
-  FluentId fluent;
-  std::uint8_t roles = 0;
-};
-IdVector<HappeningId, std::vector<FluentTouch>> fluent_touches(const GroundTask& task);
-// As the validator counts them: a read and a write, or two writes not both additive, interfere.
-constexpr bool fluent_touches_interfere(std::uint8_t roles, std::uint8_t other) {
-  const bool writes = (roles & (kFluentAdditive | kFluentAssign)) != 0;
-  const bool other_writes = (other & (kFluentAdditive | kFluentAssign)) != 0;
-  if (((roles & kFluentRead) != 0 && other_writes) || ((other & kFluentRead) != 0 && writes)) return true;
-  return writes && other_writes && ((roles | other) & kFluentAssign) != 0;
-}
 
 }  // namespace dartplan::ground
