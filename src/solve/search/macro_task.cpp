@@ -185,7 +185,11 @@ bool MacroTask::searchable(const ground::GroundTask& task) {
 MacroTask::MacroTask(const ground::GroundTask& task) : MacroTask(task, [](ground::ActionId) { return true; }) {}
 
 MacroTask::MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep)
-    : task_(task), durations_(ground::unit_durations(task)), tracked_(tracked_fluents(task)),
+    : MacroTask(task, keep, ground::unit_durations(task)) {}
+
+MacroTask::MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep,
+                     IdVector<ground::ActionId, ground::UnitDuration> durations)
+    : task_(task), durations_(std::move(durations)), tracked_(tracked_fluents(task)),
       atom_words_((task.atoms.size() + 63) / 64) {
   for (const ground::ActionId a : task.actions.ids()) {
     if (durations_[a].usable && keep(a)) macros_.push_back(make_macro(task, a, tracked_));

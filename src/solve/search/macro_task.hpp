@@ -76,6 +76,10 @@ class MacroTask {
   explicit MacroTask(const ground::GroundTask& task);
   // Only the actions `keep` takes.
   MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep);
+  // With the task's unit durations given (computing them takes exact arithmetic over every
+  // action: one task per goal group would pay for it again and again).
+  MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep,
+            IdVector<ground::ActionId, ground::UnitDuration> durations);
   // With envelopes (MacroAction::inner) for the sequential search: where an atom only holds while
   // the action whose start adds it runs (never initially, every adder a start whose end deletes
   // it), each action needing it runs inside each such adder that outlasts it by two ε. Capped
@@ -89,6 +93,7 @@ class MacroTask {
   std::size_t atom_words() const { return atom_words_; }
 
   const ground::GroundTask& task() const { return task_; }
+  const ground::UnitDuration& duration(ground::ActionId a) const { return durations_[a]; }
   const IdVector<MacroId, MacroAction>& macros() const { return macros_; }
   const MacroAction& macro(MacroId m) const { return macros_[m]; }
   // The macros needing this atom or numeric fact before they start (relaxed_needs).

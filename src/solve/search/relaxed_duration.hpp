@@ -25,6 +25,7 @@ class RelaxedDuration {
   IdVector<ground::AtomId, std::int64_t> time_;
   IdVector<MacroId, std::uint32_t> missing_;
   IdVector<MacroId, std::int64_t> ready_;
+  IdVector<ground::AtomId, bool> done_;
 };
 
 }  // namespace dartplan::solve::search
