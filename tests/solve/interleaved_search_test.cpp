@@ -65,6 +65,22 @@ TEST(InterleavedSearch, TrainsMeetingHeadOnPassAtALoop) {
   EXPECT_LT(woven->makespan * 4, sequential.makespan * 3) << woven->makespan << " vs " << sequential.makespan;
 }
 
+// Eight trains each way through eight loops: a train that cannot cross the opposing ones
+// already on the line waits at its depot until one of them is through, and then follows the
+// trains of its own direction, instead of starting after everything. Measured: 1585.4 when a
+// train that could not weave in from the start went after everything, 1156.6 now (lower bound
+// 606.8).
+TEST(InterleavedSearch, ATrainThatCannotCrossWaitsForTheOpposingOnesInsteadOfGoingLast) {
+  railway::RouteParams params;
+  params.loops = 8;
+  params.trains = 8;
+  const auto w = load(railway::write_problem(railway::generate_route(params)));
+  const std::optional<solve::TimedPlan> woven = solve::find_interleaved_plan(w->task, 1, kGenerous);
+  ASSERT_TRUE(woven);
+  EXPECT_EQ(solve::validating_checker(w->domain, w->problem, w->task, Rational(1, 1000))(*woven), "");
+  EXPECT_LT(woven->makespan, 1'300'000) << woven->makespan;
+}
+
 // The searches stop by work, not by the clock: with ten minutes of cap, a tiny work budget ends
 // the search without the cap striking, the default budget gives the same plan twice, and only a
 // cap of zero reports that the clock decided.

@@ -45,13 +45,13 @@ std::optional<std::vector<std::vector<MacroId>>> separable_solo_plans(const Macr
   return out;
 }
 
-std::vector<std::size_t> least_interfering_order(const MacroTask& task, const std::vector<std::vector<MacroId>>& solo) {
-  const EarliestScheduler scheduler(task.task(), 1);
+std::vector<std::size_t> least_interfering_order(const ground::GroundTask& task, const std::vector<SequentialPlan>& solo) {
+  const EarliestScheduler scheduler(task, 1);
   std::vector<std::int64_t> alone;
-  for (const auto& plan : solo) alone.push_back(scheduler.schedule(task.actions(plan)).makespan);
+  for (const SequentialPlan& plan : solo) alone.push_back(scheduler.schedule(plan).makespan);
   auto extra = [&](std::size_t a, std::size_t b) {
-    SequentialPlan both = task.actions(solo[a]);
-    both.append(task.actions(solo[b]));
+    SequentialPlan both = solo[a];
+    both.append(solo[b]);
     return scheduler.schedule(both).makespan - std::max(alone[a], alone[b]);
   };
   std::vector<std::size_t> order{0};

@@ -34,7 +34,7 @@ std::optional<std::vector<std::vector<MacroId>>> separable_solo_plans(const Macr
 
 // Starting with the first group, next the one whose solo plan, scheduled after the last one's,
 // lengthens the pair's makespan least.
-std::vector<std::size_t> least_interfering_order(const MacroTask& task, const std::vector<std::vector<MacroId>>& solo);
+std::vector<std::size_t> least_interfering_order(const ground::GroundTask& task, const std::vector<SequentialPlan>& solo);
 
 // The groups' goals reached in order, each search from where the last ended with the earlier
 // groups still required. A group whose search fails within its share of the work goes to the

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <set>
 
+#include "dartplan/ground/unit_durations.hpp"
+
 #include "macro_task.hpp"
 #include "relaxed_heuristic.hpp"
 #include "timed_group_search.hpp"
@@ -18,41 +20,136 @@ std::optional<TimedPlan> interleaved_plan(const ground::GroundTask& task, const 
   return repaired_plan(task, groups, {}, order, epsilon_units, limits);
 }
 
+namespace {
+
+std::set<pddl::ObjectId> objects_of(const std::vector<ObjectGroup>& groups) {
+  std::set<pddl::ObjectId> out;
+  for (const ObjectGroup& g : groups) {
+    if (g.object) out.insert(*g.object);
+  }
+  return out;
+}
+
+// What one group plans with: its own actions (about its object) and the shared ones (about no
+// group's object: turnouts, rescue engines), with the heuristics over them.
+class GroupActions {
+ public:
+  GroupActions(const ground::GroundTask& task, const ObjectGroup& group, const std::set<pddl::ObjectId>& group_objects,
+               const IdVector<ground::ActionId, ground::UnitDuration>& durations)
+      : task_(task), group_(group),
+        macros_(task,
+                [&](ground::ActionId a) {
+                  const std::vector<pddl::ObjectId>& args = task.action(a).args;
+                  return own(a) ||
+                         std::none_of(args.begin(), args.end(), [&](pddl::ObjectId o) { return group_objects.count(o) != 0; });
+                },
+                durations),
+        heuristic_(macros_), remaining_(macros_) {}
+
+  std::optional<std::vector<PlacedAction>> plan(const Timeline& timeline, std::int64_t not_before,
+                                                const TimedGroupLimits& limits) {
+    return plan_group(timeline, macros_, heuristic_, remaining_, group_.goals, not_before,
+                      [&](ground::ActionId a) { return !own(a); }, limits);
+  }
+
+ private:
+  bool own(ground::ActionId a) const {
+    const std::vector<pddl::ObjectId>& args = task_.action(a).args;
+    return !group_.object || std::find(args.begin(), args.end(), *group_.object) != args.end();
+  }
+
+  const ground::GroundTask& task_;
+  const ObjectGroup& group_;
+  const MacroTask macros_;
+  RelaxedHeuristic heuristic_;
+  RelaxedDuration remaining_;
+};
+
+TimedGroupLimits group_limits_of(const InterleaveLimits& limits) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(limits.seconds));
+  return {deadline, limits.max_expansions_per_group, limits.interrupted, limits.cut_short};
+}
+
+// A later try gives up after this many expansions (measured on routes of 8-16 loops: those
+// that get through from a later start do so within a few hundred).
+constexpr std::size_t kLaterExpansions = 500;
+
+}  // namespace
+
+std::optional<std::vector<SequentialPlan>> solo_plans(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
+                                                     std::int64_t epsilon_units, const InterleaveLimits& limits) {
+  const std::set<pddl::ObjectId> group_objects = objects_of(groups);
+  TimedGroupLimits helpful = group_limits_of(limits);
+  helpful.helpful_only = true;
+  const Timeline empty(task, epsilon_units);
+  const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
+  std::vector<SequentialPlan> out;
+  for (const ObjectGroup& group : groups) {
+    const std::optional<std::vector<PlacedAction>> path =
+        GroupActions(task, group, group_objects, durations).plan(empty, 0, helpful);
+    if (!path) return std::nullopt;
+    SequentialPlan& plan = out.emplace_back();
+    for (const PlacedAction& p : *path) plan.actions.push_back(p.action);
+  }
+  return out;
+}
+
 std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
                                        const std::vector<TimedStep>& kept, const std::vector<std::size_t>& replan,
                                        std::int64_t epsilon_units, const InterleaveLimits& limits) {
-  std::set<pddl::ObjectId> group_objects;
-  for (const ObjectGroup& g : groups) {
-    if (g.object) group_objects.insert(*g.object);
-  }
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(limits.seconds));
-  const TimedGroupLimits group_limits{deadline, limits.max_expansions_per_group, limits.interrupted, limits.cut_short};
+  const std::set<pddl::ObjectId> group_objects = objects_of(groups);
+  const TimedGroupLimits group_limits = group_limits_of(limits);
+  TimedGroupLimits helpful = group_limits;
+  helpful.helpful_only = true;
+  TimedGroupLimits later = helpful;
+  later.max_expansions = std::min(later.max_expansions, kLaterExpansions);
   Timeline timeline(task, epsilon_units);
   for (const TimedStep& step : kept) timeline.place(step.action, step.start);
   for (std::size_t g = 0; g < groups.size(); ++g) {
     if (std::find(replan.begin(), replan.end(), g) != replan.end()) continue;
     for (const ground::Literal& l : groups[g].goals) timeline.require_forever(l);
   }
+  const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
+  std::vector<std::int64_t> ends;  // when each group placed here finishes, in order
   for (const std::size_t g : replan) {
     const ObjectGroup& group = groups[g];
-    // The group's own actions and the shared ones.
-    const MacroTask macros(task, [&](ground::ActionId a) {
-      bool other = false;
-      for (const pddl::ObjectId o : task.action(a).args) {
-        if (group.object && o == *group.object) return true;
-        other = other || group_objects.count(o) != 0;
+    GroupActions actions(task, group, group_objects, durations);
+    // Woven in from the start with helpful actions, which fail fast where the group cannot.
+    std::optional<std::vector<PlacedAction>> path = actions.plan(timeline, 0, helpful);
+    // Else from the end of a group placed before (a train that cannot cross the opposing
+    // ones waits until they are through): the earliest such end that works, by bisection
+    // (a later start has less in its way).
+    if (!path) {
+      std::vector<std::int64_t> starts;
+      for (const std::int64_t e : ends) {
+        if (e < timeline.end()) starts.push_back(e + epsilon_units);
       }
-      return !other;
-    });
-    RelaxedHeuristic heuristic(macros);
-    RelaxedDuration remaining(macros);
-    std::optional<std::vector<PlacedAction>> path =
-        plan_group(timeline, macros, heuristic, remaining, group.goals, 0, group_limits);
-    // Where it cannot weave in, it may still go after everything.
-    if (!path) path = plan_group(timeline, macros, heuristic, remaining, group.goals, timeline.end() + epsilon_units, group_limits);
+      std::sort(starts.begin(), starts.end());
+      starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+      std::size_t low = 0;
+      std::size_t high = starts.size();
+      while (low < high) {
+        const std::size_t mid = low + (high - low) / 2;
+        if (auto found = actions.plan(timeline, starts[mid], later)) {
+          path = std::move(found);
+          high = mid;
+        } else {
+          low = mid + 1;
+        }
+      }
+    }
+    // Else with every successor from the start (a fuse mended while a match burns), or after
+    // everything.
+    if (!path) path = actions.plan(timeline, 0, group_limits);
+    if (!path) path = actions.plan(timeline, timeline.end() + epsilon_units, group_limits);
     if (!path) return std::nullopt;
-    for (const PlacedAction& p : *path) timeline.place(p.action, p.start);
+    std::int64_t end = 0;
+    for (const PlacedAction& p : *path) {
+      timeline.place(p.action, p.start);
+      end = std::max(end, p.start + timeline.shape(p.action).duration);
+    }
+    ends.push_back(end);
     for (const ground::Literal& l : group.goals) timeline.require_forever(l);
   }
   if (!timeline.debts().empty()) return std::nullopt;  // a kept step lost what it needed

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dartplan/ground/ground_task.hpp"
+#include "dartplan/solve/sequential_search.hpp"
 #include "dartplan/solve/timed_plan.hpp"
 #include "goal_groups.hpp"
 
@@ -28,6 +29,11 @@ struct InterleaveLimits {
 // (even after everything planned before it).
 std::optional<TimedPlan> interleaved_plan(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
                                           std::int64_t epsilon_units, const InterleaveLimits& limits);
+
+// Each group's own plan as if it were alone (the other groups' objects staying where they
+// are), found by helpful actions alone, in order; nullopt if one has none within the limits.
+std::optional<std::vector<SequentialPlan>> solo_plans(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
+                                                     std::int64_t epsilon_units, const InterleaveLimits& limits);
 
 // A plan repaired the way MAPF-LNS repairs one: the `kept` steps (of a plan of this task) stay
 // where they are, the goals of every group not in `replan` are required, and the groups

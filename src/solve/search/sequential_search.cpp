@@ -65,8 +65,10 @@ std::optional<SequentialPlan> run(const ground::GroundTask& task, const Sequenti
   // order they stand in, is kept. The solo plans get a quarter of the work.
   search::WorkBudget solo_work = work_share(macros, limits.work / 4);
   if (const auto solo = search::separable_solo_plans(macros, heuristic, groups, initial, with(solo_work))) {
+    std::vector<SequentialPlan> sequences;
+    for (const std::vector<MacroId>& plan : *solo) sequences.push_back(macros.actions(plan));
     std::vector<search::ObjectGroup> reordered;
-    for (const std::size_t g : search::least_interfering_order(macros, *solo)) reordered.push_back(groups[g]);
+    for (const std::size_t g : search::least_interfering_order(task, sequences)) reordered.push_back(groups[g]);
     groups = std::move(reordered);
   }
   search::WorkBudget rest = work_share(macros, limits.work / 2 + solo_work.left + all_goals.left);
@@ -102,30 +104,30 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
   std::vector<std::vector<search::ObjectGroup>> orders;
   if (!task.timed_literals.empty()) orders.push_back({search::ObjectGroup{std::nullopt, task.goal.front().literals}});
   if (groups.size() < 2 && orders.empty()) return std::nullopt;
-  // Which group goes first matters as in any prioritized planning: the goal's order, the
-  // order in which the groups' solo plans get in each other's way least (followers together),
-  // and that one reversed; the shortest plan wins. Each order is planned to its end (its
-  // expansions per group bound it), so the answer does not depend on the clock unless the cap
-  // strikes.
+  // Which group goes first matters as in any prioritized planning: the order in which the
+  // groups' solo plans get in each other's way least (followers together), reversed, then as
+  // it is, then the goal's order; the shortest plan wins. Measured on routes of 8-16 loops and
+  // 8-64 trains: the first two are within 6% of each other, the reversed one planned 2-5 times
+  // faster (16 x 64: 9 s against 51 s, and shorter), the goal's order (trains of alternate
+  // directions) is much the worst and slowest. With the clock short, the first is what counts. Each order is planned to its end (its expansions per group bound it),
+  // so the answer does not depend on the clock unless the cap strikes.
   const auto cap = cap_of(limits);
   auto left = [&] { return std::chrono::duration<double>(cap - std::chrono::steady_clock::now()).count(); };
-  if (groups.size() >= 2) orders.push_back(groups);
   if (groups.size() >= 2) {
-    const search::MacroTask macros(task);
-    search::RelaxedHeuristic heuristic(macros);
-    search::WorkBudget solo_work = work_share(macros, limits.work / 4);
-    if (const auto solo = search::separable_solo_plans(macros, heuristic, groups, macros.initial_state(),
-                                                       {cap, limits.max_states, limits.interrupted, &solo_work, limits.cut_short})) {
-      std::vector<search::ObjectGroup>& ordered = orders.emplace_back();
-      for (const std::size_t g : search::least_interfering_order(macros, *solo)) ordered.push_back(groups[g]);
+    const search::InterleaveLimits solo_limits{left(), kExpansionsPerGroup, limits.interrupted, limits.cut_short};
+    if (const auto solo = search::solo_plans(task, groups, epsilon_units, solo_limits)) {
+      std::vector<search::ObjectGroup> ordered;
+      for (const std::size_t g : search::least_interfering_order(task, *solo)) ordered.push_back(groups[g]);
       orders.emplace_back(ordered.rbegin(), ordered.rend());
+      orders.push_back(std::move(ordered));
     }
+    orders.push_back(groups);
   }
   std::optional<TimedPlan> best;
   for (std::size_t i = 0; i < orders.size() && left() > 0; ++i) {
     std::optional<TimedPlan> plan = search::interleaved_plan(
         task, orders[i], epsilon_units, {left(), kExpansionsPerGroup, limits.interrupted, limits.cut_short});
-    if (plan && (!best || plan->makespan < best->makespan)) best = std::move(plan);
+      if (plan && (!best || plan->makespan < best->makespan)) best = std::move(plan);
   }
   return best;
 }

@@ -27,10 +27,36 @@ class PathOverlay {
     std::vector<AtomTouchAt> touches;
   };
 
-  void add_execution(ActionId id, std::int64_t start, std::int64_t end) { executions_[id.index()].emplace_back(start, end); }
-  void add_need(AtomId atom, AtomNeed need) { by_atom_[atom.index()].needs.push_back(need); }
-  void add_write(AtomId atom, AtomWrite write) { by_atom_[atom.index()].writes.push_back(write); }
-  void add_touch(AtomId atom, AtomTouchAt touch) { by_atom_[atom.index()].touches.push_back(touch); }
+  void add_execution(ActionId id, std::int64_t start, std::int64_t end) {
+    executions_[id.index()].emplace_back(start, end);
+    journal_.push_back({Entry::kExecution, id.index()});
+  }
+  void add_need(AtomId atom, AtomNeed need) {
+    by_atom_[atom.index()].needs.push_back(need);
+    journal_.push_back({Entry::kNeed, atom.index()});
+  }
+  void add_write(AtomId atom, AtomWrite write) {
+    by_atom_[atom.index()].writes.push_back(write);
+    journal_.push_back({Entry::kWrite, atom.index()});
+  }
+  void add_touch(AtomId atom, AtomTouchAt touch) {
+    by_atom_[atom.index()].touches.push_back(touch);
+    journal_.push_back({Entry::kTouch, atom.index()});
+  }
+  // Everything added since `mark()` taken away again: a child's action tried on its parent's
+  // path without building the path's overlay anew.
+  std::size_t mark() const { return journal_.size(); }
+  void rollback(std::size_t mark) {
+    for (; journal_.size() > mark; journal_.pop_back()) {
+      const Entry& e = journal_.back();
+      switch (e.kind) {
+        case Entry::kExecution: executions_[e.key].pop_back(); break;
+        case Entry::kNeed: by_atom_[e.key].needs.pop_back(); break;
+        case Entry::kWrite: by_atom_[e.key].writes.pop_back(); break;
+        case Entry::kTouch: by_atom_[e.key].touches.pop_back(); break;
+      }
+    }
+  }
 
   const Lists* lists(AtomId atom) const {
     const auto it = by_atom_.find(atom.index());
@@ -70,8 +96,13 @@ class PathOverlay {
   }
 
  private:
+  struct Entry {
+    enum Kind : std::uint8_t { kExecution, kNeed, kWrite, kTouch } kind;
+    std::size_t key;  // the action's or the atom's index
+  };
   std::unordered_map<std::size_t, Lists> by_atom_;
   std::unordered_map<std::size_t, std::vector<std::pair<std::int64_t, std::int64_t>>> executions_;
+  std::vector<Entry> journal_;
 };
 
 // The timeline and the path together.
@@ -154,13 +185,18 @@ class View {
     const auto* own = path_.executions(id);
     return own != nullptr && std::any_of(own->begin(), own->end(), clash);
   }
-  // Times at which whether the action fits may change: writes, touches and needs' ends on
-  // its atoms, and the ends of its other executions.
-  void event_times(AtomId atom, std::vector<std::int64_t>& out) const {
-    for (const AtomWrite& w : base_.writes(atom)) out.push_back(w.time);
-    for (const AtomTouchAt& t : base_.touches(atom)) out.push_back(t.time);
+  // Times from `from` on at which whether the action fits may change: writes, touches and
+  // needs' ends on its atoms, and the ends of its other executions. (The timeline's writes and
+  // touches are sorted by time: on a busy line most lie before.)
+  void event_times(AtomId atom, std::int64_t from, std::vector<std::int64_t>& out) const {
+    const std::vector<AtomWrite>& writes = base_.writes(atom);
+    auto write = std::lower_bound(writes.begin(), writes.end(), from, [](const AtomWrite& a, std::int64_t t) { return a.time < t; });
+    for (; write != writes.end(); ++write) out.push_back(write->time);
+    const std::vector<AtomTouchAt>& touches = base_.touches(atom);
+    auto touch = std::lower_bound(touches.begin(), touches.end(), from, [](const AtomTouchAt& a, std::int64_t x) { return a.time < x; });
+    for (; touch != touches.end(); ++touch) out.push_back(touch->time);
     for (const AtomNeed& n : base_.needs(atom)) {
-      if (n.to < kForever) out.push_back(n.to);
+      if (n.to < kForever && n.to >= from) out.push_back(n.to);
     }
     if (const PathOverlay::Lists* own = path_.lists(atom)) {
       for (const AtomWrite& w : own->writes) out.push_back(w.time);
@@ -286,13 +322,15 @@ std::vector<Fit> fits_by_interval(const View& view, ActionId id, std::int64_t no
   const Timeline& base = view.base();
   const ActionShape& shape = base.shape(id);
   const ground::GroundAction& action = base.task().action(id);
+  const std::int64_t eps = base.epsilon();
+  // An event x gives candidates up to x + ε, which must come after not_before.
+  const std::int64_t from = not_before - eps;
   std::vector<std::int64_t> events;
-  for (const ground::AtomTouch& t : base.touches_of(action.start)) view.event_times(t.atom, events);
+  for (const ground::AtomTouch& t : base.touches_of(action.start)) view.event_times(t.atom, from, events);
   if (shape.durative) {
-    for (const ground::AtomTouch& t : base.touches_of(action.end)) view.event_times(t.atom, events);
+    for (const ground::AtomTouch& t : base.touches_of(action.end)) view.event_times(t.atom, from, events);
   }
   for (const auto& [s, e] : base.executions(id)) events.push_back(e);
-  const std::int64_t eps = base.epsilon();
   const std::int64_t d = shape.duration;
   std::vector<std::int64_t> candidates{not_before};
   for (const std::int64_t x : events) {
@@ -300,18 +338,33 @@ std::vector<Fit> fits_by_interval(const View& view, ActionId id, std::int64_t no
       if (c > not_before) candidates.push_back(c);
     }
   }
-  std::sort(candidates.begin(), candidates.end());
-  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  // Taken in increasing order from a heap: most tries end after a few candidates, and sorting
+  // them all (every event on a busy line) cost more than the tries.
+  std::make_heap(candidates.begin(), candidates.end(), std::greater<>());
+  auto next_candidate = [&, previous = std::optional<std::int64_t>()]() mutable -> std::optional<std::int64_t> {
+    while (!candidates.empty()) {
+      std::pop_heap(candidates.begin(), candidates.end(), std::greater<>());
+      const std::int64_t c = candidates.back();
+      candidates.pop_back();
+      if (previous == c) continue;
+      previous = c;
+      return c;
+    }
+    return std::nullopt;
+  };
   constexpr std::size_t kMaxTries = 4000;
   std::vector<Fit> out;
   bool in_run = false;
-  for (std::size_t i = 0; i < candidates.size() && i < kMaxTries && out.size() < most; ++i) {
-    std::optional<std::vector<Obligation>> after = fits(view, id, candidates[i], obligations);
+  std::size_t tries = 0;
+  for (std::optional<std::int64_t> c = next_candidate(); c && tries < kMaxTries && out.size() < most;
+       c = next_candidate(), ++tries) {
+    const std::int64_t candidate = *c;
+    std::optional<std::vector<Obligation>> after = fits(view, id, candidate, obligations);
     if (!after) {
       in_run = false;
       continue;
     }
-    const bool undone = undone_later(base, shape, candidates[i]);
+    const bool undone = undone_later(base, shape, candidate);
     if (in_run && out.back().obligations == *after && out.back().undone == undone) continue;
     // A later run that owes more than an earlier one is no better than waiting within it.
     const bool owes_more = !out.empty() && std::includes(after->begin(), after->end(), out.back().obligations.begin(),
@@ -319,7 +372,7 @@ std::vector<Fit> fits_by_interval(const View& view, ActionId id, std::int64_t no
                            after->size() > out.back().obligations.size();
     in_run = true;
     if (owes_more) continue;
-    out.push_back({candidates[i], std::move(*after), undone});
+    out.push_back({candidate, std::move(*after), undone});
     // Nothing later can owe less; only a later start can outlast a timed literal.
     if (out.back().obligations.empty() && !undone) break;
   }
@@ -390,16 +443,18 @@ namespace {
 class GroupSearch {
  public:
   GroupSearch(const Timeline& timeline, const MacroTask& macros, RelaxedHeuristic& heuristic, RelaxedDuration& remaining,
-              const std::vector<ground::Literal>& goals)
+              const std::vector<ground::Literal>& goals, const std::function<bool(ground::ActionId)>& shared)
       : timeline_(timeline), macros_(macros), heuristic_(heuristic), remaining_(remaining),
-        goal_{ground::Conjunction{goals, {}, {}}} {}
+        goal_{ground::Conjunction{goals, {}, {}}}, shared_(macros.macros().size(), false) {
+    for (const MacroId m : macros.macros().ids()) shared_[m] = shared(macros.macro(m).action);
+  }
 
   // With helpful actions first; where that runs out of nodes (a train that must step aside
   // into a siding its relaxed plan does not need), again with every applicable action.
   std::optional<std::vector<PlacedAction>> run(std::int64_t not_before, const std::vector<Debt>& owed,
                                                const TimedGroupLimits& limits) {
     if (auto path = run_once(not_before, owed, limits)) return path;
-    if (!open_.empty() || out_of_limits(limits)) return std::nullopt;
+    if (limits.helpful_only || !open_.empty() || out_of_limits(limits)) return std::nullopt;
     nodes_.clear();
     best_.clear();
     open_ = {};
@@ -424,7 +479,7 @@ class GroupSearch {
   // Expands node n; its path if it reaches the goal with nothing owed.
   std::optional<std::vector<PlacedAction>> expand(std::size_t n) {
     const std::vector<PlacedAction> path = path_to(nodes_, n);
-    const PathOverlay overlay = overlay_of(timeline_, path);
+    PathOverlay overlay = overlay_of(timeline_, path);
     const View view(timeline_, overlay);
     if (nodes_[n].obligations.empty() && goal_reached(view, goal_.front().literals)) return path;
     const State state = estimate(overlay, nodes_[n].start);
@@ -448,7 +503,7 @@ class GroupSearch {
       for (const MacroId m : list) {
         const ActionId id = macros_.macro(m).action;
         for (Fit& fit : fits_by_interval(view, id, nodes_[n].start, nodes_[n].obligations, kIntervalsPerAction)) {
-          add_child(n, path, id, std::move(fit), *count);
+          add_child(n, overlay, id, std::move(fit), *count);
         }
       }
     };
@@ -460,7 +515,7 @@ class GroupSearch {
       for (const MacroId m : macros_.applicable(state)) {
         if (std::find(preferred.begin(), preferred.end(), m) == preferred.end()) rest.push_back(m);
       }
-      try_all(rest);
+      try_all(enabling_only(state, std::move(rest)));
     }
     return std::nullopt;
   }
@@ -505,14 +560,47 @@ class GroupSearch {
     std::vector<MacroId> preferred;
     std::copy_if(all.begin(), all.end(), std::back_inserter(preferred),
                  [&](MacroId m) { return helpful[m] || pays(m) || (every_successor_ && touches_near(m)); });
-    return preferred.empty() ? all : preferred;
+    return preferred.empty() ? enabling_only(state, std::move(all)) : preferred;
   }
 
-  void add_child(std::size_t n, const std::vector<PlacedAction>& path, ActionId id, Fit fit, std::uint64_t parent_count) {
+  // Of these applicable macros, the group's own ones and the shared ones that enable one of its
+  // own: a shared action's add is the one start condition an own macro lacks in `state` (the
+  // turnout at the junction a train stands at, not one across the network, which only makes a
+  // debt to the trains placed before).
+  std::vector<MacroId> enabling_only(const State& state, std::vector<MacroId> list) const {
+    std::vector<bool> wanted(timeline_.task().atoms.size(), false);
+    for (const MacroId o : macros_.macros().ids()) {
+      if (shared_[o]) continue;
+      std::optional<AtomId> lacking;
+      bool more = false;
+      for (const ground::Literal& l : macros_.macro(o).before) {
+        if (test(state, l.atom) == l.positive) continue;
+        more = more || lacking.has_value() || !l.positive;
+        lacking = l.atom;
+      }
+      if (lacking && !more) wanted[lacking->index()] = true;
+    }
+    auto enables = [&](MacroId m) {
+      const MacroAction& macro = macros_.macro(m);
+      auto any_wanted = [&](const std::vector<AtomId>& adds) {
+        return std::any_of(adds.begin(), adds.end(), [&](AtomId a) { return wanted[a.index()]; });
+      };
+      return any_wanted(macro.start_adds) || any_wanted(macro.end_adds);
+    };
+    std::erase_if(list, [&](MacroId m) { return shared_[m] && !enables(m); });
+    return list;
+  }
+
+  // `overlay` is node n's path's: the child's action is added to it for a while.
+  void add_child(std::size_t n, PathOverlay& overlay, ActionId id, Fit fit, std::uint64_t parent_count) {
     const std::int64_t finish = std::max(nodes_[n].finish, fit.start + timeline_.shape(id).duration);
-    std::vector<PlacedAction> child_path = path;
-    child_path.push_back({id, fit.start});
-    const PathOverlay overlay = overlay_of(timeline_, child_path);
+    const std::size_t parent_mark = overlay.mark();
+    emit_execution(timeline_.task(), timeline_.shape(id), timeline_.all_touches(), id, fit.start, overlay);
+    struct Rollback {
+      PathOverlay& overlay;
+      std::size_t mark;
+      ~Rollback() { overlay.rollback(mark); }
+    } rollback{overlay, parent_mark};
     // The key: what the path changed for good (a turnout thrown and thrown back is no change),
     // and which of its last writes a timed literal undoes later (a goal a timed literal takes
     // away after the path reached it is not reached).
@@ -551,6 +639,7 @@ class GroupSearch {
   RelaxedHeuristic& heuristic_;
   RelaxedDuration& remaining_;
   const std::vector<ground::Conjunction> goal_;
+  IdVector<MacroId, bool> shared_;  // about no group's object (a turnout)
   std::vector<Node> nodes_;
   bool every_successor_ = false;
   // By own state and obligations: the earliest start a node had them with (a later one is
@@ -565,6 +654,7 @@ class GroupSearch {
 std::optional<std::vector<PlacedAction>> plan_group(const Timeline& timeline, const MacroTask& macros,
                                                     RelaxedHeuristic& heuristic, RelaxedDuration& remaining,
                                                     const std::vector<ground::Literal>& goals, std::int64_t not_before,
+                                                    const std::function<bool(ground::ActionId)>& shared,
                                                     const TimedGroupLimits& limits) {
   // The timeline's debts this group can pay (it has an action writing the atom that way).
   std::vector<Debt> owed;
@@ -578,7 +668,7 @@ std::optional<std::vector<PlacedAction>> plan_group(const Timeline& timeline, co
     });
     if (payable) owed.push_back(d);
   }
-  return GroupSearch(timeline, macros, heuristic, remaining, goals).run(not_before, owed, limits);
+  return GroupSearch(timeline, macros, heuristic, remaining, goals, shared).run(not_before, owed, limits);
 }
 
 }  // namespace dartplan::solve::search

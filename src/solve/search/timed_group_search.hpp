@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -32,6 +33,7 @@ struct TimedGroupLimits {
   std::size_t max_expansions = 20'000;
   const std::atomic<bool>* interrupted = nullptr;
   bool* cut_short = nullptr;
+  bool helpful_only = false;  // no second round with every successor
 };
 
 // The group's actions with their start times, in order; nullopt if none found within the
@@ -42,6 +44,7 @@ struct TimedGroupLimits {
 std::optional<std::vector<PlacedAction>> plan_group(const Timeline& timeline, const MacroTask& macros,
                                                     RelaxedHeuristic& heuristic, RelaxedDuration& remaining,
                                                     const std::vector<ground::Literal>& goals, std::int64_t not_before,
+                                                    const std::function<bool(ground::ActionId)>& shared,
                                                     const TimedGroupLimits& limits);
 
 }  // namespace dartplan::solve::search
