@@ -16,6 +16,12 @@ std::optional<solve::SolveResult> ProgressLog::best() const {
 }
 
 void ProgressLog::on_bound(std::int64_t lower_bound, const std::string& source) {
+  {
+    // Kept from here, not only from the solver's start: where the limit strikes before that
+    // (the searches ran long on a large network), the printed plan still carries its bound.
+    const std::lock_guard<std::mutex> lock(mutex_);
+    lower_bound_ = lower_bound;
+  }
   log_.info(fmt::format("lower bound {} ({})", units_text(lower_bound), source));
 }
 
