@@ -34,13 +34,19 @@ bool search_seeds(const ground::GroundTask& task, const SolveOptions& options, s
   const SequentialSearchLimits limits{std::min(options.time_limit_seconds, 2 * seconds), options.search_max_states,
                                       &interrupted, static_cast<std::uint64_t>(seconds * kWorkPerSecond), &cut_short,
                                       epsilon_units};
-  if (const auto sequence = find_sequential_plan(task, limits)) {
-    if (!take(SeedSource::kSequential, earliest_schedule(task, *sequence, epsilon_units))) return cut_short;
-  }
+  const std::optional<SequentialPlan> sequence = find_sequential_plan(task, limits);
+  if (sequence && !take(SeedSource::kSequential, earliest_schedule(task, *sequence, epsilon_units))) return cut_short;
   if (interrupted) return cut_short;
-  if (std::optional<TimedPlan> woven = find_interleaved_plan(task, epsilon_units, limits)) {
-    (void)take(SeedSource::kInterleaved, std::move(*woven));
-  }
+  // Without a plan yet, the interleaving search is the way to one on a large network: the
+  // first horizon's formula finds none in the time left there, and large-neighbourhood search
+  // has nothing to improve (16 loops x 64 trains: the sequential search runs into its cap, the
+  // weave's first order takes 8-40 s). It may then take up to half the limit; each better
+  // plan is taken as soon as it exists.
+  constexpr double kWithoutPlanShare = 0.5;
+  SequentialSearchLimits weave = limits;
+  if (!sequence) weave.seconds = std::max(weave.seconds, kWithoutPlanShare * options.time_limit_seconds);
+  (void)find_interleaved_plan(task, epsilon_units, weave,
+                              [&](const TimedPlan& plan) { return take(SeedSource::kInterleaved, plan); });
   return cut_short;
 }
 

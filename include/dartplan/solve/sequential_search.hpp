@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -61,8 +62,11 @@ std::optional<SequentialPlan> find_sequential_plan(const ground::GroundTask& tas
 // nullopt if the task has fewer than two groups, cannot be searched, has numeric conditions,
 // updates or durations, or a group finds no plan.
 // Timed literals are fixed happenings of the timeline; with them, one group is the whole goal.
+// `better`, where given, hears each plan shorter than those before as soon as its order is
+// planned (one order may take many seconds on a large network); it returns false to stop.
 std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, std::int64_t epsilon_units,
-                                               const SequentialSearchLimits& limits);
+                                               const SequentialSearchLimits& limits,
+                                               const std::function<bool(const TimedPlan&)>& better = {});
 
 // Those actions in that order, each as early as the order allows: an event comes an ε after every
 // earlier event it interferes with (so every state the order gives is kept), an execution an ε

@@ -86,7 +86,8 @@ std::optional<SequentialPlan> find_sequential_plan(const ground::GroundTask& tas
 }
 
 std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, std::int64_t epsilon_units,
-                                               const SequentialSearchLimits& limits) {
+                                               const SequentialSearchLimits& limits,
+                                               const std::function<bool(const TimedPlan&)>& better) {
   // Its timeline holds atoms only: fluents, and durations read from them, are the sequential
   // search's.
   const bool numeric = std::any_of(task.happenings.begin(), task.happenings.end(), [](const ground::Happening& h) {
@@ -127,7 +128,10 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
   for (std::size_t i = 0; i < orders.size() && left() > 0; ++i) {
     std::optional<TimedPlan> plan = search::interleaved_plan(
         task, orders[i], epsilon_units, {left(), kExpansionsPerGroup, limits.interrupted, limits.cut_short});
-      if (plan && (!best || plan->makespan < best->makespan)) best = std::move(plan);
+      if (plan && (!best || plan->makespan < best->makespan)) {
+      best = std::move(plan);
+      if (better && !better(*best)) break;
+    }
   }
   return best;
 }
