@@ -3,7 +3,6 @@
 #include <functional>
 #include <queue>
 
-
 namespace dartplan::solve::search {
 
 using ground::AtomId;

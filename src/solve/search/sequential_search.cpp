@@ -107,11 +107,12 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
   if (groups.size() < 2 && orders.empty()) return std::nullopt;
   // Which group goes first matters as in any prioritized planning: the order in which the
   // groups' solo plans get in each other's way least (followers together), reversed, then as
-  // it is, then the goal's order; the shortest plan wins. Measured on routes of 8-16 loops and
-  // 8-64 trains: the first two are within 6% of each other, the reversed one planned 2-5 times
-  // faster (16 x 64: 9 s against 51 s, and shorter), the goal's order (trains of alternate
-  // directions) is much the worst and slowest. With the clock short, the first is what counts. Each order is planned to its end (its expansions per group bound it),
-  // so the answer does not depend on the clock unless the cap strikes.
+  // it is, then the goal's order; the shortest plan wins. Measured (single runs) on routes of
+  // 8-16 loops and 8-64 trains: the first two are within 6% of each other, the reversed one
+  // planned 2-5 times faster (16 x 64: 9 s against 51 s, and shorter), the goal's order (trains
+  // of alternate directions) is much the worst and slowest. With the clock short, the first is
+  // what counts. Each order is planned to its end (its expansions per group bound it), so the
+  // answer does not depend on the clock unless the cap strikes.
   const auto cap = cap_of(limits);
   auto left = [&] { return std::chrono::duration<double>(cap - std::chrono::steady_clock::now()).count(); };
   if (groups.size() >= 2) {
@@ -128,7 +129,7 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
   for (std::size_t i = 0; i < orders.size() && left() > 0; ++i) {
     std::optional<TimedPlan> plan = search::interleaved_plan(
         task, orders[i], epsilon_units, {left(), kExpansionsPerGroup, limits.interrupted, limits.cut_short});
-      if (plan && (!best || plan->makespan < best->makespan)) {
+    if (plan && (!best || plan->makespan < best->makespan)) {
       best = std::move(plan);
       if (better && !better(*best)) break;
     }

@@ -568,6 +568,7 @@ class GroupSearch {
   // turnout at the junction a train stands at, not one across the network, which only makes a
   // debt to the trains placed before).
   std::vector<MacroId> enabling_only(const State& state, std::vector<MacroId> list) const {
+    if (std::none_of(list.begin(), list.end(), [&](MacroId m) { return shared_[m]; })) return list;
     std::vector<bool> wanted(timeline_.task().atoms.size(), false);
     for (const MacroId o : macros_.macros().ids()) {
       if (shared_[o]) continue;
