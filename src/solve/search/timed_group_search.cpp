@@ -135,20 +135,21 @@ class View {
     }
     return next;
   }
-  // Some write in [from, to] sets the atom other than `value`.
-  bool written_otherwise(AtomId atom, std::int64_t from, std::int64_t to, bool value) const {
-    if (from > to) return false;
+  // The latest write in [from, to] that sets the atom other than `value`, if any.
+  std::optional<std::int64_t> written_otherwise(AtomId atom, std::int64_t from, std::int64_t to, bool value) const {
+    std::optional<std::int64_t> latest;
+    if (from > to) return latest;
     const std::vector<AtomWrite>& writes = base_.writes(atom);
     auto it = std::lower_bound(writes.begin(), writes.end(), from, [](const AtomWrite& w, std::int64_t t) { return w.time < t; });
     for (; it != writes.end() && it->time <= to; ++it) {
-      if (it->value != value) return true;
+      if (it->value != value) latest = it->time;
     }
     if (const PathOverlay::Lists* own = path_.lists(atom)) {
       for (const AtomWrite& w : own->writes) {
-        if (w.time >= from && w.time <= to && w.value != value) return true;
+        if (w.time >= from && w.time <= to && w.value != value) latest = std::max(latest.value_or(w.time), w.time);
       }
     }
-    return false;
+    return latest;
   }
   template <class Visit>
   void for_each_need(AtomId atom, Visit visit) const {
@@ -157,47 +158,41 @@ class View {
       for (const AtomNeed& n : own->needs) visit(n);
     }
   }
-  // Some touch of the atom less than ε from `at` interferes with `roles`.
-  bool interferes_near(AtomId atom, std::int64_t at, std::uint8_t roles) const {
+  // The latest touch of the atom less than ε from `at` that interferes with `roles`, if any.
+  std::optional<std::int64_t> interference_near(AtomId atom, std::int64_t at, std::uint8_t roles) const {
     const std::int64_t eps = base_.epsilon();
+    std::optional<std::int64_t> latest;
     const std::vector<AtomTouchAt>& touches = base_.touches(atom);
     auto it = std::lower_bound(touches.begin(), touches.end(), at - eps + 1,
                                [](const AtomTouchAt& t, std::int64_t x) { return t.time < x; });
     for (; it != touches.end() && it->time < at + eps; ++it) {
-      if (ground::touches_interfere(roles, it->roles)) return true;
+      if (ground::touches_interfere(roles, it->roles)) latest = it->time;
     }
     if (const PathOverlay::Lists* own = path_.lists(atom)) {
       for (const AtomTouchAt& t : own->touches) {
-        if (t.time > at - eps && t.time < at + eps && ground::touches_interfere(roles, t.roles)) return true;
+        if (t.time > at - eps && t.time < at + eps && ground::touches_interfere(roles, t.roles)) {
+          latest = std::max(latest.value_or(t.time), t.time);
+        }
       }
     }
-    return false;
+    return latest;
   }
-  // An execution of the action, placed or on the path, that [start, end] would overlap or come
-  // within ε of.
-  bool overlaps_itself(ActionId id, std::int64_t start, std::int64_t end) const {
+  // The latest end of an execution of the action, placed or on the path, that [start, end]
+  // would overlap or come within ε of, if any.
+  std::optional<std::int64_t> overlapped_execution_end(ActionId id, std::int64_t start, std::int64_t end) const {
     const std::int64_t eps = base_.epsilon();
-    auto clash = [&](const std::pair<std::int64_t, std::int64_t>& other) {
-      return !(start >= other.second + eps || end + eps <= other.first);
+    std::optional<std::int64_t> latest;
+    auto visit = [&](const std::pair<std::int64_t, std::int64_t>& other) {
+      if (start >= other.second + eps || end + eps <= other.first) return;
+      latest = std::max(latest.value_or(other.second), other.second);
     };
-    const auto& placed = base_.executions(id);
-    if (std::any_of(placed.begin(), placed.end(), clash)) return true;
-    const auto* own = path_.executions(id);
-    return own != nullptr && std::any_of(own->begin(), own->end(), clash);
+    std::for_each(base_.executions(id).begin(), base_.executions(id).end(), visit);
+    if (const auto* own = path_.executions(id)) std::for_each(own->begin(), own->end(), visit);
+    return latest;
   }
-  // Times from `from` on at which whether the action fits may change: writes, touches and
-  // needs' ends on its atoms, and the ends of its other executions. (The timeline's writes and
-  // touches are sorted by time: on a busy line most lie before.)
-  void event_times(AtomId atom, std::int64_t from, std::vector<std::int64_t>& out) const {
-    const std::vector<AtomWrite>& writes = base_.writes(atom);
-    auto write = std::lower_bound(writes.begin(), writes.end(), from, [](const AtomWrite& a, std::int64_t t) { return a.time < t; });
-    for (; write != writes.end(); ++write) out.push_back(write->time);
-    const std::vector<AtomTouchAt>& touches = base_.touches(atom);
-    auto touch = std::lower_bound(touches.begin(), touches.end(), from, [](const AtomTouchAt& a, std::int64_t x) { return a.time < x; });
-    for (; touch != touches.end(); ++touch) out.push_back(touch->time);
-    for (const AtomNeed& n : base_.needs(atom)) {
-      if (n.to < kForever && n.to >= from) out.push_back(n.to);
-    }
+  // The path's own times at which whether an action fits may change on the atom (its writes
+  // and touches; the timeline's are in Timeline::event_times).
+  void own_event_times(AtomId atom, std::vector<std::int64_t>& out) const {
     if (const PathOverlay::Lists* own = path_.lists(atom)) {
       for (const AtomWrite& w : own->writes) out.push_back(w.time);
       for (const AtomTouchAt& t : own->touches) out.push_back(t.time);
@@ -211,28 +206,42 @@ class View {
   const PathOverlay& path_;
 };
 
-// Whether the action fits at `start` given the path and its obligations: the obligations after
-// it if so.
-std::optional<std::vector<Obligation>> fits(const View& view, ActionId id, std::int64_t start,
-                                            const std::vector<Obligation>& obligations) {
+// Whether the action fits at one start: the obligations after it if so; if not, the earliest
+// later start at which the reason found may be gone (safe-interval planning's interval end: the
+// opposing train's touch plus ε, the next write of a condition's atom), kNever where no later
+// start can fit.
+struct Tried {
+  static constexpr std::int64_t kNever = kForever;
+  std::optional<std::vector<Obligation>> obligations;
+  std::int64_t retry = 0;
+};
+
+Tried fits(const View& view, ActionId id, std::int64_t start, const std::vector<Obligation>& obligations) {
   const Timeline& base = view.base();
   const ActionShape& shape = base.shape(id);
   const ground::GroundAction& action = base.task().action(id);
   const std::int64_t end = start + shape.duration;
-  if (view.overlaps_itself(id, start, end)) return std::nullopt;
+  const std::int64_t eps = base.epsilon();
+  auto retry_at = [&](std::int64_t at) { return Tried{std::nullopt, std::max(at, start + 1)}; };
+  // Clashes last while the start stays below these times, whatever else happens.
+  if (const auto other_end = view.overlapped_execution_end(id, start, end)) return retry_at(*other_end + eps);
   // ε-separation from every interfering touch.
   for (const ground::AtomTouch& t : base.touches_of(action.start)) {
-    if (view.interferes_near(t.atom, start, t.roles)) return std::nullopt;
+    if (const auto near = view.interference_near(t.atom, start, t.roles)) return retry_at(*near + eps);
   }
   if (shape.durative) {
     for (const ground::AtomTouch& t : base.touches_of(action.end)) {
-      if (view.interferes_near(t.atom, end, t.roles)) return std::nullopt;
+      if (const auto near = view.interference_near(t.atom, end, t.roles)) return retry_at(*near + eps - shape.duration);
     }
   }
   // Conditions: at start in the state before it; the invariant from the start's own writes on;
-  // at end in the state before the end.
+  // at end in the state before the end. A start condition's value stays until its atom's next
+  // write.
   for (const ground::Literal& l : shape.start_needs) {
-    if (view.value(l.atom, start - 1) != l.positive) return std::nullopt;
+    if (view.value(l.atom, start - 1) != l.positive) {
+      const std::int64_t next = view.next_write_after(l.atom, start - 1);
+      return retry_at(next > kForever ? Tried::kNever : next + 1);
+    }
   }
   auto after_start = [&](AtomId atom, std::int64_t x) {
     for (const auto& [a, v] : shape.start_writes) {
@@ -242,12 +251,12 @@ std::optional<std::vector<Obligation>> fits(const View& view, ActionId id, std::
   };
   if (shape.durative) {
     for (const ground::Literal& l : shape.invariant) {
-      if (after_start(l.atom, start) != l.positive || view.written_otherwise(l.atom, start + 1, end - 1, l.positive)) {
-        return std::nullopt;
-      }
+      if (after_start(l.atom, start) != l.positive) return retry_at(start + 1);
+      // The write stays inside the execution until the start reaches it.
+      if (const auto write = view.written_otherwise(l.atom, start + 1, end - 1, l.positive)) return retry_at(*write);
     }
     for (const ground::Literal& l : shape.end_needs) {
-      if (after_start(l.atom, end - 1) != l.positive) return std::nullopt;
+      if (after_start(l.atom, end - 1) != l.positive) return retry_at(start + 1);
     }
   }
   // Writes: until the next write of the atom, nothing may need it otherwise — unless the need
@@ -262,12 +271,13 @@ std::optional<std::vector<Obligation>> fits(const View& view, ActionId id, std::
     });
     if (!kept_by_start && !kept_by_end) out.push_back(o);
   }
-  bool broken = false;
+  // A need the write falls into lasts until its last state: the start must pass it.
+  std::optional<std::int64_t> broken_until;
   auto check_write = [&](AtomId atom, bool value, std::int64_t at, std::int64_t until) {
     view.for_each_need(atom, [&](const AtomNeed& n) {
-      if (broken || n.value == value || n.to < at || n.from >= until) return;
+      if (broken_until || n.value == value || n.to < at || n.from >= until) return;
       if (n.from <= at) {
-        broken = true;  // needed otherwise right now
+        broken_until = n.to + 1 - (at - start);  // needed otherwise right now
         return;
       }
       out.push_back({atom, n.value, n.from});
@@ -283,17 +293,19 @@ std::optional<std::vector<Obligation>> fits(const View& view, ActionId id, std::
   if (shape.durative) {
     for (const auto& [atom, value] : shape.end_writes) check_write(atom, value, end, view.next_write_after(atom, end));
   }
-  if (broken) return std::nullopt;
-  // The next action starts no earlier than this one: what must be written before cannot be.
+  if (broken_until) return retry_at(*broken_until);
+  // The next action starts no earlier than this one: what must be written before cannot be,
+  // now or later (the obligations after are the ones before it did not keep, and it keeps
+  // fewer the later it starts, plus new ones with later deadlines).
   for (const Obligation& o : out) {
-    if (o.deadline < start) return std::nullopt;
+    if (o.deadline < start) return retry_at(Tried::kNever);
   }
   // Of two owed writes of one atom and value, the earlier deadline is the one that matters.
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end(),
                         [](const Obligation& a, const Obligation& b) { return a.atom == b.atom && a.value == b.value; }),
             out.end());
-  return out;
+  return Tried{std::move(out), 0};
 }
 
 // A* on time: the time the path ends plus the relaxed time still needed. (Weights over 1 were
@@ -313,66 +325,121 @@ bool undone_later(const Timeline& base, const ActionShape& shape, std::int64_t s
   return undone(shape.start_writes, start) || (shape.durative && undone(shape.end_writes, start + shape.duration));
 }
 
+// The starts at which whether an action fits may change, in increasing order from not_before
+// on: not_before itself, and from every event x on its atoms ε and 1 after it, at its start or
+// at its end (x + ε, x + ε − d, x + 1, x + 1 − d). Each event list with each offset is a sorted
+// stream; the streams are merged, and a refusal's retry time skips every stream past it
+// (binary search), so a train waiting for a busy line skips the line's events in a few steps.
+class CandidateStarts {
+ public:
+  CandidateStarts(const View& view, ActionId id, std::int64_t not_before) : not_before_(not_before) {
+    const Timeline& base = view.base();
+    const ground::GroundAction& action = base.task().action(id);
+    const ActionShape& shape = base.shape(id);
+    std::vector<AtomId> atoms;
+    for (const ground::AtomTouch& t : base.touches_of(action.start)) atoms.push_back(t.atom);
+    if (shape.durative) {
+      for (const ground::AtomTouch& t : base.touches_of(action.end)) atoms.push_back(t.atom);
+    }
+    std::sort(atoms.begin(), atoms.end());
+    atoms.erase(std::unique(atoms.begin(), atoms.end()), atoms.end());
+    for (const AtomId atom : atoms) view.own_event_times(atom, own_);
+    for (const auto& [s, e] : base.executions(id)) own_.push_back(e);
+    std::sort(own_.begin(), own_.end());
+    const std::int64_t eps = base.epsilon();
+    const std::int64_t d = shape.duration;
+    auto add_streams = [&](const std::vector<std::int64_t>& times) {
+      if (times.empty()) return;
+      for (const std::int64_t offset : {eps, eps - d, std::int64_t{1}, 1 - d}) streams_.push_back({&times, offset, 0});
+    };
+    for (const AtomId atom : atoms) add_streams(base.event_times(atom));
+    add_streams(own_);
+    seek(not_before + 1);
+  }
+
+  // The next candidate (each once), nullopt when none is left.
+  std::optional<std::int64_t> next() {
+    if (!gave_first_) {
+      gave_first_ = true;
+      return not_before_;
+    }
+    while (!heads_.empty()) {
+      const auto [value, index] = heads_.top();
+      heads_.pop();
+      push_head(index, streams_[index].at + 1);
+      if (value == last_) continue;
+      last_ = value;
+      return value;
+    }
+    return std::nullopt;
+  }
+  // No candidate below t from now on.
+  void skip_to(std::int64_t t) {
+    gave_first_ = true;
+    if (!heads_.empty() && heads_.top().first < t) seek(t);
+  }
+
+ private:
+  struct Stream {
+    const std::vector<std::int64_t>* times;
+    std::int64_t offset;
+    std::size_t at;
+  };
+  // Every stream at its first value ≥ t.
+  void seek(std::int64_t t) {
+    heads_ = {};
+    for (std::size_t i = 0; i < streams_.size(); ++i) {
+      const std::vector<std::int64_t>& times = *streams_[i].times;
+      push_head(i, static_cast<std::size_t>(std::lower_bound(times.begin(), times.end(), t - streams_[i].offset) - times.begin()));
+    }
+  }
+  void push_head(std::size_t index, std::size_t at) {
+    Stream& stream = streams_[index];
+    stream.at = at;
+    if (at < stream.times->size()) heads_.emplace((*stream.times)[at] + stream.offset, index);
+  }
+
+  std::int64_t not_before_;
+  bool gave_first_ = false;
+  std::optional<std::int64_t> last_;
+  std::vector<std::int64_t> own_;  // the path's events on the atoms and the placed executions' ends
+  std::vector<Stream> streams_;
+  using Head = std::pair<std::int64_t, std::size_t>;  // value, stream
+  std::priority_queue<Head, std::vector<Head>, std::greater<>> heads_;
+};
+
 // The starts ≥ not_before at which the action fits, as safe-interval planning takes them: the
 // earliest of each run of times at which it fits with the same obligations after it (a later
 // run may owe less: a train waiting on its siding until the opposing one has passed, instead of
 // entering the single track at once and owing its leaving). At most `most` of them.
 std::vector<Fit> fits_by_interval(const View& view, ActionId id, std::int64_t not_before,
                                   const std::vector<Obligation>& obligations, std::size_t most) {
-  const Timeline& base = view.base();
-  const ActionShape& shape = base.shape(id);
-  const ground::GroundAction& action = base.task().action(id);
-  const std::int64_t eps = base.epsilon();
-  // An event x gives candidates up to x + ε, which must come after not_before.
-  const std::int64_t from = not_before - eps;
-  std::vector<std::int64_t> events;
-  for (const ground::AtomTouch& t : base.touches_of(action.start)) view.event_times(t.atom, from, events);
-  if (shape.durative) {
-    for (const ground::AtomTouch& t : base.touches_of(action.end)) view.event_times(t.atom, from, events);
-  }
-  for (const auto& [s, e] : base.executions(id)) events.push_back(e);
-  const std::int64_t d = shape.duration;
-  std::vector<std::int64_t> candidates{not_before};
-  for (const std::int64_t x : events) {
-    for (const std::int64_t c : {x + eps, x + eps - d, x + 1, x + 1 - d}) {
-      if (c > not_before) candidates.push_back(c);
-    }
-  }
-  // Taken in increasing order from a heap: most tries end after a few candidates, and sorting
-  // them all (every event on a busy line) cost more than the tries.
-  std::make_heap(candidates.begin(), candidates.end(), std::greater<>());
-  auto next_candidate = [&, previous = std::optional<std::int64_t>()]() mutable -> std::optional<std::int64_t> {
-    while (!candidates.empty()) {
-      std::pop_heap(candidates.begin(), candidates.end(), std::greater<>());
-      const std::int64_t c = candidates.back();
-      candidates.pop_back();
-      if (previous == c) continue;
-      previous = c;
-      return c;
-    }
-    return std::nullopt;
-  };
+  const ActionShape& shape = view.base().shape(id);
+  CandidateStarts candidates(view, id, not_before);
   constexpr std::size_t kMaxTries = 4000;
   std::vector<Fit> out;
   bool in_run = false;
   std::size_t tries = 0;
-  for (std::optional<std::int64_t> c = next_candidate(); c && tries < kMaxTries && out.size() < most;
-       c = next_candidate(), ++tries) {
+  for (std::optional<std::int64_t> c = candidates.next(); c && tries < kMaxTries && out.size() < most;
+       c = candidates.next(), ++tries) {
     const std::int64_t candidate = *c;
-    std::optional<std::vector<Obligation>> after = fits(view, id, candidate, obligations);
-    if (!after) {
+    Tried tried = fits(view, id, candidate, obligations);
+    if (!tried.obligations) {
       in_run = false;
+      if (tried.retry >= Tried::kNever) break;
+      candidates.skip_to(tried.retry);
       continue;
     }
-    const bool undone = undone_later(base, shape, candidate);
-    if (in_run && out.back().obligations == *after && out.back().undone == undone) continue;
+    std::vector<Obligation>& after = *tried.obligations;
+    const bool undone = undone_later(view.base(), shape, candidate);
+    if (in_run && out.back().obligations == after && out.back().undone == undone) continue;
     // A later run that owes more than an earlier one is no better than waiting within it.
-    const bool owes_more = !out.empty() && std::includes(after->begin(), after->end(), out.back().obligations.begin(),
-                                                         out.back().obligations.end()) &&
-                           after->size() > out.back().obligations.size();
+    const bool owes_more = !out.empty() &&
+                           std::includes(after.begin(), after.end(), out.back().obligations.begin(), out.back().obligations.end()) &&
+                           after.size() > out.back().obligations.size();
     in_run = true;
     if (owes_more) continue;
-    out.push_back({candidate, std::move(*after), undone});
+    out.push_back({candidate, std::move(after), undone});
     // Nothing later can owe less; only a later start can outlast a timed literal.
     if (out.back().obligations.empty() && !undone) break;
   }

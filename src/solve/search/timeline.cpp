@@ -25,12 +25,16 @@ void insert_sorted(std::vector<T>& list, T item) {
   list.insert(at, item);
 }
 
+void insert_sorted(std::vector<std::int64_t>& list, std::int64_t time) {
+  list.insert(std::upper_bound(list.begin(), list.end(), time), time);
+}
+
 }  // namespace
 
 Timeline::Timeline(const ground::GroundTask& task, std::int64_t epsilon_units)
     : task_(task), epsilon_(epsilon_units), shapes_(task.actions.size()), usable_(task.actions.size(), false),
       touches_by_happening_(ground::atom_touches(task)), initial_(task.atoms.size(), false), writes_(task.atoms.size()),
-      needs_(task.atoms.size()), touched_(task.atoms.size()), timed_writes_(task.atoms.size()), last_true_(task.atoms.size(), -1),
+      needs_(task.atoms.size()), touched_(task.atoms.size()), event_times_(task.atoms.size()), timed_writes_(task.atoms.size()), last_true_(task.atoms.size(), -1),
       executions_(task.actions.size()) {
   for (const AtomId a : task.initial_atoms) {
     initial_[a] = true;
@@ -73,6 +77,7 @@ void Timeline::add_execution(ground::ActionId id, std::int64_t start, std::int64
 void Timeline::add_write(AtomId atom, AtomWrite write) {
   std::vector<AtomWrite>& list = writes_[atom];
   insert_sorted(list, write);
+  insert_sorted(event_times_[atom], write.time);
   // The states between two writes have the earlier one's value; the last true such span ends
   // where the next write begins.
   std::int64_t last = list.back().value ? kForever : -1;
@@ -83,7 +88,15 @@ void Timeline::add_write(AtomId atom, AtomWrite write) {
   last_true_[atom] = last;
 }
 
-void Timeline::add_touch(AtomId atom, AtomTouchAt touch) { insert_sorted(touched_[atom], touch); }
+void Timeline::add_touch(AtomId atom, AtomTouchAt touch) {
+  insert_sorted(touched_[atom], touch);
+  insert_sorted(event_times_[atom], touch.time);
+}
+
+void Timeline::add_need(AtomId atom, AtomNeed need) {
+  needs_[atom].push_back(need);
+  if (need.to < kForever) insert_sorted(event_times_[atom], need.to);
+}
 
 void Timeline::require_forever(const ground::Literal& literal) { add_need(literal.atom, {kForever, kForever, literal.positive}); }
 

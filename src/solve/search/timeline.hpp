@@ -95,6 +95,9 @@ class Timeline {
   const std::vector<AtomWrite>& writes(ground::AtomId atom) const { return writes_[atom]; }
   const std::vector<AtomNeed>& needs(ground::AtomId atom) const { return needs_[atom]; }
   const std::vector<AtomTouchAt>& touches(ground::AtomId atom) const { return touched_[atom]; }
+  // The times at which whether a happening fits may change on the atom, sorted: its writes,
+  // its touches and the last states its needs cover (before kForever).
+  const std::vector<std::int64_t>& event_times(ground::AtomId atom) const { return event_times_[atom]; }
   const std::vector<std::pair<std::int64_t, std::int64_t>>& executions(ground::ActionId a) const { return executions_[a]; }
   // The value in the state at time x (after every placed write at a time ≤ x).
   bool value(ground::AtomId atom, std::int64_t x) const;
@@ -114,7 +117,7 @@ class Timeline {
 
   // The sink interface of emit_execution.
   void add_execution(ground::ActionId id, std::int64_t start, std::int64_t end);
-  void add_need(ground::AtomId atom, AtomNeed need) { needs_[atom].push_back(need); }
+  void add_need(ground::AtomId atom, AtomNeed need);
   void add_write(ground::AtomId atom, AtomWrite write);
   void add_touch(ground::AtomId atom, AtomTouchAt touch);
 
@@ -128,6 +131,7 @@ class Timeline {
   IdVector<ground::AtomId, std::vector<AtomWrite>> writes_;
   IdVector<ground::AtomId, std::vector<AtomNeed>> needs_;
   IdVector<ground::AtomId, std::vector<AtomTouchAt>> touched_;
+  IdVector<ground::AtomId, std::vector<std::int64_t>> event_times_;
   IdVector<ground::AtomId, std::vector<AtomWrite>> timed_writes_;  // the timed literals' writes, by time
   IdVector<ground::AtomId, std::int64_t> last_true_;  // the latest state in which it is true; -1: none
   IdVector<ground::ActionId, std::vector<std::pair<std::int64_t, std::int64_t>>> executions_;
