@@ -480,13 +480,38 @@ PathOverlay overlay_of(const Timeline& base, const std::vector<PlacedAction>& pa
   return overlay;
 }
 
+// The atoms the timeline makes true at some time from x on, for any x: those true for good once,
+// the others by the last state they are true in, latest first (on a busy line most of the
+// timeline lies before x, and a scan of every atom per node was a tenth of the weave).
+class TrueLater {
+ public:
+  explicit TrueLater(const Timeline& base) : forever_((base.task().atoms.size() + 63) / 64, 0) {
+    for (const AtomId a : base.task().atoms.ids()) {
+      const std::int64_t last = base.last_true(a);
+      if (last >= kForever) {
+        set(forever_, a, true);
+      } else if (last >= 0) {
+        until_.emplace_back(last, a);
+      }
+    }
+    std::sort(until_.begin(), until_.end(), std::greater<>());
+  }
+
+  State at(std::int64_t x) const {
+    State s = forever_;
+    for (auto it = until_.begin(); it != until_.end() && it->first >= x; ++it) set(s, it->second, true);
+    return s;
+  }
+
+ private:
+  State forever_;
+  std::vector<std::pair<std::int64_t, AtomId>> until_;
+};
+
 // The state the heuristic sees at time x: the path's own atoms as it left them, every other
 // atom true if the timeline makes it true at some time from x on (optimistic).
-State estimate_state(const Timeline& base, const std::vector<std::pair<AtomId, bool>>& own, std::int64_t x) {
-  State s((base.task().atoms.size() + 63) / 64, 0);
-  for (const AtomId a : base.task().atoms.ids()) {
-    if (base.true_at_or_after(a, x)) set(s, a, true);
-  }
+State estimate_state(const TrueLater& later, const std::vector<std::pair<AtomId, bool>>& own, std::int64_t x) {
+  State s = later.at(x);
   for (const auto& [atom, value] : own) set(s, atom, value);
   return s;
 }
@@ -512,7 +537,7 @@ class GroupSearch {
   GroupSearch(const Timeline& timeline, const MacroTask& macros, RelaxedHeuristic& heuristic, RelaxedDuration& remaining,
               const std::vector<ground::Literal>& goals, const std::function<bool(ground::ActionId)>& shared)
       : timeline_(timeline), macros_(macros), heuristic_(heuristic), remaining_(remaining),
-        goal_{ground::Conjunction{goals, {}, {}}}, shared_(macros.macros().size(), false) {
+        goal_{ground::Conjunction{goals, {}, {}}}, shared_(macros.macros().size(), false), true_later_(timeline) {
     for (const MacroId m : macros.macros().ids()) shared_[m] = shared(macros.macro(m).action);
   }
 
@@ -693,7 +718,7 @@ class GroupSearch {
   // path makes true at x or later counts, though a later write of its own takes it away (a fuse
   // can still be mended while the match lit before burns).
   State estimate(const PathOverlay& overlay, std::int64_t x) const {
-    State s = estimate_state(timeline_, overlay.own_state(), x);
+    State s = estimate_state(true_later_, overlay.own_state(), x);
     if (every_successor_) {
       for (const AtomId a : overlay.true_from(x)) set(s, a, true);
     }
@@ -708,6 +733,7 @@ class GroupSearch {
   RelaxedDuration& remaining_;
   const std::vector<ground::Conjunction> goal_;
   IdVector<MacroId, bool> shared_;  // about no group's object (a turnout)
+  const TrueLater true_later_;
   std::vector<Node> nodes_;
   bool every_successor_ = false;
   // By own state and obligations: the earliest start a node had them with (a later one is

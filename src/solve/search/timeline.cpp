@@ -114,8 +114,6 @@ bool Timeline::undone_by_timed_literal(AtomId atom, std::int64_t x, bool value) 
   return std::any_of(after, list.end(), [&](const AtomWrite& w) { return w.value != value; });
 }
 
-bool Timeline::true_at_or_after(AtomId atom, std::int64_t x) const { return last_true_[atom] >= x; }
-
 std::vector<Debt> Timeline::debts() const {
   std::vector<Debt> out;
   for (const AtomId atom : task_.atoms.ids()) {

@@ -101,8 +101,8 @@ class Timeline {
   const std::vector<std::pair<std::int64_t, std::int64_t>>& executions(ground::ActionId a) const { return executions_[a]; }
   // The value in the state at time x (after every placed write at a time ≤ x).
   bool value(ground::AtomId atom, std::int64_t x) const;
-  // Whether the atom is true in some state at a time ≥ x (for optimistic estimates).
-  bool true_at_or_after(ground::AtomId atom, std::int64_t x) const;
+  // The latest time at which the atom is true in the state (kForever: true for good; -1: never).
+  std::int64_t last_true(ground::AtomId atom) const { return last_true_[atom]; }
   // Whether a timed literal sets the atom other than `value` after time x: a write at x does
   // not last (nothing else in the timeline overrides a write without a need saying so).
   bool undone_by_timed_literal(ground::AtomId atom, std::int64_t x, bool value) const;
