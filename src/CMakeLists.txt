@@ -99,6 +99,7 @@ add_library(dartplan_solve
   solve/search/greedy_search.cpp
   solve/search/interleaved_planner.cpp
   solve/search/macro_task.cpp
+  solve/search/need_counts.cpp
   solve/search/relaxed_duration.cpp
   solve/search/relaxed_heuristic.cpp
   solve/search/sequential_search.cpp

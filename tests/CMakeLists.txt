@@ -56,8 +56,10 @@ target_link_libraries(encoding_tests PRIVATE dartplan_test_support dartplan_solv
 gtest_discover_tests(encoding_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(solve_tests solve/planner_test.cpp solve/lower_bound_test.cpp solve/sequential_search_test.cpp
-  solve/interleaved_search_test.cpp solve/projection_proof_test.cpp)
+  solve/interleaved_search_test.cpp solve/projection_proof_test.cpp solve/relaxed_heuristics_test.cpp)
 target_link_libraries(solve_tests PRIVATE dartplan_test_support dartplan_solve dartplan_railway dartplan_options)
+# The search's internal pieces (src/solve/search) are tested where a plan cannot show their bugs.
+target_include_directories(solve_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 gtest_discover_tests(solve_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME bench.solve COMMAND ${PROJECT_SOURCE_DIR}/tools/bench-solve.sh ${PROJECT_BINARY_DIR}/bench-results/solve.csv)
 set_tests_properties(bench.solve PROPERTIES LABELS bench)

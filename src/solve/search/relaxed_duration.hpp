@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "macro_task.hpp"
+#include "need_counts.hpp"
 
 namespace dartplan::solve::search {
 
@@ -21,11 +22,14 @@ class RelaxedDuration {
 
  private:
   const MacroTask& task_;
+  NeedCounts counts_;
   IdVector<MacroId, std::int64_t> duration_;
+  // Of the atoms not holding in the state (which hold at 0), except the numeric facts holding
+  // there; reset along `reached_`.
   IdVector<ground::AtomId, std::int64_t> time_;
+  std::vector<ground::AtomId> reached_;
   IdVector<MacroId, std::uint32_t> missing_;
   IdVector<MacroId, std::int64_t> ready_;
-  IdVector<ground::AtomId, bool> done_;
 };
 
 }  // namespace dartplan::solve::search

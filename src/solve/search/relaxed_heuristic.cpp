@@ -10,34 +10,33 @@ using ground::AtomId;
 
 std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuristic::evaluate(
     const State& s, const std::vector<ground::Conjunction>& goals) {
-  const ground::GroundTask& task = task_.task();
   const IdVector<MacroId, MacroAction>& macros = task_.macros();
   const std::size_t facts = task_.relaxed_facts();
-  cost_.assign(facts, kInfinite);
-  supporter_.assign(facts, std::nullopt);
-  missing_.resize(macros.size());
-  accumulated_.assign(macros.size(), 0);
-  using Item = std::pair<std::uint64_t, std::size_t>;  // cost, atom index
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  // The state's atoms cost nothing: set, by their bits, without the queue (most atoms of a
-  // large task are true in every state: free points, connections).
-  std::vector<AtomId> present;
-  for (std::size_t word = 0; word < task_.atom_words(); ++word) {
-    for (std::uint64_t bits = s[word]; bits != 0; bits &= bits - 1) {
-      const AtomId a{word * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))};
-      if (a.index() >= task.atoms.size()) break;
-      cost_[a] = 0;
-      present.push_back(a);
-    }
+  state_ = &s;
+  atoms_ = task_.task().atoms.size();
+  if (cost_.size() != facts) {
+    cost_.assign(facts, kInfinite);
+    supporter_.assign(facts, std::nullopt);
   }
+  for (const AtomId a : reached_) {
+    cost_[a] = kInfinite;
+    supporter_[a] = std::nullopt;
+  }
+  reached_.clear();
+  counts_.lacking(s, missing_);
+  accumulated_.assign(macros.size(), 0);
+  // The state's atoms cost nothing; the numeric facts holding there are written as such.
   for (const AtomId a : task_.numeric_facts_holding(s)) {
     cost_[a] = 0;
-    present.push_back(a);
+    reached_.push_back(a);
   }
+  using Item = std::pair<std::uint64_t, std::size_t>;  // cost, atom index
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
   auto fire = [&](MacroId m) {
     const std::uint64_t c = 1 + accumulated_[m];
     for (const AtomId a : macros[m].relaxed_adds) {
-      if (c < cost_[a]) {
+      if (c < cost_[a] && !holds(a)) {
+        if (cost_[a] == kInfinite) reached_.push_back(a);
         cost_[a] = c;
         supporter_[a] = m;
         queue.emplace(c, a.index());
@@ -45,36 +44,27 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
     }
   };
   for (const MacroId m : macros.ids()) {
-    missing_[m] = static_cast<std::uint32_t>(macros[m].relaxed_needs.size());
     if (missing_[m] == 0) fire(m);
   }
   // Once every goal atom has its final cost, the rest of the graph changes no estimate: the
   // relaxed plan is read off supporters of atoms cheaper than the goal's, all final by then.
-  IdVector<AtomId, bool> wanted(facts, false);
-  std::size_t unsettled = 0;
+  std::vector<AtomId> wanted;
   for (const ground::Conjunction& g : goals) {
     for (const ground::Literal& l : g.literals) {
-      if (l.positive && !wanted[l.atom]) {
-        wanted[l.atom] = true;
-        ++unsettled;
-      }
+      if (l.positive && !holds(l.atom)) wanted.push_back(l.atom);
     }
   }
-  IdVector<AtomId, bool> done(facts, false);
-  for (const AtomId a : present) {
-    done[a] = true;
-    if (wanted[a]) --unsettled;
-    for (const MacroId m : task_.needing(a)) {
-      if (--missing_[m] == 0) fire(m);
-    }
-  }
+  std::sort(wanted.begin(), wanted.end());
+  wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+  std::size_t unsettled = wanted.size();
+  // Each atom enters the queue at most once per cost (strictly cheaper each time): the entry
+  // with its final cost settles it.
   while (!queue.empty() && unsettled > 0) {
     const auto [c, index] = queue.top();
     queue.pop();
     const AtomId a{index};
-    if (done[a] || c != cost_[a]) continue;
-    done[a] = true;
-    if (wanted[a]) --unsettled;
+    if (c != cost_[a]) continue;
+    if (std::binary_search(wanted.begin(), wanted.end(), a)) --unsettled;
     for (const MacroId m : task_.needing(a)) {
       accumulated_[m] += c;
       if (--missing_[m] == 0) fire(m);
@@ -86,7 +76,7 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
     std::uint64_t sum = 0;
     for (const ground::Literal& l : g.literals) {
       if (!l.positive) continue;
-      sum = cost_[l.atom] >= kInfinite || sum >= kInfinite ? kInfinite : sum + cost_[l.atom];
+      sum = cost(l.atom) >= kInfinite || sum >= kInfinite ? kInfinite : sum + cost(l.atom);
     }
     if (sum < best_sum) {
       best_sum = sum;
@@ -120,7 +110,7 @@ std::optional<std::uint64_t> RelaxedHeuristic::relaxed_plan(const State& s, cons
     if (visited[a]) continue;
     visited[a] = true;
     const std::optional<MacroId> m = supporter_[a];
-    if (cost_[a] == 0 || !m || in_plan[*m]) continue;
+    if (cost(a) == 0 || !m || in_plan[*m]) continue;
     in_plan[*m] = true;
     ++size;
     for (const AtomId need : task_.macro(*m).relaxed_needs) stack.push_back(need);
@@ -131,13 +121,13 @@ std::optional<std::uint64_t> RelaxedHeuristic::relaxed_plan(const State& s, cons
   } else {
     IdVector<AtomId, bool> wanted(task_.relaxed_facts(), false);
     for (const ground::Literal& l : estimate->first->literals) {
-      if (l.positive && cost_[l.atom] == 1) wanted[l.atom] = true;
+      if (l.positive && cost(l.atom) == 1) wanted[l.atom] = true;
     }
     for (const MacroId m : task_.macros().ids()) {
       if (!in_plan[m]) continue;
       const std::vector<AtomId>& needs = task_.macro(m).relaxed_needs;
-      if (!std::all_of(needs.begin(), needs.end(), [&](AtomId n) { return cost_[n] <= 1; })) continue;
-      for (const AtomId n : needs) wanted[n] = wanted[n] || cost_[n] == 1;
+      if (!std::all_of(needs.begin(), needs.end(), [&](AtomId n) { return cost(n) <= 1; })) continue;
+      for (const AtomId n : needs) wanted[n] = wanted[n] || cost(n) == 1;
     }
     IdVector<MacroId, bool> first(task_.macros().size(), false);
     for (const MacroId m : task_.macros().ids()) {

@@ -10,12 +10,13 @@
 #include <vector>
 
 #include "macro_task.hpp"
+#include "need_counts.hpp"
 
 namespace dartplan::solve::search {
 
 class RelaxedHeuristic {
  public:
-  explicit RelaxedHeuristic(const MacroTask& task) : task_(task) {}
+  explicit RelaxedHeuristic(const MacroTask& task) : task_(task), counts_(task) {}
 
   // nullopt if the relaxation cannot reach `goals` from `s`.
   std::optional<std::uint64_t> h_add(const State& s, const std::vector<ground::Conjunction>& goals);
@@ -32,10 +33,19 @@ class RelaxedHeuristic {
   // Fills cost_ and supporter_ for `s`; returns the cheapest goal disjunct and its h_add.
   std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> evaluate(
       const State& s, const std::vector<ground::Conjunction>& goals);
+  // The atom's cost in the state last evaluated: 0 where it holds there.
+  std::uint64_t cost(ground::AtomId a) const { return holds(a) ? 0 : cost_[a]; }
+  bool holds(ground::AtomId a) const { return a.index() < atoms_ ? test(*state_, a) : cost_[a] == 0; }
 
   const MacroTask& task_;
+  NeedCounts counts_;
+  const State* state_ = nullptr;  // the state last evaluated
+  std::size_t atoms_ = 0;
+  // Of the atoms not holding in the state, except the numeric facts holding there (cost 0);
+  // reset along `reached_` (the state's atoms, most of a large task's, are never written).
   IdVector<ground::AtomId, std::uint64_t> cost_;
   IdVector<ground::AtomId, std::optional<MacroId>> supporter_;  // the macro that gave the atom its cost
+  std::vector<ground::AtomId> reached_;
   IdVector<MacroId, std::uint32_t> missing_;
   IdVector<MacroId, std::uint64_t> accumulated_;
 };

@@ -1,0 +1,101 @@
+// The relaxed heuristics' bookkeeping (src/solve/search): counts kept along a reference state
+// and arrays reset along what the last evaluation reached must give what a computation from
+// scratch gives, whatever states come in whatever order.
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "dartplan/ground/grounder.hpp"
+#include "dartplan/ground/simplifier.hpp"
+#include "solve/search/macro_task.hpp"
+#include "solve/search/need_counts.hpp"
+#include "solve/search/relaxed_duration.hpp"
+#include "solve/search/relaxed_heuristic.hpp"
+#include "support/pddl_fixtures.hpp"
+#include "support/random_routes.hpp"
+
+namespace dartplan::testing {
+namespace {
+
+using solve::search::MacroId;
+using solve::search::State;
+
+struct Loaded {
+  pddl::Domain domain;
+  pddl::Problem problem;
+  ground::GroundTask task;
+};
+
+std::unique_ptr<Loaded> load(std::uint64_t seed) {
+  auto l = std::make_unique<Loaded>();
+  l->domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  l->problem = pddl::parse_problem_text(l->domain, random_route_problem(seed));
+  l->task = ground::simplify(ground::ground(l->domain, l->problem));
+  return l;
+}
+
+// From the initial state, states a few atoms away (the counts move along) and many atoms away
+// (the reference moves to the state), in a random walk.
+std::vector<State> walk(const solve::search::MacroTask& macros, std::uint64_t seed) {
+  std::mt19937_64 random(seed);
+  const std::size_t atoms = macros.task().atoms.size();
+  std::vector<State> out{macros.initial_state()};
+  for (int i = 0; i < 60; ++i) {
+    State s = out.back();
+    const std::size_t flips = i % 10 == 9 ? atoms : 1 + random() % 6;
+    for (std::size_t f = 0; f < flips; ++f) {
+      const ground::AtomId a{random() % atoms};
+      solve::search::set(s, a, !solve::search::test(s, a));
+    }
+    out.push_back(i % 7 == 6 ? macros.initial_state() : s);
+  }
+  return out;
+}
+
+TEST(NeedCounts, AgreeWithCountingEveryStateFromScratch) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const auto loaded = load(seed);
+    const solve::search::MacroTask macros(loaded->task);
+    solve::search::NeedCounts counts(macros);
+    IdVector<MacroId, std::uint32_t> lacking;
+    for (const State& s : walk(macros, seed)) {
+      counts.lacking(s, lacking);
+      ASSERT_EQ(lacking.size(), macros.macros().size());
+      for (const MacroId m : macros.macros().ids()) {
+        std::uint32_t expected = 0;
+        for (const ground::AtomId a : macros.macro(m).relaxed_needs) expected += solve::search::test(s, a) ? 0 : 1;
+        ASSERT_EQ(lacking[m], expected) << "seed " << seed << ", macro " << m.index();
+      }
+    }
+  }
+}
+
+// A heuristic object that has evaluated other states gives what a fresh one gives.
+TEST(RelaxedHeuristics, GiveWhatAFreshEvaluationGivesAfterOtherStates) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const auto loaded = load(seed);
+    const solve::search::MacroTask macros(loaded->task);
+    const std::vector<ground::Conjunction>& goals = loaded->task.goal;
+    solve::search::RelaxedHeuristic ff(macros);
+    solve::search::RelaxedDuration duration(macros);
+    int reachable = 0;
+    for (const State& s : walk(macros, seed)) {
+      solve::search::RelaxedHeuristic fresh_ff(macros);
+      solve::search::RelaxedDuration fresh_duration(macros);
+      const std::optional<std::uint64_t> expected_ff = fresh_ff.relaxed_plan(s, goals, nullptr);
+      const std::optional<std::int64_t> expected_duration = fresh_duration.time_to_goal(s, goals);
+      EXPECT_EQ(ff.relaxed_plan(s, goals, nullptr), expected_ff) << "seed " << seed;
+      EXPECT_EQ(ff.h_add(s, goals), fresh_ff.h_add(s, goals)) << "seed " << seed;
+      EXPECT_EQ(duration.time_to_goal(s, goals), expected_duration) << "seed " << seed;
+      reachable += expected_duration.has_value() ? 1 : 0;
+    }
+    EXPECT_GT(reachable, 0) << "seed " << seed << ": the walk should keep some states that reach the goal";
+  }
+}
+
+}  // namespace
+}  // namespace dartplan::testing
