@@ -217,6 +217,7 @@ MacroTask::MacroTask(const ground::GroundTask& task, const std::function<bool(gr
 void MacroTask::index_macros() {
   needed_by_.assign(relaxed_facts(), {});
   keyed_by_.assign(task_.atoms.size(), {});
+  keys_.assign(atom_words_, 0);
   unkeyed_.clear();
   for (const MacroId m : macros_.ids()) {
     for (const AtomId a : macros_[m].relaxed_needs) needed_by_[a].push_back(m);
@@ -226,6 +227,7 @@ void MacroTask::index_macros() {
       unkeyed_.push_back(m);
     } else {
       keyed_by_[key->atom].push_back(m);
+      keys_[key->atom.index() / 64] |= std::uint64_t{1} << (key->atom.index() % 64);
     }
   }
 }
@@ -371,11 +373,9 @@ std::vector<MacroId> MacroTask::applicable(const State& s) const {
   };
   for (const MacroId m : unkeyed_) consider(m);
   for (std::size_t w = 0; w < atom_words_; ++w) {
-    for (std::uint64_t bits = s[w]; bits != 0; bits &= bits - 1) {
+    for (std::uint64_t bits = s[w] & keys_[w]; bits != 0; bits &= bits - 1) {
       const AtomId atom{w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))};
-      if (atom.index() < keyed_by_.size()) {
-        for (const MacroId m : keyed_by_[atom]) consider(m);
-      }
+      for (const MacroId m : keyed_by_[atom]) consider(m);
     }
   }
   std::sort(out.begin(), out.end());  // the same order as testing every macro

@@ -150,6 +150,7 @@ class MacroTask {
   IdVector<ground::AtomId, std::vector<MacroId>> needed_by_;
   IdVector<ground::AtomId, std::vector<MacroId>> keyed_by_;  // by one positive start condition
   std::vector<MacroId> unkeyed_;                             // no positive start condition
+  State keys_;  // the atoms keying some macro, as state bits (most true atoms key none)
 };
 
 }  // namespace dartplan::solve::search
