@@ -43,6 +43,16 @@ class PathOverlay {
     by_atom_[atom.index()].touches.push_back(touch);
     journal_.push_back({Entry::kTouch, atom.index()});
   }
+  // Empty again, keeping its storage: one overlay serves every node a search expands.
+  void clear() {
+    for (auto& [atom, lists] : by_atom_) {
+      lists.writes.clear();
+      lists.needs.clear();
+      lists.touches.clear();
+    }
+    for (auto& [action, list] : executions_) list.clear();
+    journal_.clear();
+  }
   // Everything added since `mark()` taken away again: a child's action tried on its parent's
   // path without building the path's overlay anew.
   std::size_t mark() const { return journal_.size(); }
@@ -474,10 +484,9 @@ std::vector<PlacedAction> path_to(const std::vector<Node>& nodes, std::size_t n)
   return out;
 }
 
-PathOverlay overlay_of(const Timeline& base, const std::vector<PlacedAction>& path) {
-  PathOverlay overlay;
+void build_overlay(const Timeline& base, const std::vector<PlacedAction>& path, PathOverlay& overlay) {
+  overlay.clear();
   for (const PlacedAction& p : path) emit_execution(base.task(), base.shape(p.action), base.all_touches(), p.action, p.start, overlay);
-  return overlay;
 }
 
 // The atoms the timeline makes true at some time from x on, for any x: those true for good once,
@@ -571,7 +580,8 @@ class GroupSearch {
   // Expands node n; its path if it reaches the goal with nothing owed.
   std::optional<std::vector<PlacedAction>> expand(std::size_t n) {
     const std::vector<PlacedAction> path = path_to(nodes_, n);
-    PathOverlay overlay = overlay_of(timeline_, path);
+    PathOverlay& overlay = overlay_;
+    build_overlay(timeline_, path, overlay);
     const View view(timeline_, overlay);
     if (nodes_[n].obligations.empty() && goal_reached(view, goal_.front().literals)) return path;
     const State state = estimate(overlay, nodes_[n].start);
@@ -735,6 +745,7 @@ class GroupSearch {
   IdVector<MacroId, bool> shared_;  // about no group's object (a turnout)
   const TrueLater true_later_;
   std::vector<Node> nodes_;
+  PathOverlay overlay_;  // the path of the node being expanded
   bool every_successor_ = false;
   // By own state and obligations: the earliest start a node had them with (a later one is
   // dominated: it could have waited).
