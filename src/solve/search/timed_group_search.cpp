@@ -36,7 +36,9 @@ class PathOverlay {
     journal_.push_back({Entry::kNeed, atom.index()});
   }
   void add_write(AtomId atom, AtomWrite write) {
-    by_atom_[atom.index()].writes.push_back(write);
+    std::vector<AtomWrite>& writes = by_atom_[atom.index()].writes;
+    if (writes.empty()) written_.push_back(atom);
+    writes.push_back(write);
     journal_.push_back({Entry::kWrite, atom.index()});
   }
   void add_touch(AtomId atom, AtomTouchAt touch) {
@@ -52,6 +54,7 @@ class PathOverlay {
     }
     for (auto& [action, list] : executions_) list.clear();
     journal_.clear();
+    written_.clear();
   }
   // Everything added since `mark()` taken away again: a child's action tried on its parent's
   // path without building the path's overlay anew.
@@ -62,7 +65,12 @@ class PathOverlay {
       switch (e.kind) {
         case Entry::kExecution: executions_[e.key].pop_back(); break;
         case Entry::kNeed: by_atom_[e.key].needs.pop_back(); break;
-        case Entry::kWrite: by_atom_[e.key].writes.pop_back(); break;
+        case Entry::kWrite: {
+          std::vector<AtomWrite>& writes = by_atom_[e.key].writes;
+          writes.pop_back();
+          if (writes.empty()) written_.pop_back();  // the last atom written first (journal order)
+          break;
+        }
         case Entry::kTouch: by_atom_[e.key].touches.pop_back(); break;
       }
     }
@@ -79,11 +87,11 @@ class PathOverlay {
   // The atoms the path writes, with its last write of each (by time), by atom.
   std::vector<std::pair<AtomId, AtomWrite>> last_writes() const {
     std::vector<std::pair<AtomId, AtomWrite>> out;
-    for (const auto& [atom, lists] : by_atom_) {
-      if (lists.writes.empty()) continue;
-      const auto last = std::max_element(lists.writes.begin(), lists.writes.end(),
-                                         [](const AtomWrite& a, const AtomWrite& b) { return a.time < b.time; });
-      out.emplace_back(AtomId{atom}, *last);
+    out.reserve(written_.size());
+    for (const AtomId atom : written_) {
+      const std::vector<AtomWrite>& writes = by_atom_.at(atom.index()).writes;
+      const auto last = std::max_element(writes.begin(), writes.end(), [](const AtomWrite& a, const AtomWrite& b) { return a.time < b.time; });
+      out.emplace_back(atom, *last);
     }
     std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     return out;
@@ -91,10 +99,9 @@ class PathOverlay {
   // The atoms the path makes true at some time from x on (a match lit, to burn out later).
   std::vector<AtomId> true_from(std::int64_t x) const {
     std::vector<AtomId> out;
-    for (const auto& [atom, lists] : by_atom_) {
-      if (std::any_of(lists.writes.begin(), lists.writes.end(), [&](const AtomWrite& w) { return w.value && w.time >= x; })) {
-        out.push_back(AtomId{atom});
-      }
+    for (const AtomId atom : written_) {
+      const std::vector<AtomWrite>& writes = by_atom_.at(atom.index()).writes;
+      if (std::any_of(writes.begin(), writes.end(), [&](const AtomWrite& w) { return w.value && w.time >= x; })) out.push_back(atom);
     }
     return out;
   }
@@ -113,6 +120,7 @@ class PathOverlay {
   std::unordered_map<std::size_t, Lists> by_atom_;
   std::unordered_map<std::size_t, std::vector<std::pair<std::int64_t, std::int64_t>>> executions_;
   std::vector<Entry> journal_;
+  std::vector<AtomId> written_;  // the atoms with writes, in the order of their first
 };
 
 // The timeline and the path together.
