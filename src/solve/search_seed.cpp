@@ -1,6 +1,11 @@
 #include "search_seed.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 #include "dartplan/solve/sequential_search.hpp"
 
@@ -24,30 +29,108 @@ const char* to_string(SeedSource source) {
   return "search";
 }
 
+namespace {
+
+// Runs `job` on its own thread and then `done`; join() hands back what the job threw.
+class SearchThread {
+ public:
+  SearchThread(std::function<void()> job, std::function<void()> done)
+      : thread_([this, job = std::move(job), done = std::move(done)] {
+          try {
+            job();
+          } catch (...) {
+            error_ = std::current_exception();
+          }
+          done();
+        }) {}
+  SearchThread(const SearchThread&) = delete;
+  SearchThread& operator=(const SearchThread&) = delete;
+  ~SearchThread() {
+    if (thread_.joinable()) thread_.join();
+  }
+  void join() {
+    thread_.join();
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  std::exception_ptr error_;
+  std::thread thread_;
+};
+
+}  // namespace
+
 bool search_seeds(const ground::GroundTask& task, const SolveOptions& options, std::int64_t epsilon_units,
                   const std::atomic<bool>& interrupted, const std::function<bool(SeedSource, TimedPlan)>& take) {
   // The work the searches' share of the limit buys on the reference machine; the clock caps
   // them at twice that share, so a machine up to twice as slow gets the same plans.
   constexpr double kWorkPerSecond = 40e6;
   const double seconds = search_seconds(options);
-  bool cut_short = false;
-  const SequentialSearchLimits limits{std::min(options.time_limit_seconds, 2 * seconds), options.search_max_states,
-                                      &interrupted, static_cast<std::uint64_t>(seconds * kWorkPerSecond), &cut_short,
-                                      epsilon_units};
-  const std::optional<SequentialPlan> sequence = find_sequential_plan(task, limits);
-  if (sequence && !take(SeedSource::kSequential, earliest_schedule(task, *sequence, epsilon_units))) return cut_short;
-  if (interrupted) return cut_short;
-  // Without a plan yet, the interleaving search is the way to one on a large network: the
-  // first horizon's formula finds none in the time left there, and large-neighbourhood search
-  // has nothing to improve (16 loops x 64 trains: the sequential search runs into its cap, the
-  // weave's first order takes 8-40 s). It may then take up to half the limit; each better
-  // plan is taken as soon as it exists.
-  constexpr double kWithoutPlanShare = 0.5;
-  SequentialSearchLimits weave = limits;
-  if (!sequence) weave.seconds = std::max(weave.seconds, kWithoutPlanShare * options.time_limit_seconds);
-  (void)find_interleaved_plan(task, epsilon_units, weave,
-                              [&](const TimedPlan& plan) { return take(SeedSource::kInterleaved, plan); });
-  return cut_short;
+  // Both searches run at once, each on a core: on a large network the sequential search spends
+  // its whole cap without a plan (the paper suite's L instances, 16 loops x 64 trains) and the
+  // interleaving search is the way to one, its first order taking 10-40 s; where the sequential
+  // search's plan meets the bound (the published instances), the weave stops with it.
+  // They stop when `take` has had a plan good enough or the planner is interrupted.
+  std::atomic<bool> stop{false};
+  std::mutex taking;
+  auto offer = [&](SeedSource source, TimedPlan plan) {
+    const std::lock_guard<std::mutex> lock(taking);
+    if (stop) return false;
+    if (!take(source, std::move(plan))) stop = true;
+    return !stop;
+  };
+  bool sequential_cut = false;
+  const SequentialSearchLimits sequential{std::min(options.time_limit_seconds, 2 * seconds), options.search_max_states, &stop,
+                                          static_cast<std::uint64_t>(seconds * kWorkPerSecond), &sequential_cut, epsilon_units};
+  // The weave may take most of the limit for a first plan (on the paper suite's largest
+  // instances its first order takes longer than half of it, and no formula gets a plan there
+  // in the time left), then tries further orders up to half the limit; each better order's
+  // plan is offered at once.
+  constexpr double kWeaveFirstPlanShare = 0.85;
+  constexpr double kWeaveShare = 0.5;
+  bool weave_cut = false;
+  SequentialSearchLimits weave = sequential;
+  const double improve_seconds = std::min(options.time_limit_seconds, std::max(weave.seconds, kWeaveShare * options.time_limit_seconds));
+  weave.seconds = std::max(improve_seconds, kWeaveFirstPlanShare * options.time_limit_seconds);
+  weave.cut_short = &weave_cut;
+  // The planner's interrupt (a signal, the limit, a proof) reaches the searches through `stop`,
+  // looked at while waiting for them to finish (a task of many independent parts runs this for
+  // each part: the wait ends as soon as both have).
+  std::mutex finishing;
+  std::condition_variable finished;
+  int running = 2;
+  auto done = [&] {
+    {
+      const std::lock_guard<std::mutex> lock(finishing);
+      --running;
+    }
+    finished.notify_all();
+  };
+  SearchThread sequential_search(
+      [&] {
+        if (const std::optional<SequentialPlan> sequence = find_sequential_plan(task, sequential)) {
+          offer(SeedSource::kSequential, earliest_schedule(task, *sequence, epsilon_units));
+        }
+      },
+      done);
+  SearchThread woven_search(
+      [&] {
+        (void)find_interleaved_plan(
+            task, epsilon_units, weave, [&](const TimedPlan& plan) { return offer(SeedSource::kInterleaved, plan); },
+            improve_seconds);
+      },
+      done);
+  {
+    constexpr auto kPoll = std::chrono::milliseconds(10);
+    std::unique_lock<std::mutex> lock(finishing);
+    while (running > 0) {
+      if (interrupted) stop = true;
+      finished.wait_for(lock, kPoll);
+    }
+  }
+  sequential_search.join();
+  woven_search.join();
+  return sequential_cut || weave_cut;
 }
 
 }  // namespace dartplan::solve

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -64,9 +65,13 @@ std::optional<SequentialPlan> find_sequential_plan(const ground::GroundTask& tas
 // Timed literals are fixed happenings of the timeline; with them, one group is the whole goal.
 // `better`, where given, hears each plan shorter than those before as soon as its order is
 // planned (one order may take many seconds on a large network); it returns false to stop.
+// `limits.seconds` caps the search for a first plan; once it has one, it goes on to other orders
+// only until `improve_seconds` from its start (the rest of the time may improve the plan by
+// other means).
 std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, std::int64_t epsilon_units,
                                                const SequentialSearchLimits& limits,
-                                               const std::function<bool(const TimedPlan&)>& better = {});
+                                               const std::function<bool(const TimedPlan&)>& better = {},
+                                               double improve_seconds = std::numeric_limits<double>::infinity());
 
 // Those actions in that order, each as early as the order allows: an event comes an ε after every
 // earlier event it interferes with (so every state the order gives is kept), an execution an ε

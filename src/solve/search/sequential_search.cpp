@@ -87,7 +87,8 @@ std::optional<SequentialPlan> find_sequential_plan(const ground::GroundTask& tas
 
 std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, std::int64_t epsilon_units,
                                                const SequentialSearchLimits& limits,
-                                               const std::function<bool(const TimedPlan&)>& better) {
+                                               const std::function<bool(const TimedPlan&)>& better,
+                                               double improve_seconds) {
   // Its timeline holds atoms only: fluents, and durations read from them, are the sequential
   // search's.
   const bool numeric = std::any_of(task.happenings.begin(), task.happenings.end(), [](const ground::Happening& h) {
@@ -113,8 +114,14 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
   // of alternate directions) is much the worst and slowest. With the clock short, the first is
   // what counts. Each order is planned to its end (its expansions per group bound it), so the
   // answer does not depend on the clock unless the cap strikes.
+  const auto started = std::chrono::steady_clock::now();
   const auto cap = cap_of(limits);
-  auto left = [&] { return std::chrono::duration<double>(cap - std::chrono::steady_clock::now()).count(); };
+  std::optional<TimedPlan> best;
+  auto left = [&] {
+    const double seconds = std::chrono::duration<double>(cap - std::chrono::steady_clock::now()).count();
+    if (!best) return seconds;
+    return std::min(seconds, improve_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  };
   if (groups.size() >= 2) {
     const search::InterleaveLimits solo_limits{left(), kExpansionsPerGroup, limits.interrupted, limits.cut_short};
     if (const auto solo = search::solo_plans(task, groups, epsilon_units, solo_limits)) {
@@ -125,7 +132,6 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
     }
     orders.push_back(groups);
   }
-  std::optional<TimedPlan> best;
   for (std::size_t i = 0; i < orders.size() && left() > 0; ++i) {
     std::optional<TimedPlan> plan = search::interleaved_plan(
         task, orders[i], epsilon_units, {left(), kExpansionsPerGroup, limits.interrupted, limits.cut_short});
