@@ -6,6 +6,7 @@
 // search evaluates differ from each other in a few atoms, so the counts are kept for a
 // reference state and moved along the atoms that differ from it.
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -32,5 +33,20 @@ class NeedCounts {
   IdVector<MacroId, std::uint32_t> reference_counts_;  // over the atoms only, not numeric facts
   std::vector<ground::AtomId> differing_;
 };
+
+// The goal disjuncts' positive atoms that do not hold, sorted and each once: those whose final
+// estimates a relaxed search waits for before it may stop.
+template <class Holds>
+std::vector<ground::AtomId> goal_atoms_lacking(const std::vector<ground::Conjunction>& goals, Holds holds) {
+  std::vector<ground::AtomId> out;
+  for (const ground::Conjunction& g : goals) {
+    for (const ground::Literal& l : g.literals) {
+      if (l.positive && !holds(l.atom)) out.push_back(l.atom);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
 
 }  // namespace dartplan::solve::search

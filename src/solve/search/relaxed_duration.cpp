@@ -52,14 +52,7 @@ std::optional<std::int64_t> RelaxedDuration::time_to_goal(const State& s, const 
     if (missing_[m] == 0) fire(m);
   }
   // Once every goal atom has its final time, the rest changes no estimate.
-  std::vector<AtomId> wanted;
-  for (const ground::Conjunction& g : goals) {
-    for (const ground::Literal& l : g.literals) {
-      if (l.positive && !holds(l.atom)) wanted.push_back(l.atom);
-    }
-  }
-  std::sort(wanted.begin(), wanted.end());
-  wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+  const std::vector<AtomId> wanted = goal_atoms_lacking(goals, holds);
   std::size_t unsettled = wanted.size();
   // Each atom enters the queue at most once per time (strictly earlier each time): the entry
   // with its final time settles it.

@@ -48,14 +48,7 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
   }
   // Once every goal atom has its final cost, the rest of the graph changes no estimate: the
   // relaxed plan is read off supporters of atoms cheaper than the goal's, all final by then.
-  std::vector<AtomId> wanted;
-  for (const ground::Conjunction& g : goals) {
-    for (const ground::Literal& l : g.literals) {
-      if (l.positive && !holds(l.atom)) wanted.push_back(l.atom);
-    }
-  }
-  std::sort(wanted.begin(), wanted.end());
-  wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+  const std::vector<AtomId> wanted = goal_atoms_lacking(goals, [this](AtomId a) { return holds(a); });
   std::size_t unsettled = wanted.size();
   // Each atom enters the queue at most once per cost (strictly cheaper each time): the entry
   // with its final cost settles it.
