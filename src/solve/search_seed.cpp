@@ -99,6 +99,9 @@ bool search_seeds(const ground::GroundTask& task, const SolveOptions& options, s
   std::mutex finishing;
   std::condition_variable finished;
   int running = 2;
+  // A search that fails does not stop the other: out of memory in the weave's large timeline,
+  // the sequential search may still get its plan (the failure is rethrown after it, and the
+  // planner keeps that plan: faults_test.sh, memory limit after a plan).
   auto done = [&] {
     {
       const std::lock_guard<std::mutex> lock(finishing);
