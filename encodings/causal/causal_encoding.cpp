@@ -13,7 +13,7 @@ CausalEncoding::CausalEncoding(const ground::GroundTask& task, z3::context& cont
                                const EncodingOptions& options)
     : CountedEncoding(task, context, solver, options), eps_(context.int_val(options.epsilon_units)),
       makespan_(context.int_val(0)), free_makespan_(context.int_val(0)), durations_(ground::unit_durations(task)),
-      touches_by_happening_(ground::atom_touches(task)) {
+      touches_by_happening_(ground::atom_touches(task)), timed_events_(timed_literal_events(task)) {
   touchers_.resize(task_.atoms.size());
   literals_.resize(2 * task_.atoms.size());
   copies_of_.resize(task_.actions.size());
@@ -38,6 +38,29 @@ CausalEncoding::CausalEncoding(const ground::GroundTask& task, z3::context& cont
   }
   add(any.empty() ? context_.bool_val(false) : z3::mk_or(any));
   add_fixed_executions();
+  add_timed_events();
+}
+
+// The timed literals of each time as an occurrence used at that time, of one event without
+// conditions. The makespan ignores them; the goal is read after the last (see extend_support).
+void CausalEncoding::add_timed_events() {
+  for (std::size_t i = 0; i < timed_events_.size(); ++i) {
+    const std::int64_t t = timed_events_[i].time;
+    const OccurrenceId id = occurrences_.next_id();
+    occurrences_.push_back({ground::ActionId{}, 0, context_.bool_val(true), context_.int_val(t), context_.int_val(t),
+                            std::make_pair(t, t), i});
+    const EventId event = events_.next_id();
+    events_.push_back({id, false});
+    register_event(event);
+  }
+}
+
+const std::vector<ground::AtomTouch>& CausalEncoding::touches_of(EventId event) const {
+  const Event& e = events_[event];
+  const Occurrence& o = occurrences_[e.occurrence];
+  if (o.timed) return timed_events_[*o.timed].touches;
+  const GroundAction& action = task_.action(o.action);
+  return touches_by_happening_[e.is_end ? action.end : action.start];
 }
 
 // The fixed executions as occurrences that are used at constant times, with their events filed
@@ -287,10 +310,7 @@ void CausalEncoding::add_occurrence(ActionId a) {
 // Files the event under every atom it touches (separating it from earlier interfering touches)
 // and under every literal it makes true or false.
 void CausalEncoding::register_event(EventId event) {
-  const Event& e = events_[event];
-  const GroundAction& action = task_.action(occurrences_[e.occurrence].action);
-  const ground::HappeningId h = e.is_end ? action.end : action.start;
-  for (const ground::AtomTouch& t : touches_by_happening_[h]) {
+  for (const ground::AtomTouch& t : touches_of(event)) {
     for (const auto& [other, roles] : touchers_[t.atom]) separate(event, other, t.roles, roles);
     touchers_[t.atom].push_back({event, t.roles});
     if ((t.roles & (ground::kAdd | ground::kDelete)) == 0) continue;
@@ -312,7 +332,7 @@ void CausalEncoding::separate(EventId event, EventId other, std::uint8_t roles, 
   if (is_fixed(event) && is_fixed(other)) return;  // the fixed part is separated already
   const Occurrence& a = occurrence_of(event);
   const Occurrence& b = occurrence_of(other);
-  if (a.action == b.action) return;
+  if (same_action(a, b)) return;
   const z3::expr& ta = time(event);
   const z3::expr& tb = time(other);
   add(z3::implies(a.used && b.used, ta - tb >= eps_ || tb - ta >= eps_));
@@ -363,7 +383,7 @@ bool CausalEncoding::may_support(const Need& need, EventId producer) const {
   if (!need.occurrence) return true;
   const Occurrence& mine = occurrences_[*need.occurrence];
   const Occurrence& theirs = occurrence_of(producer);
-  if (theirs.action != mine.action || theirs.copy < mine.copy) return true;
+  if (!same_action(theirs, mine) || theirs.copy < mine.copy) return true;
   if (theirs.copy > mine.copy) return false;
   return !events_[producer].is_end && need.condition->own_start_may_support;
 }
@@ -386,8 +406,13 @@ void CausalEncoding::extend_support(Need& need) {
     const Window& w = window(need.literal, producer);
     const z3::expr choice =
         new_bool("by" + tag + "_" + (producer ? std::to_string(producer->index()) : std::string("-1")));
+    // A goal literal is read after the last action and the last timed literal.
     const z3::expr after_end = makespan_ + context_.int_val(1);
     z3::expr then = until ? *until <= w.until && *from <= w.last_from : w.until >= after_end && w.last_from >= after_end;
+    if (!until && !timed_events_.empty()) {
+      const z3::expr after_timed = context_.int_val(timed_events_.back().time + 1);
+      then = then && w.until >= after_timed && w.last_from >= after_timed;
+    }
     if (producer) {
       then = then && occurrence_of(*producer).used;
       if (from) then = then && time(*producer) <= *from;
@@ -439,7 +464,7 @@ std::vector<ScheduledHappening> CausalEncoding::schedule(const z3::model& model)
   };
   std::vector<Timed> timed;
   for (const EventId e : events_.ids()) {
-    if (!model.eval(occurrence_of(e).used, true).is_true()) continue;
+    if (occurrence_of(e).timed || !model.eval(occurrence_of(e).used, true).is_true()) continue;
     timed.push_back({model.eval(time(e), true).get_numeral_int64(), e});
   }
   // Events are numbered start before end, copy before copy, so ties keep executions in order.

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "../common/counted_encoding.hpp"
+#include "../common/timed_literals.hpp"
 #include "dartplan/encodings/encoding.hpp"
 #include "dartplan/ground/interference.hpp"
 #include "dartplan/ground/unit_durations.hpp"
@@ -27,10 +28,11 @@ class CausalEncoding : public CountedEncoding {
   static constexpr const char* kName = "causal";
   static constexpr const char* kSummary =
       "copies of actions with supports and windows, no steps (long chains: routes through passing loops)";
-  // Plain STRIPS with negative conditions and duration bounds; it takes a plan as a warm start,
-  // and executions held fixed (large-neighbourhood search): those are occurrences whose use and
-  // times are constants, and only the free actions get copies.
-  static Capabilities capabilities() { return {{}, true, true}; }
+  // STRIPS with negative conditions, duration bounds and timed initial literals; it takes a plan
+  // as a warm start, and executions held fixed (large-neighbourhood search): those are
+  // occurrences whose use and times are constants, and only the free actions get copies. The
+  // timed literals of one time are such an occurrence too, of no action.
+  static Capabilities capabilities() { return {{ground::TaskFeature::kTimedInitialLiterals}, true, true}; }
 
   CausalEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver, const EncodingOptions& options);
 
@@ -59,13 +61,15 @@ class CausalEncoding : public CountedEncoding {
   using Producer = std::optional<EventId>;
 
   struct Occurrence {
-    ground::ActionId action;
+    ground::ActionId action;  // unless it is timed
     std::size_t copy;
     z3::expr used;
     z3::expr start;
     z3::expr end;  // == start for an instantaneous action
     // A fixed execution: used, at these times (units); nullopt for a copy to be chosen.
     std::optional<std::pair<std::int64_t, std::int64_t>> fixed;
+    // The timed literals of one time (index into timed_events_): fixed, and no action's.
+    std::optional<std::size_t> timed = std::nullopt;
   };
   struct Event {
     OccurrenceId occurrence;
@@ -123,6 +127,10 @@ class CausalEncoding : public CountedEncoding {
   void add_fixed_executions();
   std::optional<Producer> fixed_support_of(const Need& need) const;
   bool is_fixed(EventId event) const { return occurrence_of(event).fixed.has_value(); }
+  // Copies of one action (timed literals are no action's).
+  static bool same_action(const Occurrence& a, const Occurrence& b) { return !a.timed && !b.timed && a.action == b.action; }
+  const std::vector<ground::AtomTouch>& touches_of(EventId event) const;
+  void add_timed_events();
   std::int64_t fixed_time(EventId event) const;
   void add_copies(const std::vector<ground::ActionId>& actions);
   void add_occurrence(ground::ActionId action);
@@ -142,6 +150,7 @@ class CausalEncoding : public CountedEncoding {
 
   IdVector<ground::ActionId, ground::UnitDuration> durations_;
   IdVector<ground::HappeningId, std::vector<ground::AtomTouch>> touches_by_happening_;
+  std::vector<TimedLiteralEvent> timed_events_;  // by time
   IdVector<ground::ActionId, std::vector<ConditionTemplate>> conditions_;
   IdVector<LiteralId, bool> initially_;
   IdVector<ground::ActionId, std::vector<OccurrenceId>> copies_of_;  // free copies, in copy order

@@ -1,9 +1,6 @@
 #include "step_encoding.hpp"
 
 #include <algorithm>
-#include <map>
-
-#include "dartplan/core/time_units.hpp"
 
 namespace dartplan::encodings {
 
@@ -40,38 +37,12 @@ StepEncoding::StepEncoding(const ground::GroundTask& task, z3::context& context,
   make_timed_events();
 }
 
-// Timed literals grouped by time: those of one time are one event, as the validator applies
-// them at one instant. A time finer than the resolution cannot be met by a plan's unit times.
 void StepEncoding::make_timed_events() {
-  std::map<std::int64_t, ground::EffectList> by_time;
-  for (const ground::TimedInitialLiteral& til : task_.timed_literals) {
-    const std::optional<std::int64_t> units = to_units(til.time, Rounding::kNearest);
-    if (!units || !on_unit_grid(til.time)) {
-      throw UnsupportedTask("a timed initial literal at " + til.time.to_decimal(6) +
-                            " is finer than the plan resolution (0.001)");
-    }
-    ground::EffectList& effects = by_time[*units];
-    (til.literal.positive ? effects.adds : effects.deletes).push_back(til.literal.atom);
-  }
-  for (auto& [time, effects] : by_time) {
-    std::vector<ground::AtomTouch> touches;
-    auto touch = [&](AtomId atom, std::uint8_t role) {
-      for (ground::AtomTouch& t : touches) {
-        if (t.atom == atom) {
-          t.roles |= role;
-          return;
-        }
-      }
-      touches.push_back({atom, role});
-    };
-    for (const AtomId a : effects.adds) touch(a, ground::kAdd);
-    for (const AtomId a : effects.deletes) touch(a, ground::kDelete);
-    timed_events_.push_back({time, std::move(effects), std::move(touches), context_.bool_val(false)});
-  }
+  for (TimedLiteralEvent& e : timed_literal_events(task_)) timed_events_.push_back({std::move(e), context_.bool_val(false)});
 }
 
 const std::vector<ground::AtomTouch>& StepEncoding::touches_of(const Occurrence& o) const {
-  return o.event ? timed_events_[*o.event].touches : touches_by_happening_[o.happening];
+  return o.event ? timed_events_[*o.event].event.touches : touches_by_happening_[o.happening];
 }
 
 z3::expr StepEncoding::any_of(const std::vector<z3::expr>& literals) const {
@@ -135,11 +106,11 @@ std::vector<StepEncoding::Firing> StepEncoding::constrain_occurrences(const std:
     if (o.event) {
       // A timed event: at its time, once; it does not end the plan, so the makespan ignores it.
       TimedEvent& event = timed_events_[*o.event];
-      add(z3::implies(o.x, o.t == context_.int_val(event.time) && !event.occurred));
+      add(z3::implies(o.x, o.t == context_.int_val(event.event.time) && !event.occurred));
       const z3::expr occurred = new_bool("tild" + std::to_string(*o.event) + "_" + std::to_string(steps_));
       add(occurred == (event.occurred || o.x));
       event.occurred = occurred;
-      firings.push_back({o.x, &event.effects});
+      firings.push_back({o.x, &event.event.effects});
       continue;
     }
     const Happening& happening = task_.happening(o.happening);

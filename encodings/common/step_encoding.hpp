@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "counted_encoding.hpp"
+#include "timed_literals.hpp"
 #include "dartplan/encodings/encoding.hpp"
 #include "dartplan/ground/ground_task.hpp"
 #include "dartplan/ground/interference.hpp"
@@ -64,13 +65,10 @@ class StepEncoding : public CountedEncoding {
 
  private:
   using State = IdVector<ground::AtomId, z3::expr>;
-  // The timed initial literals of one time: a happening without conditions, fixed at `time`,
-  // that every plan has once (the validator applies them all, even after the last action).
+  // The timed initial literals of one time, and whether they have happened at a step so far.
   struct TimedEvent {
-    std::int64_t time = 0;  // units
-    ground::EffectList effects;
-    std::vector<ground::AtomTouch> touches;
-    z3::expr occurred;  // it has happened at a step so far
+    TimedLiteralEvent event;
+    z3::expr occurred;
   };
   // An effect list and the literal with which it fires at the step being built.
   struct Firing {

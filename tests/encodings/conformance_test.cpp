@@ -302,14 +302,15 @@ namespace {
 
 // A random small temporal task: 0-ary atoms, durative actions with random conditions at start,
 // over all and at end (positive or negative) and random effects at either end; a random initial
-// state and a goal of one or two atoms it lacks. Written as PDDL, so the front end, the grounder
-// and the validator see it as a user's file.
+// state and a goal of one or two atoms it lacks; with `timed_literals`, one to three timed
+// initial literals at random times. Written as PDDL, so the front end, the grounder and the
+// validator see it as a user's file.
 struct RandomTask {
   std::string domain;
   std::string problem;
 };
 
-RandomTask random_task(std::mt19937& rng) {
+RandomTask random_task(std::mt19937& rng, bool timed_literals = false) {
   const int atoms = 3 + static_cast<int>(rng() % 4);
   const int actions = 2 + static_cast<int>(rng() % 4);
   auto atom = [&] { return "(a" + std::to_string(rng() % atoms) + ")"; };
@@ -327,7 +328,8 @@ RandomTask random_task(std::mt19937& rng) {
   // The goal is something the first action gives, so that most tasks have a plan.
   const std::string wanted = absent[rng() % absent.size()];
   RandomTask task;
-  task.domain = "(define (domain random) (:requirements :durative-actions :negative-preconditions) (:predicates";
+  task.domain = std::string("(define (domain random) (:requirements :durative-actions :negative-preconditions") +
+                (timed_literals ? " :timed-initial-literals" : "") + ") (:predicates";
   for (int a = 0; a < atoms; ++a) task.domain += " (a" + std::to_string(a) + ")";
   task.domain += ")";
   for (int d = 0; d < actions; ++d) {
@@ -353,6 +355,11 @@ RandomTask random_task(std::mt19937& rng) {
   }
   task.domain += ")";
   const std::string goal = " " + wanted + (rng() % 2 == 0 ? " " + atom() : "");
+  if (timed_literals) {
+    for (auto k = 1 + rng() % 3; k > 0; --k) {
+      init += " (at " + std::to_string(rng() % 9) + (rng() % 2 == 0 ? ".5" : "") + " " + literal() + ")";
+    }
+  }
   task.problem = "(define (problem r) (:domain random) (:init" + init + ") (:goal (and" + goal + ")))";
   return task;
 }
@@ -361,17 +368,25 @@ RandomTask random_task(std::mt19937& rng) {
 // that does not decode into a valid plan ends the run as a rejected plan, which is what this
 // catches), no encoding calls a task unsolvable that another solves, and no plan is shorter
 // than a makespan another encoding proved optimal.
-TEST(AllEncodings, EveryModelOfRandomTasksIsAValidPlan) {
+// Solves `rounds` random tasks with every encoding that declares what they use; returns how
+// many got a plan.
+std::size_t solve_random_tasks(int rounds, bool timed_literals) {
   std::mt19937 rng(2026);
   std::size_t planned = 0;
   std::map<std::string, std::size_t> outcomes;
-  for (int round = 0; round < 400; ++round) {
-    const RandomTask task = random_task(rng);
+  std::vector<std::string> encodings;
+  for (const std::string& encoding : names()) {
+    if (!timed_literals || encodings::find_encoding(encoding)->supports(ground::TaskFeature::kTimedInitialLiterals)) {
+      encodings.push_back(encoding);
+    }
+  }
+  for (int round = 0; round < rounds; ++round) {
+    const RandomTask task = random_task(rng, timed_literals);
     std::optional<std::int64_t> proven;
     std::optional<std::int64_t> shortest;
     bool unsolvable = false;
     bool solved = false;
-    for (const std::string& encoding : names()) {
+    for (const std::string& encoding : encodings) {
       solve::SolveOptions options;
       options.encoding = encoding;
       options.time_limit_seconds = 4;
@@ -379,7 +394,7 @@ TEST(AllEncodings, EveryModelOfRandomTasksIsAValidPlan) {
       options.max_horizon = encoding == "causal" ? 3 : 12;
       const auto s = solve_problem(pddl::parse_domain_text(task.domain), task.problem, "", options);
       const solve::SolveResult& r = s->result;
-      ASSERT_NE(r.outcome, solve::Outcome::kRejectedPlan) << encoding << ": " << r.reason << "\n" << task.domain << "\n" << task.problem;
+      EXPECT_NE(r.outcome, solve::Outcome::kRejectedPlan) << encoding << ": " << r.reason << "\n" << task.domain << "\n" << task.problem;
       ++outcomes[encoding + " " + std::to_string(static_cast<int>(r.outcome)) + " " + solve::to_string(r.stop)];
       if (r.outcome == solve::Outcome::kUnsolvable) unsolvable = true;
       if (r.outcome != solve::Outcome::kPlan) continue;
@@ -395,8 +410,17 @@ TEST(AllEncodings, EveryModelOfRandomTasksIsAValidPlan) {
   }
   std::string counts;
   for (const auto& [what, n] : outcomes) counts += what + ": " + std::to_string(n) + "\n";
-  EXPECT_GE(planned, 200U) << counts;  // the tasks are not all trivially unsolvable
   std::cout << counts;
+  return planned;
+}
+
+TEST(AllEncodings, EveryModelOfRandomTasksIsAValidPlan) {
+  EXPECT_GE(solve_random_tasks(400, false), 200U);  // the tasks are not all trivially unsolvable
+}
+
+// The same with timed literals, which every encoding that declares them places as fixed events.
+TEST(AllEncodings, EveryModelOfRandomTasksWithTimedLiteralsIsAValidPlan) {
+  EXPECT_GE(solve_random_tasks(200, true), 80U);
 }
 
 }  // namespace

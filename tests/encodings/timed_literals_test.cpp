@@ -49,6 +49,22 @@ const std::vector<TimedFixture>& fixtures() {
   (:predicates (open) (shipped))
   (:durative-action ship :parameters () :duration (= ?duration 4) :condition (over all (open)) :effect (at end (shipped)))))",
        kTwoWindowsProblem, "12.001"},
+      // The goal is read after the last literal, not at the last action: (late) comes at 20.
+      {"ReadsTheGoalAfterTheLastLiteral",
+       R"((define (domain window) (:requirements :durative-actions :timed-initial-literals)
+  (:predicates (open) (shipped) (late))
+  (:durative-action ship :parameters () :duration (= ?duration 3) :condition (over all (open)) :effect (at end (shipped)))))",
+       "(define (problem p) (:domain window) (:init (open) (at 20 (late))) (:goal (and (shipped) (late))))", "3.000"},
+      // A literal makes (open) again after a ship took it away: the second ship is supported by
+      // the literal at 10, not by the initial state.
+      {"TakesALiteralAsTheSupportOfALaterRead",
+       R"((define (domain gate) (:requirements :durative-actions :timed-initial-literals)
+  (:types job) (:predicates (open) (done ?j - job))
+  (:durative-action pass :parameters (?j - job) :duration (= ?duration 2)
+    :condition (at start (open)) :effect (and (at start (not (open))) (at end (done ?j))))))",
+       "(define (problem p) (:domain gate) (:objects a b - job) (:init (open) (at 10 (open))) "
+       "(:goal (and (done a) (done b))))",
+       "12.001"},
   };
   return kFixtures;
 }
@@ -61,10 +77,11 @@ std::vector<std::string> encodings_with_timed_literals() {
   return out;
 }
 
-TEST(TimedLiterals, TheStepEncodingsDeclareThem) {
+TEST(TimedLiterals, EveryEncodingDeclaresThem) {
   const std::vector<std::string> names = encodings_with_timed_literals();
   EXPECT_NE(std::find(names.begin(), names.end(), "parallel"), names.end());
   EXPECT_NE(std::find(names.begin(), names.end(), "sequential"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "causal"), names.end());
 }
 
 class TimedLiteralEncodings : public ::testing::TestWithParam<std::tuple<std::string, TimedFixture>> {};

@@ -151,6 +151,18 @@ TEST(LowerBound, CountsTimedInitialLiteralsFromTheirTime) {
   EXPECT_EQ(result.plan.makespan, 13001);
 }
 
+// A goal atom a timed literal gives costs the makespan nothing: the goal is read after the last
+// literal, the makespan ends with the last action. Ship ends at 3; (late) comes at 20.
+TEST(LowerBound, AGoalAtomATimedLiteralGivesCostsNothing) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain late) (:requirements :durative-actions :timed-initial-literals)
+  (:predicates (shipped) (late))
+  (:durative-action ship :parameters () :duration (= ?duration 3) :condition () :effect (at end (shipped)))))");
+  const pddl::Problem problem =
+      pddl::parse_problem_text(domain, "(define (problem p) (:domain late) (:init (at 20 (late))) (:goal (and (shipped) (late))))");
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  EXPECT_EQ(solve::makespan_lower_bound(task, 1), std::optional<std::int64_t>(3000));
+}
+
 // Three trucks must cross one bridge, one at a time: the one-machine bound is the optimum
 // (three crossings of 10 and two ε gaps), which h-max (one crossing) cannot see, and the plan
 // meets it, so it is proven optimal.

@@ -30,8 +30,10 @@ EarliestTimes earliest_times(const ground::GroundTask& task, std::int64_t epsilo
 // when deletes and resource conflicts are ignored (temporal h-max). A happening reads an atom an
 // ε after the happening that added it; an end comes its minimal duration after its start;
 // conditional effects count as unconditional; a timed literal's atom is there from its time. The
-// goal's bound is the latest of its atoms (the
-// best disjunct). nullopt if the goal is unreachable.
+// goal's bound is the latest of its atoms (the best disjunct), where an atom a timed literal adds
+// counts 0: the goal is read after the last literal, and the makespan ends with the last action
+// (a plan may end long before the literal that completes its goal). nullopt if the goal is
+// unreachable.
 std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task, std::int64_t epsilon_units);
 std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task, const EarliestTimes& times);
 

@@ -132,11 +132,15 @@ std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task,
 
 std::optional<std::int64_t> makespan_lower_bound(const ground::GroundTask& task, const EarliestTimes& times) {
   const IdVector<ground::AtomId, std::int64_t>& earliest = times.atoms;
+  IdVector<ground::AtomId, bool> timed(task.atoms.size(), false);
+  for (const ground::TimedInitialLiteral& til : task.timed_literals) {
+    if (til.literal.positive) timed[til.literal.atom] = true;
+  }
   std::optional<std::int64_t> best;
   for (const ground::Conjunction& disjunct : task.goal) {
     std::int64_t bound = 0;
     for (const ground::Literal& l : disjunct.literals) {
-      if (!l.positive) continue;
+      if (!l.positive || timed[l.atom]) continue;
       if (earliest[l.atom] == kNever) {
         bound = kNever;
         break;
