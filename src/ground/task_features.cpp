@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <optional>
 
+#include "dartplan/pddl/problem.hpp"
+
 namespace dartplan::ground {
 
 const char* to_string(TaskFeature feature) {
@@ -33,6 +35,48 @@ bool numeric(const Happening& h) {
   });
 }
 
+// ", file:line:col", or nothing where the location is not known.
+std::string located(const pddl::SourceLoc& loc) {
+  if (!loc.known()) return {};
+  return ", " + loc.file->path + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.col);
+}
+
+bool has_over_all(const pddl::Condition& c) {
+  if (c.kind == pddl::Condition::Kind::kTimed && c.time == pddl::TimeSpec::kOverAll) return true;
+  return std::any_of(c.children.begin(), c.children.end(), has_over_all);
+}
+
+// The first node of the schema's conditions and effects that uses the feature, as written.
+const pddl::SourceLoc* first_effect(const pddl::Effect& e, TaskFeature feature) {
+  const bool found = (feature == TaskFeature::kConditionalEffects && e.kind == pddl::Effect::Kind::kWhen) ||
+                     (feature == TaskFeature::kConditionalOverAll && e.kind == pddl::Effect::Kind::kWhen &&
+                      has_over_all(e.condition)) ||
+                     (feature == TaskFeature::kNumericFluents && e.kind == pddl::Effect::Kind::kNumeric);
+  if (found) return &e.loc;
+  for (const pddl::Effect& child : e.children) {
+    if (const pddl::SourceLoc* loc = first_effect(child, feature)) return loc;
+  }
+  return nullptr;
+}
+
+const pddl::SourceLoc* first_comparison(const pddl::Condition& c) {
+  if (c.kind == pddl::Condition::Kind::kCompare) return &c.loc;
+  for (const pddl::Condition& child : c.children) {
+    if (const pddl::SourceLoc* loc = first_comparison(child)) return loc;
+  }
+  return nullptr;
+}
+
+// Where in the domain file the action's schema uses the feature: the construct itself where it
+// can be found, else the schema (a numeric condition on a changing fluent may be in either).
+std::string schema_location(const GroundTask& task, const GroundAction& action, TaskFeature feature) {
+  if (task.domain == nullptr || action.schema >= task.domain->actions.size()) return {};
+  const pddl::Action& schema = task.domain->actions[action.schema];
+  const pddl::SourceLoc* loc = first_effect(schema.effect, feature);
+  if (loc == nullptr && feature == TaskFeature::kNumericFluents) loc = first_comparison(schema.condition);
+  return located(loc != nullptr ? *loc : schema.loc);
+}
+
 }  // namespace
 
 std::vector<FeatureUse> task_features(const GroundTask& task) {
@@ -41,25 +85,36 @@ std::vector<FeatureUse> task_features(const GroundTask& task) {
     std::optional<std::string>& slot = first[static_cast<std::size_t>(f)];
     if (!slot) slot = where();
   };
-  if (!task.timed_literals.empty()) note(TaskFeature::kTimedInitialLiterals, [] { return "the problem's timed literals"; });
+  const pddl::Problem* problem = task.problem;
+  if (!task.timed_literals.empty()) {
+    note(TaskFeature::kTimedInitialLiterals, [&] {
+      const bool known = problem != nullptr && !problem->timed_literals.empty();
+      return "the problem's timed literals" + (known ? located(problem->timed_literals.front().loc) : std::string());
+    });
+  }
   for (const Conjunction& goal : task.goal) {
-    if (!goal.numeric.empty()) note(TaskFeature::kNumericFluents, [] { return "the goal"; });
+    if (!goal.numeric.empty()) {
+      note(TaskFeature::kNumericFluents, [&] {
+        const pddl::SourceLoc* loc = problem != nullptr ? first_comparison(problem->goal) : nullptr;
+        return "the goal" + (loc != nullptr ? located(*loc) : std::string());
+      });
+    }
   }
   for (const GroundAction& action : task.actions) {
-    const auto name = [&] { return action_name(task, action); };
-    if (!action.invariant.numeric.empty()) note(TaskFeature::kNumericFluents, name);
+    // "(mend f1), domain.pddl:12:5".
+    const auto use = [&](TaskFeature feature) {
+      note(feature, [&] { return action_name(task, action) + schema_location(task, action, feature); });
+    };
+    if (!action.invariant.numeric.empty()) use(TaskFeature::kNumericFluents);
     if (action.duration.depends_on_state()) {
-      note(TaskFeature::kStateDurations, [&] {
-        const pddl::SourceLoc& loc = action.duration.by_state.front().loc;
-        return name() + (loc.known() ? ", " + loc.file->path + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.col) : "");
-      });
+      note(TaskFeature::kStateDurations, [&] { return action_name(task, action) + located(action.duration.by_state.front().loc); });
     }
     for (const HappeningId id : {action.start, action.end}) {
       const Happening& h = task.happening(id);
-      if (numeric(h)) note(TaskFeature::kNumericFluents, name);
-      if (!h.conditional.empty()) note(TaskFeature::kConditionalEffects, name);
+      if (numeric(h)) use(TaskFeature::kNumericFluents);
+      if (!h.conditional.empty()) use(TaskFeature::kConditionalEffects);
       for (const ConditionalEffect& c : h.conditional) {
-        if (!c.over_all.empty()) note(TaskFeature::kConditionalOverAll, name);
+        if (!c.over_all.empty()) use(TaskFeature::kConditionalOverAll);
       }
     }
   }

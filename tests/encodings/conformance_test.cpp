@@ -109,7 +109,10 @@ TEST_P(EncodingFeatures, SolveWhatTheyDeclareAndRefuseTheRestByName) {
   const pddl::Domain domain = pddl::parse_domain_text(fixture.domain);
   const pddl::Problem problem = pddl::parse_problem_text(domain, fixture.problem);
   const std::vector<ground::FeatureUse> uses = ground::task_features(ground::simplify(ground::ground(domain, problem)));
-  ASSERT_TRUE(std::any_of(uses.begin(), uses.end(), [&](const ground::FeatureUse& u) { return u.feature == fixture.feature; }));
+  const auto use = std::find_if(uses.begin(), uses.end(), [&](const ground::FeatureUse& u) { return u.feature == fixture.feature; });
+  ASSERT_NE(use, uses.end());
+  // It says where, as file:line:col ("(ring), domain.pddl:3:40").
+  EXPECT_NE(use->where.find(".pddl:"), std::string::npos) << use->where;
   if (info.supports(fixture.feature)) {
     const auto s = solve_with(fixture.domain, fixture.problem, encoding);
     EXPECT_EQ(s->result.outcome, solve::Outcome::kPlan) << s->result.reason;  // validated as printed
@@ -121,6 +124,7 @@ TEST_P(EncodingFeatures, SolveWhatTheyDeclareAndRefuseTheRestByName) {
   } catch (const encodings::UnsupportedTask& e) {
     EXPECT_NE(std::string(e.what()).find(ground::to_string(fixture.feature)), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(encoding), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(use->where), std::string::npos) << e.what();
   }
 }
 
