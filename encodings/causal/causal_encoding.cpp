@@ -48,9 +48,10 @@ void CausalEncoding::add_timed_events() {
     const std::int64_t t = timed_events_[i].time;
     const OccurrenceId id = occurrences_.next_id();
     occurrences_.push_back({ground::ActionId{}, 0, context_.bool_val(true), context_.int_val(t), context_.int_val(t),
-                            std::make_pair(t, t), i});
+                            std::make_pair(t, t), i, {}});
     const EventId event = events_.next_id();
-    events_.push_back({id, false});
+    occurrences_[id].events.push_back(event);
+    events_.push_back({id, false, context_.bool_val(true)});
     register_event(event);
   }
 }
@@ -61,6 +62,57 @@ const std::vector<ground::AtomTouch>& CausalEncoding::touches_of(EventId event) 
   if (o.timed) return timed_events_[*o.timed].touches;
   const GroundAction& action = task_.action(o.action);
   return touches_by_happening_[e.is_end ? action.end : action.start];
+}
+
+const ground::EffectList& CausalEncoding::effects_of(EventId event) const {
+  const Event& e = events_[event];
+  const Occurrence& o = occurrences_[e.occurrence];
+  if (o.timed) return timed_events_[*o.timed].effects;
+  const GroundAction& action = task_.action(o.action);
+  const ground::Happening& h = task_.happening(e.is_end ? action.end : action.start);
+  return e.conditional != nullptr ? h.conditional[e.conditional->index].effects : h.effects;
+}
+
+// The occurrence's start, its end, and an event per conditional effect, which fires only if
+// the occurrence is used.
+void CausalEncoding::add_events(OccurrenceId id) {
+  const ActionId a = occurrences_[id].action;
+  const z3::expr used = occurrences_[id].used;
+  auto push = [&](bool is_end, const z3::expr& guard, const ConditionalTemplate* conditional) {
+    occurrences_[id].events.push_back(events_.next_id());
+    events_.push_back({id, is_end, guard, conditional});
+  };
+  push(false, used, nullptr);
+  if (task_.action(a).durative) push(true, used, nullptr);
+  for (const ConditionalTemplate& c : conditionals_[a]) {
+    const z3::expr fires = new_bool("f" + std::to_string(id.index()) + "_" + std::to_string(&c - conditionals_[a].data()));
+    add(z3::implies(fires, used));
+    push(c.of_end, fires, &c);
+  }
+}
+
+// The occurrence's conditions, and its conditional effects' reads: a firing effect's condition
+// holds, and an effect that does not fire has one literal of its condition false.
+void CausalEncoding::add_needs(OccurrenceId id, bool of_fixed) {
+  auto need = [&](const ConditionTemplate& c, const z3::expr& guard, bool conditional) {
+    needs_.push_back({c.literal, id, &c, guard, context_.bool_val(false), 0, false, {}, std::nullopt, of_fixed, conditional});
+  };
+  const z3::expr used = occurrences_[id].used;
+  for (const ConditionTemplate& c : conditions_[occurrences_[id].action]) need(c, used, false);
+  for (const EventId e : occurrences_[id].events) {
+    const ConditionalTemplate* conditional = events_[e].conditional;
+    if (conditional == nullptr) continue;
+    const z3::expr fires = events_[e].guard;
+    for (const ConditionTemplate& c : conditional->holds) need(c, fires, true);
+    z3::expr_vector failing(context_);
+    for (const ConditionTemplate& c : conditional->fails) {
+      const z3::expr fails = new_bool("fails" + std::to_string(needs_.size()));
+      add(z3::implies(fails, used));
+      need(c, fails, true);
+      failing.push_back(fails);
+    }
+    add(z3::implies(used && !fires, failing.empty() ? context_.bool_val(false) : z3::mk_or(failing)));
+  }
 }
 
 // The fixed executions as occurrences that are used at constant times, with their events filed
@@ -74,17 +126,12 @@ void CausalEncoding::add_fixed_executions() {
     const OccurrenceId id = occurrences_.next_id();
     fixed_of_[f.action].push_back(id);
     occurrences_.push_back({f.action, fixed_of_[f.action].size() - 1, context_.bool_val(true), context_.int_val(f.start),
-                            context_.int_val(end), std::make_pair(f.start, end)});
+                            context_.int_val(end), std::make_pair(f.start, end), std::nullopt, {}});
     add(makespan_ >= context_.int_val(end));
-    events_.push_back({id, false});
-    if (action.durative) events_.push_back({id, true});
+    add_events(id);
   }
   for (EventId e = first_event; e.index() < events_.size(); e = EventId{e.index() + 1}) register_event(e);
-  for (const OccurrenceId o : occurrences_.ids()) {
-    for (const ConditionTemplate& c : conditions_[occurrences_[o].action]) {
-      needs_.push_back({c.literal, o, &c, occurrences_[o].used, context_.bool_val(false), 0, false, {}, std::nullopt, true});
-    }
-  }
+  for (const OccurrenceId o : occurrences_.ids()) add_needs(o, true);
 }
 
 std::int64_t CausalEncoding::fixed_time(EventId event) const {
@@ -103,7 +150,7 @@ std::optional<CausalEncoding::Producer> CausalEncoding::fixed_support_of(const N
   std::int64_t best_time = -1;
   if (initially_[need.literal]) best = Producer{};
   for (const EventId y : use.producers) {
-    if (!is_fixed(y) || !may_support(need, y)) continue;
+    if (!constant(y) || !may_support(need, y)) continue;
     const std::int64_t t = fixed_time(y);
     if (t <= from && t > best_time) {
       best = Producer{y};
@@ -112,7 +159,7 @@ std::optional<CausalEncoding::Producer> CausalEncoding::fixed_support_of(const N
   }
   if (!best) return std::nullopt;
   for (const EventId z : use.opposers) {
-    if (is_fixed(z) && fixed_time(z) > best_time && fixed_time(z) < until) return std::nullopt;
+    if (constant(z) && fixed_time(z) > best_time && fixed_time(z) < until) return std::nullopt;
   }
   return best;
 }
@@ -125,6 +172,7 @@ const z3::expr& CausalEncoding::time(EventId event) const {
 // Each action's conditions, one per literal: read at start, throughout, at end, or a mix.
 void CausalEncoding::prepare_conditions() {
   conditions_.resize(task_.actions.size());
+  conditionals_.resize(task_.actions.size());
   for (const ActionId a : task_.actions.ids()) {
     const GroundAction& action = task_.action(a);
     enum : std::uint8_t { kAtStart = 1, kOverAll = 2, kAtEnd = 4 };
@@ -142,6 +190,29 @@ void CausalEncoding::prepare_conditions() {
       // Read at start and at end but not throughout: it may be undone and redone in between.
       if (w & kAtStart) conditions_[a].push_back({literal, false, false, false});
       if (w & kAtEnd) conditions_[a].push_back({literal, true, true, true});
+    }
+    prepare_conditionals(a);
+  }
+}
+
+// The reads of each conditional effect's condition: its at-start part at the start (before the
+// start's effects), an end effect's at-end part at the end (after the start's).
+void CausalEncoding::prepare_conditionals(ActionId a) {
+  const GroundAction& action = task_.action(a);
+  for (const bool of_end : {false, true}) {
+    if (of_end && !action.durative) break;
+    const ground::Happening& h = task_.happening(of_end ? action.end : action.start);
+    for (std::size_t i = 0; i < h.conditional.size(); ++i) {
+      ConditionalTemplate t{of_end, i, {}, {}};
+      auto read = [&](const ground::Conjunction& c, bool at_end) {
+        for (const ground::Literal& l : c.literals) {
+          t.holds.push_back({literal_of(l), at_end, at_end, at_end});
+          t.fails.push_back({literal_of(l.atom, !l.positive), at_end, at_end, at_end});
+        }
+      };
+      read(h.conditional[i].at_start, false);
+      if (of_end) read(h.conditional[i].at_end, true);
+      conditionals_[a].push_back(std::move(t));
     }
   }
 }
@@ -208,12 +279,15 @@ z3::expr_vector CausalEncoding::plan_literals(const std::vector<PlannedAction>& 
     if (!w) return std::nullopt;
     return events_[*producer].is_end ? w->second : w->first;
   };
+  // Which conditional effects fire is left to the check (and a condition a firing effect
+  // supports may then make these supports fail: the warm start is lost, nothing else).
   for (const Need& need : needs_) {
     const std::optional<std::int64_t> read_at = read_time(need, when);
-    if (!read_at) continue;
+    if (!read_at || need.of_conditional) continue;
     const z3::expr* latest = nullptr;
     std::int64_t latest_time = -2;
     for (const auto& [producer, choice] : need.choices) {
+      if (producer && events_[*producer].conditional != nullptr) continue;
       const auto t = event_time(producer);
       if (t && *t <= *read_at && *t > latest_time) {
         latest_time = *t;
@@ -238,10 +312,7 @@ void CausalEncoding::add_copies(const std::vector<ActionId>& actions) {
   // Registering an event also keeps it out of the windows opened before it.
   for (EventId e = first_new_event; e.index() < events_.size(); e = EventId{e.index() + 1}) register_event(e);
   for (OccurrenceId o = first_new_occurrence; o.index() < occurrences_.size(); o = OccurrenceId{o.index() + 1}) {
-    const Occurrence& occurrence = occurrences_[o];
-    for (const ConditionTemplate& c : conditions_[occurrence.action]) {
-      needs_.push_back({c.literal, o, &c, occurrence.used, context_.bool_val(false), 0, false, {}, std::nullopt, false});
-    }
+    add_needs(o, false);
   }
   if (!goal_encoded_) {
     goal_encoded_ = true;
@@ -291,12 +362,10 @@ void CausalEncoding::add_occurrence(ActionId a) {
   }
   const OccurrenceId id = occurrences_.next_id();
   copies_of_[a].push_back(id);
-  occurrences_.push_back({a, copies_of_[a].size() - 1, used, start, end, std::nullopt});
+  occurrences_.push_back({a, copies_of_[a].size() - 1, used, start, end, std::nullopt, std::nullopt, {}});
   size_.occurrences += 1;
-  events_.push_back({id, false});
-  if (!action.durative) return;
-  events_.push_back({id, true});
-  if (d.lower >= options_.epsilon_units) return;
+  add_events(id);
+  if (!action.durative || d.lower >= options_.epsilon_units) return;
   // The start and the end interfere if they touch one atom in different ways.
   bool interfere = false;
   for (const ground::AtomTouch& s : touches_by_happening_[action.start]) {
@@ -307,22 +376,38 @@ void CausalEncoding::add_occurrence(ActionId a) {
   if (interfere) add(z3::implies(used, end - start >= eps_));
 }
 
-// Files the event under every atom it touches (separating it from earlier interfering touches)
-// and under every literal it makes true or false.
+// Files the event under every atom it touches (separating it from earlier interfering touches;
+// a conditional effect's touches are its happening's) and under every literal it makes true or
+// false.
 void CausalEncoding::register_event(EventId event) {
-  for (const ground::AtomTouch& t : touches_of(event)) {
-    for (const auto& [other, roles] : touchers_[t.atom]) separate(event, other, t.roles, roles);
-    touchers_[t.atom].push_back({event, t.roles});
-    if ((t.roles & (ground::kAdd | ground::kDelete)) == 0) continue;
-    // A happening that adds and deletes an atom adds it (PDDL 2.1 applies deletes first).
-    const bool adds = (t.roles & ground::kAdd) != 0;
-    LiteralUse& made_true = literals_[literal_of(t.atom, adds)];
-    LiteralUse& made_false = literals_[literal_of(t.atom, !adds)];
-    for (Window& w : made_true.windows) keep_out(w, Bound::kLastFrom, event);
-    made_true.producers.push_back(event);
-    made_false.opposers.push_back(event);
-    for (Window& w : made_false.windows) keep_out(w, Bound::kUntil, event);
+  if (events_[event].conditional == nullptr) {
+    for (const ground::AtomTouch& t : touches_of(event)) {
+      for (const auto& [other, roles] : touchers_[t.atom]) separate(event, other, t.roles, roles);
+      touchers_[t.atom].push_back({event, t.roles});
+    }
   }
+  const ground::EffectList& effects = effects_of(event);
+  std::vector<AtomId> adds = effects.adds;
+  std::sort(adds.begin(), adds.end());
+  adds.erase(std::unique(adds.begin(), adds.end()), adds.end());
+  std::vector<AtomId> deletes;
+  // A happening that adds and deletes an atom adds it (PDDL 2.1 applies deletes first).
+  for (const AtomId a : effects.deletes) {
+    if (!std::binary_search(adds.begin(), adds.end(), a) && std::find(deletes.begin(), deletes.end(), a) == deletes.end()) {
+      deletes.push_back(a);
+    }
+  }
+  for (const AtomId a : adds) made(event, a, true);
+  for (const AtomId a : deletes) made(event, a, false);
+}
+
+void CausalEncoding::made(EventId event, AtomId atom, bool positive) {
+  LiteralUse& made_true = literals_[literal_of(atom, positive)];
+  LiteralUse& made_false = literals_[literal_of(atom, !positive)];
+  for (Window& w : made_true.windows) keep_out(w, Bound::kLastFrom, event);
+  made_true.producers.push_back(event);
+  made_false.opposers.push_back(event);
+  for (Window& w : made_false.windows) keep_out(w, Bound::kUntil, event);
 }
 
 // Two events touching one atom in different ways (not both only reading, only adding or only
@@ -357,8 +442,8 @@ const CausalEncoding::Window& CausalEncoding::window(LiteralId literal, Producer
 void CausalEncoding::keep_out(Window& w, Bound which, EventId event) {
   const z3::expr& bound = which == Bound::kUntil ? w.until : w.last_from;
   if (w.producer && *w.producer == event) return;
-  const bool fixed_producer = !w.producer || is_fixed(*w.producer);
-  if (fixed_producer && is_fixed(event)) {
+  const bool fixed_producer = !w.producer || constant(*w.producer);
+  if (fixed_producer && constant(event)) {
     const std::int64_t tz = fixed_time(event);
     if (w.producer && tz <= fixed_time(*w.producer)) return;
     std::int64_t& tightest = which == Bound::kUntil ? w.fixed_until : w.fixed_from;
@@ -367,14 +452,26 @@ void CausalEncoding::keep_out(Window& w, Bound which, EventId event) {
     add(bound <= context_.int_val(tz));
     return;
   }
-  const Occurrence& z = occurrence_of(event);
+  const z3::expr& z = events_[event].guard;
   const z3::expr& tz = time(event);
   if (!w.producer) {
-    add(z3::implies(z.used, tz >= bound));
+    add(z3::implies(z, tz >= bound));
     return;
   }
-  const Occurrence& y = occurrence_of(*w.producer);
-  add(z3::implies(y.used && z.used, tz <= time(*w.producer) || tz >= bound));
+  add(z3::implies(events_[*w.producer].guard && z, tz <= time(*w.producer) || tz >= bound));
+}
+
+// Whether another event of the same happening (a conditional effect, or the happening itself)
+// adds the atom: then deleting it leaves it true where that one happens.
+z3::expr CausalEncoding::added_beside(EventId deleter, AtomId atom) const {
+  z3::expr_vector adders(context_);
+  const Event& d = events_[deleter];
+  for (const EventId e : occurrence_of(deleter).events) {
+    if (e == deleter || events_[e].is_end != d.is_end) continue;
+    const std::vector<AtomId>& adds = effects_of(e).adds;
+    if (std::find(adds.begin(), adds.end(), atom) != adds.end()) adders.push_back(events_[e].guard);
+  }
+  return adders.empty() ? context_.bool_val(false) : z3::mk_or(adders);
 }
 
 // Can `producer` establish what `need` reads? Not an effect of its own occurrence that comes
@@ -414,8 +511,9 @@ void CausalEncoding::extend_support(Need& need) {
       then = then && w.until >= after_timed && w.last_from >= after_timed;
     }
     if (producer) {
-      then = then && occurrence_of(*producer).used;
+      then = then && events_[*producer].guard;
       if (from) then = then && time(*producer) <= *from;
+      if (need.literal.index() % 2 == 1) then = then && !added_beside(*producer, AtomId{need.literal.index() / 2});
     }
     add(z3::implies(choice, then));
     options.push_back(choice);
@@ -425,7 +523,7 @@ void CausalEncoding::extend_support(Need& need) {
   // A fixed condition offers, of the fixed producers, only its support in the fixed part.
   auto offered = [&](const Producer& producer) {
     if (!need.of_fixed) return true;
-    const bool fixed = !producer || is_fixed(*producer);
+    const bool fixed = !producer || constant(*producer);
     return !fixed || (need.fixed_support && *need.fixed_support == producer);
   };
   if (first && initially_[need.literal] && offered(std::nullopt)) supported_by(std::nullopt);
@@ -464,7 +562,8 @@ std::vector<ScheduledHappening> CausalEncoding::schedule(const z3::model& model)
   };
   std::vector<Timed> timed;
   for (const EventId e : events_.ids()) {
-    if (occurrence_of(e).timed || !model.eval(occurrence_of(e).used, true).is_true()) continue;
+    if (occurrence_of(e).timed || events_[e].conditional != nullptr) continue;
+    if (!model.eval(occurrence_of(e).used, true).is_true()) continue;
     timed.push_back({model.eval(time(e), true).get_numeral_int64(), e});
   }
   // Events are numbered start before end, copy before copy, so ties keep executions in order.

@@ -28,11 +28,14 @@ class CausalEncoding : public CountedEncoding {
   static constexpr const char* kName = "causal";
   static constexpr const char* kSummary =
       "copies of actions with supports and windows, no steps (long chains: routes through passing loops)";
-  // STRIPS with negative conditions, duration bounds and timed initial literals; it takes a plan
-  // as a warm start, and executions held fixed (large-neighbourhood search): those are
-  // occurrences whose use and times are constants, and only the free actions get copies. The
-  // timed literals of one time are such an occurrence too, of no action.
-  static Capabilities capabilities() { return {{ground::TaskFeature::kTimedInitialLiterals}, true, true}; }
+  // STRIPS with negative conditions, duration bounds, conditional effects (conditions at start
+  // and at end) and timed initial literals; it takes a plan as a warm start, and executions held
+  // fixed (large-neighbourhood search): those are occurrences whose use and times are
+  // constants, and only the free actions get copies. The timed literals of one time are such an
+  // occurrence too, of no action.
+  static Capabilities capabilities() {
+    return {{ground::TaskFeature::kConditionalEffects, ground::TaskFeature::kTimedInitialLiterals}, true, true};
+  }
 
   CausalEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver, const EncodingOptions& options);
 
@@ -70,10 +73,7 @@ class CausalEncoding : public CountedEncoding {
     std::optional<std::pair<std::int64_t, std::int64_t>> fixed;
     // The timed literals of one time (index into timed_events_): fixed, and no action's.
     std::optional<std::size_t> timed = std::nullopt;
-  };
-  struct Event {
-    OccurrenceId occurrence;
-    bool is_end;
+    std::vector<EventId> events;  // its start, its end, its conditional effects'
   };
   // A literal's condition on one action, merged over at start / over all / at end.
   struct ConditionTemplate {
@@ -81,6 +81,23 @@ class CausalEncoding : public CountedEncoding {
     bool from_end;        // first read at the end (at-end conditions only)
     bool until_end;       // last read at the end
     bool own_start_may_support;  // the action's own start may establish it (not read at start)
+  };
+  // A conditional effect of an action's start or end. It fires when its condition holds where
+  // PDDL 2.1 reads it (at start, at end): `holds` are those reads, `fails` the same reads of each
+  // literal's complement, of which one holds when it does not fire.
+  struct ConditionalTemplate {
+    bool of_end;
+    std::size_t index;  // into the happening's conditional effects
+    std::vector<ConditionTemplate> holds;
+    std::vector<ConditionTemplate> fails;
+  };
+  // The start or end of an occurrence, or a conditional effect of either (an event of its own at
+  // the same time, guarded by its firing): what produces and opposes literals.
+  struct Event {
+    OccurrenceId occurrence;
+    bool is_end;
+    z3::expr guard;                                  // it happens: the occurrence is used, or the effect fires
+    const ConditionalTemplate* conditional = nullptr;  // for a conditional effect's event
   };
   // After `producer` the literal holds at least until `until`, and no other producer comes
   // before `last_from`: the conditions it supports read it first by then, so each is supported
@@ -114,6 +131,7 @@ class CausalEncoding : public CountedEncoding {
     // it in the fixed part (nullopt inside: the initial state); free producers are all offered.
     std::optional<Producer> fixed_support;
     bool of_fixed = false;
+    bool of_conditional = false;  // a read of a conditional effect's condition (or its complement)
   };
 
   static LiteralId literal_of(ground::AtomId atom, bool positive) {
@@ -124,9 +142,17 @@ class CausalEncoding : public CountedEncoding {
   const Occurrence& occurrence_of(EventId event) const { return occurrences_[events_[event].occurrence]; }
 
   void prepare_conditions();
+  void prepare_conditionals(ground::ActionId action);
+  z3::expr added_beside(EventId deleter, ground::AtomId atom) const;
   void add_fixed_executions();
   std::optional<Producer> fixed_support_of(const Need& need) const;
   bool is_fixed(EventId event) const { return occurrence_of(event).fixed.has_value(); }
+  // Happens at a constant time for certain: a fixed occurrence's own event, not a conditional one.
+  bool constant(EventId event) const { return is_fixed(event) && events_[event].conditional == nullptr; }
+  const ground::EffectList& effects_of(EventId event) const;
+  void add_events(OccurrenceId occurrence);
+  void add_needs(OccurrenceId occurrence, bool of_fixed);
+  void made(EventId event, ground::AtomId atom, bool positive);
   // Copies of one action (timed literals are no action's).
   static bool same_action(const Occurrence& a, const Occurrence& b) { return !a.timed && !b.timed && a.action == b.action; }
   const std::vector<ground::AtomTouch>& touches_of(EventId event) const;
@@ -152,6 +178,7 @@ class CausalEncoding : public CountedEncoding {
   IdVector<ground::HappeningId, std::vector<ground::AtomTouch>> touches_by_happening_;
   std::vector<TimedLiteralEvent> timed_events_;  // by time
   IdVector<ground::ActionId, std::vector<ConditionTemplate>> conditions_;
+  IdVector<ground::ActionId, std::vector<ConditionalTemplate>> conditionals_;
   IdVector<LiteralId, bool> initially_;
   IdVector<ground::ActionId, std::vector<OccurrenceId>> copies_of_;  // free copies, in copy order
   IdVector<ground::ActionId, std::vector<OccurrenceId>> fixed_of_;   // fixed executions

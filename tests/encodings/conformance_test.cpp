@@ -295,6 +295,49 @@ TEST_P(FixedExecutions, HoldsThemAndFitsTheRestAround) {
   EXPECT_EQ(starts, expected);
 }
 
+// A fixed execution's conditional effects fire as the state decides, not as constants: two
+// fixed presses of a toggle switch the lamp on at 1 and off again at 4, and a free look of
+// `length` that needs it on throughout fits between them only if it lasts at most 3 - 2ε.
+TEST_P(FixedExecutions, DecideWhichConditionalEffectsOfTheFixedPartFire) {
+  const encodings::EncodingInfo& info = *encodings::find_encoding(GetParam());
+  if (!info.capabilities.fixed_executions || !info.supports(ground::TaskFeature::kConditionalEffects)) GTEST_SKIP();
+  for (const auto& [length, fits] : {std::pair{"2.997", true}, std::pair{"2.999", false}}) {
+    const pddl::Domain domain = pddl::parse_domain_text(std::string(R"((define (domain lamp)
+  (:requirements :durative-actions :conditional-effects)
+  (:predicates (on) (off) (seen))
+  (:durative-action press :parameters () :duration (= ?duration 1) :condition ()
+    :effect (and (when (at start (off)) (at end (and (on) (not (off)))))
+                 (when (at start (on)) (at end (and (off) (not (on)))))))
+  (:durative-action look :parameters () :duration (= ?duration )") + length + R"()
+    :condition (and (at start (on)) (over all (on))) :effect (at end (seen)))))");
+    const pddl::Problem problem = pddl::parse_problem_text(domain, "(define (problem p) (:domain lamp) (:init (off)) (:goal (seen)))");
+    const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+    std::optional<ground::ActionId> press, look;
+    for (const ground::ActionId a : task.actions.ids()) {
+      (ground::action_name(task, task.action(a)) == "(press)" ? press : look) = a;
+    }
+    ASSERT_TRUE(press && look);
+    encodings::EncodingOptions options;
+    options.fixed = {{*press, 0, 1000}, {*press, 3000, 1000}};
+    options.free_actions.assign(task.actions.size(), false);
+    options.free_actions[*look] = true;
+    z3::context context;
+    z3::solver solver(context);
+    const auto encoding = encodings::make_encoding(GetParam(), task, context, solver, options);
+    encoding->add_step();
+    z3::expr_vector assumptions(context);
+    assumptions.push_back(encoding->horizon_literal());
+    const z3::check_result r = solver.check(assumptions);
+    ASSERT_EQ(r, fits ? z3::sat : z3::unsat) << length;
+    if (!fits) continue;
+    for (const encodings::ScheduledHappening& h : encoding->schedule(solver.get_model())) {
+      if (task.happening(h.happening).action != *look || task.happening(h.happening).kind != ground::Happening::Kind::kStart) continue;
+      EXPECT_GE(h.time, 1001);  // after the lamp is on
+      EXPECT_LE(h.time, 1002);  // and ending an ε before it goes off at 4
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Conformance, FixedExecutions, ::testing::ValuesIn(names()),
                          [](const auto& param) { return test_name(param.param); });
 
@@ -306,15 +349,22 @@ namespace {
 
 // A random small temporal task: 0-ary atoms, durative actions with random conditions at start,
 // over all and at end (positive or negative) and random effects at either end; a random initial
-// state and a goal of one or two atoms it lacks; with `timed_literals`, one to three timed
-// initial literals at random times. Written as PDDL, so the front end, the grounder and the
+// state and a goal of one or two atoms it lacks. It may also have timed initial literals (one
+// to three, at random times) and conditional effects (most actions one or two, on conditions at
+// start and at end). Written as PDDL, so the front end, the grounder and the
 // validator see it as a user's file.
 struct RandomTask {
   std::string domain;
   std::string problem;
 };
 
-RandomTask random_task(std::mt19937& rng, bool timed_literals = false) {
+struct RandomFeatures {
+  bool timed_literals = false;
+  bool conditional_effects = false;
+};
+
+RandomTask random_task(std::mt19937& rng, RandomFeatures features = {}) {
+  const bool timed_literals = features.timed_literals;
   const int atoms = 3 + static_cast<int>(rng() % 4);
   const int actions = 2 + static_cast<int>(rng() % 4);
   auto atom = [&] { return "(a" + std::to_string(rng() % atoms) + ")"; };
@@ -333,7 +383,8 @@ RandomTask random_task(std::mt19937& rng, bool timed_literals = false) {
   const std::string wanted = absent[rng() % absent.size()];
   RandomTask task;
   task.domain = std::string("(define (domain random) (:requirements :durative-actions :negative-preconditions") +
-                (timed_literals ? " :timed-initial-literals" : "") + ") (:predicates";
+                (timed_literals ? " :timed-initial-literals" : "") +
+                (features.conditional_effects ? " :conditional-effects" : "") + ") (:predicates";
   for (int a = 0; a < atoms; ++a) task.domain += " (a" + std::to_string(a) + ")";
   task.domain += ")";
   for (int d = 0; d < actions; ++d) {
@@ -353,6 +404,15 @@ RandomTask random_task(std::mt19937& rng, bool timed_literals = false) {
       }
     }
     if (effects.empty()) effects = " (at end " + atom() + ")";
+    for (auto k = features.conditional_effects ? rng() % 3 : 0; k > 0; --k) {
+      const std::string effect = rng() % 3 == 0 ? "(not " + atom() + ")" : atom();
+      if (rng() % 3 == 0) {
+        effects += " (when (at start " + literal() + ") (at start " + effect + "))";
+      } else {
+        const std::string at_start = rng() % 2 == 0 ? " (at start " + literal() + ")" : "";
+        effects += " (when (and" + at_start + " (at end " + literal() + ")) (at end " + effect + "))";
+      }
+    }
     task.domain += " (:durative-action d" + std::to_string(d) + " :parameters () :duration (= ?duration " +
                    std::to_string(1 + rng() % 4) + (rng() % 2 == 0 ? ".5" : "") + ") :condition (and" + conditions +
                    ") :effect (and" + effects + "))";
@@ -374,18 +434,20 @@ RandomTask random_task(std::mt19937& rng, bool timed_literals = false) {
 // than a makespan another encoding proved optimal.
 // Solves `rounds` random tasks with every encoding that declares what they use; returns how
 // many got a plan.
-std::size_t solve_random_tasks(int rounds, bool timed_literals) {
+std::size_t solve_random_tasks(int rounds, RandomFeatures features) {
   std::mt19937 rng(2026);
   std::size_t planned = 0;
   std::map<std::string, std::size_t> outcomes;
   std::vector<std::string> encodings;
   for (const std::string& encoding : names()) {
-    if (!timed_literals || encodings::find_encoding(encoding)->supports(ground::TaskFeature::kTimedInitialLiterals)) {
+    const encodings::EncodingInfo& info = *encodings::find_encoding(encoding);
+    if ((!features.timed_literals || info.supports(ground::TaskFeature::kTimedInitialLiterals)) &&
+        (!features.conditional_effects || info.supports(ground::TaskFeature::kConditionalEffects))) {
       encodings.push_back(encoding);
     }
   }
   for (int round = 0; round < rounds; ++round) {
-    const RandomTask task = random_task(rng, timed_literals);
+    const RandomTask task = random_task(rng, features);
     std::optional<std::int64_t> proven;
     std::optional<std::int64_t> shortest;
     bool unsolvable = false;
@@ -419,12 +481,18 @@ std::size_t solve_random_tasks(int rounds, bool timed_literals) {
 }
 
 TEST(AllEncodings, EveryModelOfRandomTasksIsAValidPlan) {
-  EXPECT_GE(solve_random_tasks(400, false), 200U);  // the tasks are not all trivially unsolvable
+  EXPECT_GE(solve_random_tasks(400, {}), 200U);  // the tasks are not all trivially unsolvable
 }
 
 // The same with timed literals, which every encoding that declares them places as fixed events.
 TEST(AllEncodings, EveryModelOfRandomTasksWithTimedLiteralsIsAValidPlan) {
-  EXPECT_GE(solve_random_tasks(200, true), 80U);
+  EXPECT_GE(solve_random_tasks(200, {true, false}), 80U);
+}
+
+// And with conditional effects, whose firing every encoding that declares them decides from
+// the state where the condition is read.
+TEST(AllEncodings, EveryModelOfRandomTasksWithConditionalEffectsIsAValidPlan) {
+  EXPECT_GE(solve_random_tasks(200, {false, true}), 80U);
 }
 
 }  // namespace
