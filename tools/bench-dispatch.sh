@@ -4,7 +4,8 @@
 #
 #   tools/bench-dispatch.sh [OUT.csv]
 #
-# SIZES (default "3x2 4x4 5x4 6x6 8x8", loops x trains), SEEDS (default "1 2 3"), TIME_LIMIT
+# SIZES (default "3x2 4x4 5x4 6x6 8x8", loops x trains), SEEDS (default "1 2 3"), DISRUPTIONS
+# (default none: generate's disruption options, e.g. "--blocked-tracks 1 --slowdowns 1"), TIME_LIMIT
 # (default 60), and SOLVERS: space-separated label=binary pairs (default "new=$DARTPLAN" or
 # "new=build/dartplan"; add e.g. base=/tmp/dartplan-old to compare with a baseline built on the
 # same machine). Writes one CSV row per run to OUT (default bench-results/dispatch.csv), then per
@@ -34,7 +35,8 @@ for size in ${SIZES:-3x2 4x4 5x4 6x6 8x8}; do
   trains=${size#*x}
   for seed in ${SEEDS:-1 2 3}; do
     problem="$dir/route-$size-$seed.pddl"
-    "$first_binary" generate --mode route --loops "$loops" --trains "$trains" --seed "$seed" --out "$problem"
+    # shellcheck disable=SC2086 # DISRUPTIONS is a list of options
+    "$first_binary" generate --mode route --loops "$loops" --trains "$trains" --seed "$seed" ${DISRUPTIONS:-} --out "$problem"
     for pair in $solvers; do
       label=${pair%%=*}
       binary=${pair#*=}

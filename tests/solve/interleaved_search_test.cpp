@@ -146,5 +146,21 @@ TEST(InterleavedSearch, MendsFusesWhileAMatchBurns) {
   EXPECT_LE(plan->makespan, 15100);
 }
 
+// IPC 2004 satellite with time windows: images are sent only while an antenna sees the
+// satellite (timed literals). The whole goal as one group needs more expansions than a group's
+// per goal literal on instances 4 and 5; the doubling after every order failed finds both.
+TEST(InterleavedSearch, SendsEveryImageWithinTheWindowsOfIpcSatellite) {
+  if (shared_dir().empty()) GTEST_SKIP() << "../shared is absent";
+  const std::string dir = shared_dir() + "/benchmarks/ipc/ipc-2004-satellite-time-time-windows-strips/";
+  const pddl::Domain domain = pddl::parse_domain_file(dir + "domain.pddl");
+  for (const int instance : {4, 5}) {
+    const pddl::Problem problem = pddl::parse_problem_file(domain, dir + "instances/instance-" + std::to_string(instance) + ".pddl");
+    const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+    const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(task, 1, kGenerous);
+    ASSERT_TRUE(plan) << "instance " << instance;
+    EXPECT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << solve::plan_text(task, *plan);
+  }
+}
+
 }  // namespace
 }  // namespace dartplan::testing

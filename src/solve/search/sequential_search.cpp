@@ -22,6 +22,8 @@ namespace {
 // A group's timed search gives up after this many expansions (measured on routes of 3-8 loops:
 // the groups that weave in do so within a few hundred; the others are planned after everything).
 constexpr std::size_t kExpansionsPerGroup = 3000;
+// How far the whole goal's expansions may be doubled where no order planned (timed literals).
+constexpr std::size_t kMostWholeGoalScale = 64;
 
 // What a generated state costs: computing its estimate walks the task's atoms and actions, and
 // tests each numeric start condition in exact arithmetic, about ten units each (measured on IPC
@@ -132,13 +134,25 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
     }
     orders.push_back(groups);
   }
-  for (std::size_t i = 0; i < orders.size() && left() > 0; ++i) {
-    std::optional<TimedPlan> plan = search::interleaved_plan(
-        task, orders[i], epsilon_units, {left(), kExpansionsPerGroup, limits.interrupted, limits.cut_short});
+  // The whole goal as one group has a group's expansions per goal literal, and, if no order
+  // planned, twice as many again and again while the cap allows: IPC satellite with time windows
+  // 4 and 5 (8 and 9 images to send within the windows) need about twice that per literal.
+  const auto plan_order = [&](const std::vector<search::ObjectGroup>& order, std::size_t scale) {
+    const bool whole = order.size() == 1 && !order.front().object;
+    const std::size_t expansions = kExpansionsPerGroup * (whole ? scale * std::max<std::size_t>(1, order.front().goals.size()) : 1);
+    std::optional<TimedPlan> plan =
+        search::interleaved_plan(task, order, epsilon_units, {left(), expansions, limits.interrupted, limits.cut_short});
     if (plan && (!best || plan->makespan < best->makespan)) {
       best = std::move(plan);
-      if (better && !better(*best)) break;
+      return !better || better(*best);
     }
+    return true;
+  };
+  for (std::size_t i = 0; i < orders.size() && left() > 0; ++i) {
+    if (!plan_order(orders[i], 1)) return best;
+  }
+  if (!task.timed_literals.empty()) {
+    for (std::size_t scale = 2; !best && left() > 0 && scale <= kMostWholeGoalScale; scale *= 2) (void)plan_order(orders.front(), scale);
   }
   return best;
 }
