@@ -91,6 +91,8 @@ LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::repair(const std::set
 }
 
 std::optional<Stop> LargeNeighbourhoodSearch::repair_until_stalled(std::size_t stall, double until) {
+  // Repairs weave groups into a timeline, which holds atoms only (numeric tasks get Z3 alone).
+  if (!search::interleavable(task_)) return std::nullopt;
   constexpr std::size_t kMaxRepairSize = 4;
   const std::size_t largest = std::min(kMaxRepairSize, neighbourhoods_.groups());
   std::optional<Stop> rejected;

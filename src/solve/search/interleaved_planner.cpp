@@ -4,6 +4,7 @@
 #include <chrono>
 #include <set>
 
+#include "dartplan/core/time_units.hpp"
 #include "dartplan/ground/unit_durations.hpp"
 
 #include "macro_task.hpp"
@@ -12,6 +13,17 @@
 #include "timeline.hpp"
 
 namespace dartplan::solve::search {
+
+bool interleavable(const ground::GroundTask& task) {
+  const bool numeric = std::any_of(task.happenings.begin(), task.happenings.end(), [](const ground::Happening& h) {
+    return !h.condition.numeric.empty() || !h.effects.numeric.empty();
+  }) || std::any_of(task.actions.begin(), task.actions.end(), [](const ground::GroundAction& a) {
+    return !a.invariant.numeric.empty() || a.duration.depends_on_state();
+  }) || std::any_of(task.goal.begin(), task.goal.end(), [](const ground::Conjunction& g) { return !g.numeric.empty(); });
+  const bool on_grid = std::all_of(task.timed_literals.begin(), task.timed_literals.end(),
+                                   [](const ground::TimedInitialLiteral& til) { return on_unit_grid(til.time); });
+  return MacroTask::searchable(task) && !numeric && task.goal.size() == 1 && on_grid;
+}
 
 std::optional<TimedPlan> interleaved_plan(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
                                           std::int64_t epsilon_units, const InterleaveLimits& limits) {

@@ -18,6 +18,11 @@
 
 namespace dartplan::solve::search {
 
+// Whether the timeline can hold the task: atoms only (fluents, and durations read from them, are
+// the sequential search's), no conditional effects, one goal disjunct, timed literals on the
+// unit grid. interleaved_plan and repaired_plan take nothing else.
+bool interleavable(const ground::GroundTask& task);
+
 struct InterleaveLimits {
   double seconds = 10;  // a cap: the expansions decide where it does not strike
   std::size_t max_expansions_per_group = 20'000;

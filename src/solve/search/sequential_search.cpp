@@ -91,17 +91,7 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
                                                const SequentialSearchLimits& limits,
                                                const std::function<bool(const TimedPlan&)>& better,
                                                double improve_seconds) {
-  // Its timeline holds atoms only: fluents, and durations read from them, are the sequential
-  // search's.
-  const bool numeric = std::any_of(task.happenings.begin(), task.happenings.end(), [](const ground::Happening& h) {
-    return !h.condition.numeric.empty() || !h.effects.numeric.empty();
-  }) || std::any_of(task.actions.begin(), task.actions.end(), [](const ground::GroundAction& a) {
-    return !a.invariant.numeric.empty() || a.duration.depends_on_state();
-  }) || std::any_of(task.goal.begin(), task.goal.end(), [](const ground::Conjunction& g) { return !g.numeric.empty(); });
-  if (!search::MacroTask::searchable(task) || numeric || task.goal.size() != 1) return std::nullopt;
-  const bool on_grid = std::all_of(task.timed_literals.begin(), task.timed_literals.end(),
-                                   [](const ground::TimedInitialLiteral& til) { return on_unit_grid(til.time); });
-  if (!on_grid) return std::nullopt;
+  if (!search::interleavable(task)) return std::nullopt;
   const std::vector<search::ObjectGroup> groups = search::goal_groups(task, task.goal.front());
   // With timed literals this is the only search that sees time: the whole goal as one group is
   // tried first (a group's own actions may not reach its goal where objects share a vehicle).
