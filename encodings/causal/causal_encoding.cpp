@@ -13,7 +13,9 @@ CausalEncoding::CausalEncoding(const ground::GroundTask& task, z3::context& cont
                                const EncodingOptions& options)
     : CountedEncoding(task, context, solver, options), eps_(context.int_val(options.epsilon_units)),
       makespan_(context.int_val(0)), free_makespan_(context.int_val(0)), durations_(ground::unit_durations(task)),
-      touches_by_happening_(ground::atom_touches(task)), timed_events_(timed_literal_events(task)) {
+      touches_by_happening_(ground::atom_touches(task)), fluent_touches_(ground::fluent_touches(task)),
+      timed_events_(timed_literal_events(task)) {
+  fluent_touchers_.resize(task_.fluents.size());
   touchers_.resize(task_.atoms.size());
   literals_.resize(2 * task_.atoms.size());
   copies_of_.resize(task_.actions.size());
@@ -110,6 +112,15 @@ void CausalEncoding::add_needs(OccurrenceId id, bool of_fixed) {
       add(z3::implies(fails, used));
       need(c, fails, true);
       failing.push_back(fails);
+    }
+    const ground::Happening& h = task_.happening(conditional->of_end ? task_.action(occurrences_[id].action).end
+                                                                      : task_.action(occurrences_[id].action).start);
+    const ground::ConditionalEffect& effect = h.conditional[conditional->index];
+    if (!effect.at_start.numeric.empty() || !effect.at_end.numeric.empty()) {
+      const z3::expr numeric_fails = new_bool("numfails" + std::to_string(e.index()));
+      add(z3::implies(numeric_fails, used));
+      events_[e].numeric_fails = numeric_fails;
+      failing.push_back(numeric_fails);
     }
     add(z3::implies(used && !fires, failing.empty() ? context_.bool_val(false) : z3::mk_or(failing)));
   }
@@ -380,10 +391,20 @@ void CausalEncoding::add_occurrence(ActionId a) {
 // a conditional effect's touches are its happening's) and under every literal it makes true or
 // false.
 void CausalEncoding::register_event(EventId event) {
+  const Occurrence& o = occurrence_of(event);
   if (events_[event].conditional == nullptr) {
     for (const ground::AtomTouch& t : touches_of(event)) {
       for (const auto& [other, roles] : touchers_[t.atom]) separate(event, other, t.roles, roles);
       touchers_[t.atom].push_back({event, t.roles});
+    }
+    if (!o.timed) {
+      const GroundAction& action = task_.action(o.action);
+      for (const ground::FluentTouch& t : fluent_touches_[events_[event].is_end ? action.end : action.start]) {
+        for (const auto& [other, roles] : fluent_touchers_[t.fluent]) {
+          if (ground::fluent_touches_interfere(t.roles, roles)) separate_events(event, other);
+        }
+        fluent_touchers_[t.fluent].push_back({event, t.roles});
+      }
     }
   }
   const ground::EffectList& effects = effects_of(event);
@@ -413,7 +434,10 @@ void CausalEncoding::made(EventId event, AtomId atom, bool positive) {
 // Two events touching one atom in different ways (not both only reading, only adding or only
 // deleting it) are ε apart if both happen. Copies of one action are ordered already.
 void CausalEncoding::separate(EventId event, EventId other, std::uint8_t roles, std::uint8_t other_roles) {
-  if (!ground::touches_interfere(roles, other_roles)) return;
+  if (ground::touches_interfere(roles, other_roles)) separate_events(event, other);
+}
+
+void CausalEncoding::separate_events(EventId event, EventId other) {
   if (is_fixed(event) && is_fixed(other)) return;  // the fixed part is separated already
   const Occurrence& a = occurrence_of(event);
   const Occurrence& b = occurrence_of(other);
@@ -544,6 +568,7 @@ z3::expr CausalEncoding::horizon_literal() {
   for (const Need& need : needs_) {
     if (!need.open.is_false()) add(z3::implies(literal, !need.open));
   }
+  if (!task_.fluents.empty()) add_numeric_constraints(literal);
   return literal;
 }
 

@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "../common/counted_encoding.hpp"
@@ -29,12 +30,16 @@ class CausalEncoding : public CountedEncoding {
   static constexpr const char* kSummary =
       "copies of actions with supports and windows, no steps (long chains: routes through passing loops)";
   // STRIPS with negative conditions, duration bounds, conditional effects (conditions at start
-  // and at end) and timed initial literals; it takes a plan as a warm start, and executions held
-  // fixed (large-neighbourhood search): those are occurrences whose use and times are
-  // constants, and only the free actions get copies. The timed literals of one time are such an
-  // occurrence too, of no action.
+  // and at end), timed initial literals, numeric fluents (increase, decrease, assign) and
+  // durations read from them; it takes a plan as a warm start, and executions held fixed
+  // (large-neighbourhood search): those are occurrences whose use and times are constants, and
+  // only the free actions get copies. The timed literals of one time are such an occurrence
+  // too, of no action.
   static Capabilities capabilities() {
-    return {{ground::TaskFeature::kConditionalEffects, ground::TaskFeature::kTimedInitialLiterals}, true, true};
+    return {{ground::TaskFeature::kConditionalEffects, ground::TaskFeature::kTimedInitialLiterals,
+             ground::TaskFeature::kNumericFluents, ground::TaskFeature::kStateDurations},
+            true,
+            true};
   }
 
   CausalEncoding(const ground::GroundTask& task, z3::context& context, z3::solver& solver, const EncodingOptions& options);
@@ -98,6 +103,8 @@ class CausalEncoding : public CountedEncoding {
     bool is_end;
     z3::expr guard;                                  // it happens: the occurrence is used, or the effect fires
     const ConditionalTemplate* conditional = nullptr;  // for a conditional effect's event
+    // A conditional effect with numeric conditions: it does not fire because one is false.
+    std::optional<z3::expr> numeric_fails = std::nullopt;
   };
   // After `producer` the literal holds at least until `until`, and no other producer comes
   // before `last_from`: the conditions it supports read it first by then, so each is supported
@@ -153,6 +160,27 @@ class CausalEncoding : public CountedEncoding {
   void add_events(OccurrenceId occurrence);
   void add_needs(OccurrenceId occurrence, bool of_fixed);
   void made(EventId event, ground::AtomId atom, bool positive);
+  void separate_events(EventId event, EventId other);
+
+  // Numeric fluents (causal_numeric.cpp): the value of a fluent before a time is its initial
+  // value, or the latest assignment's, plus the additive updates of the events since. These
+  // constraints are rebuilt over all events for each horizon, behind its literal.
+  struct FluentValue {
+    z3::expr value;
+    z3::expr defined;  // the fluent has a value then
+  };
+  struct NumericWriter {
+    EventId event;
+    const ground::NumericEffect* effect;
+  };
+  void add_numeric_constraints(const z3::expr& horizon);
+  FluentValue value_before(ground::FluentId fluent, const std::optional<z3::expr>& time);
+  z3::expr evaluate(const ground::GroundExpr& e, const std::optional<z3::expr>& time, std::optional<OccurrenceId> occurrence,
+                    std::vector<z3::expr>& defined);
+  z3::expr holds(const std::vector<ground::NumericCondition>& conditions, const std::optional<z3::expr>& time,
+                 std::optional<OccurrenceId> occurrence);
+  z3::expr state_duration(OccurrenceId occurrence);
+  z3::expr real(const Rational& value) const;
   // Copies of one action (timed literals are no action's).
   static bool same_action(const Occurrence& a, const Occurrence& b) { return !a.timed && !b.timed && a.action == b.action; }
   const std::vector<ground::AtomTouch>& touches_of(EventId event) const;
@@ -176,6 +204,12 @@ class CausalEncoding : public CountedEncoding {
 
   IdVector<ground::ActionId, ground::UnitDuration> durations_;
   IdVector<ground::HappeningId, std::vector<ground::AtomTouch>> touches_by_happening_;
+  IdVector<ground::HappeningId, std::vector<ground::FluentTouch>> fluent_touches_;
+  IdVector<ground::FluentId, std::vector<std::pair<EventId, std::uint8_t>>> fluent_touchers_;
+  // Rebuilt per horizon: each fluent's writers, and the values already built, by time term.
+  IdVector<ground::FluentId, std::vector<NumericWriter>> writers_;
+  std::map<std::tuple<bool, unsigned, std::size_t>, FluentValue> values_;
+  std::size_t numeric_terms_ = 0;
   std::vector<TimedLiteralEvent> timed_events_;  // by time
   IdVector<ground::ActionId, std::vector<ConditionTemplate>> conditions_;
   IdVector<ground::ActionId, std::vector<ConditionalTemplate>> conditionals_;

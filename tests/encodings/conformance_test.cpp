@@ -489,6 +489,97 @@ TEST(AllEncodings, EveryModelOfRandomTasksWithTimedLiteralsIsAValidPlan) {
   EXPECT_GE(solve_random_tasks(200, {true, false}), 80U);
 }
 
+// A random small numeric task: two fluents (one sometimes undefined initially) and two atoms,
+// durative actions with numeric conditions at start, at end or over all, increases, decreases (by
+// constants or by ?duration) and assignments at either end, some with a duration read from a
+// fluent; the goal an atom the first action gives, often with a numeric goal too.
+RandomTask random_numeric_task(std::mt19937& rng) {
+  auto fluent = [&] { return "(f" + std::to_string(rng() % 2) + ")"; };
+  auto number = [&] { return std::to_string(1 + rng() % 4) + (rng() % 3 == 0 ? ".5" : ""); };
+  static const char* const kComparisons[] = {">=", "<=", ">", "<"};
+  RandomTask task;
+  task.domain =
+      "(define (domain numbers) (:requirements :durative-actions :numeric-fluents) (:predicates (a0) (a1)) (:functions (f0) (f1))";
+  const int actions = 2 + static_cast<int>(rng() % 3);
+  for (int d = 0; d < actions; ++d) {
+    std::string conditions;
+    for (auto k = rng() % 3; k > 0; --k) {
+      static const char* const kWhen[] = {"at start", "at start", "at end", "over all"};
+      conditions += std::string(" (") + kWhen[rng() % 4] + " (" + kComparisons[rng() % 4] + " " +
+                    fluent() + " " + std::to_string(rng() % 8) + "))";
+    }
+    if (rng() % 3 == 0) conditions += " (at start (a" + std::to_string(rng() % 2) + "))";
+    std::string effects = d == 0 ? " (at end (a0))" : (rng() % 2 == 0 ? " (at end (a1))" : "");
+    for (auto k = 1 + rng() % 2; k > 0; --k) {
+      const char* when = rng() % 2 == 0 ? "at start" : "at end";
+      const auto kind = rng() % 5;
+      const std::string amount = kind == 4 ? "?duration" : number();
+      const char* op = kind == 0 ? "assign" : (kind % 2 == 0 ? "increase" : "decrease");
+      effects += std::string(" (") + when + " (" + op + " " + fluent() + " " + amount + "))";
+    }
+    const std::string duration = rng() % 3 == 0 ? "(+ 1 " + fluent() + ")" : number();
+    task.domain += " (:durative-action d" + std::to_string(d) + " :parameters () :duration (= ?duration " + duration +
+                   ") :condition (and" + conditions + ") :effect (and" + effects + "))";
+  }
+  task.domain += ")";
+  const std::string numeric_goal =
+      rng() % 2 == 0 ? std::string(" (") + kComparisons[rng() % 4] + " " + fluent() + " " + std::to_string(rng() % 10) + ")" : "";
+  // (f1) is sometimes undefined until an assignment: reading it before is invalid.
+  const std::string f1 = rng() % 4 == 0 ? "" : " (= (f1) " + std::to_string(rng() % 8) + ")";
+  task.problem = "(define (problem r) (:domain numbers) (:init (= (f0) " + std::to_string(rng() % 8) + ")" + f1 +
+                 ") (:goal (and (a0)" + numeric_goal + ")))";
+  return task;
+}
+
+// Every encoding that declares numeric fluents, on random numeric tasks: each plan validated as
+// printed, alone and started from the search's plan; and where the latter (the best of the
+// sequential search, large-neighbourhood search and the encoding) uses each action at most as
+// often as the horizon at which the encoding alone proved no shorter plan, it is no shorter.
+TEST(AllEncodings, EveryModelOfRandomNumericTasksIsAValidPlan) {
+  std::mt19937 rng(2026);
+  std::size_t planned = 0;
+  std::size_t compared = 0;
+  std::map<std::string, std::size_t> outcomes;
+  for (int round = 0; round < 100; ++round) {
+    const RandomTask task = random_numeric_task(rng);
+    for (const std::string& encoding : names()) {
+      if (!encodings::find_encoding(encoding)->supports(ground::TaskFeature::kNumericFluents)) continue;
+      solve::SolveOptions options;
+      options.encoding = encoding;
+      options.time_limit_seconds = 2;
+      options.max_horizon = 2;
+      const auto seeded = solve_problem(pddl::parse_domain_text(task.domain), task.problem, "", options);
+      options.search_first = false;
+      const auto alone = solve_problem(pddl::parse_domain_text(task.domain), task.problem, "", options);
+      for (const solve::SolveResult* r : {&seeded->result, &alone->result}) {
+        EXPECT_NE(r->outcome, solve::Outcome::kRejectedPlan) << encoding << ": " << r->reason << "\n" << task.domain << "\n" << task.problem;
+      }
+      const solve::SolveResult& a = alone->result;
+      const solve::SolveResult& b = seeded->result;
+      ++outcomes[std::to_string(static_cast<int>(a.outcome)) + " " + solve::to_string(a.stop)];
+      EXPECT_FALSE(a.outcome == solve::Outcome::kUnsolvable && b.outcome == solve::Outcome::kPlan) << task.domain << "\n" << task.problem;
+      std::map<ground::ActionId, std::size_t> uses;
+      std::size_t most = 0;
+      for (const solve::TimedStep& step : b.plan.steps) most = std::max(most, ++uses[step.action]);
+      // Every horizon up to the limit unsatisfiable, yet a plan within it exists: incomplete.
+      EXPECT_FALSE(a.outcome != solve::Outcome::kPlan && a.stop == solve::StopReason::kHorizonLimit &&
+                   b.outcome == solve::Outcome::kPlan && most <= options.max_horizon)
+          << encoding << "\n" << seeded->text << task.domain << "\n" << task.problem;
+      if (a.outcome != solve::Outcome::kPlan) continue;
+      ++planned;
+      if (b.outcome != solve::Outcome::kPlan || a.stats.proven_horizon == 0) continue;
+      if (most > a.stats.proven_horizon) continue;
+      ++compared;
+      EXPECT_LE(a.plan.makespan, b.plan.makespan) << encoding << "\n" << task.domain << "\n" << task.problem;
+    }
+  }
+  std::string counts;
+  for (const auto& [what, n] : outcomes) counts += what + ": " + std::to_string(n) + "\n";
+  EXPECT_GE(planned, 30U) << counts;
+  EXPECT_GE(compared, 10U) << counts;
+  std::cout << counts << planned << " planned, " << compared << " compared with the search's start\n";
+}
+
 // And with conditional effects, whose firing every encoding that declares them decides from
 // the state where the condition is read.
 TEST(AllEncodings, EveryModelOfRandomTasksWithConditionalEffectsIsAValidPlan) {
