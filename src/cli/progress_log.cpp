@@ -49,6 +49,10 @@ void ProgressLog::on_search_capped(double seconds) {
                         "on a faster machine they may find other plans", seconds));
 }
 
+void ProgressLog::on_encoding_fallback(const std::string& encoding, const std::string& why) {
+  log_.info(fmt::format("encoding {} (the default cannot take the task: {})", encoding, why));
+}
+
 void ProgressLog::on_parts(std::size_t parts) { log_.info(fmt::format("the task splits into {} independent parts", parts)); }
 
 void ProgressLog::on_part(std::size_t index, std::size_t parts, const solve::SolveResult& result) {

@@ -90,6 +90,7 @@ solve::SolveOptions read_options(const po::variables_map& vm) {
   }
   options.epsilon = *epsilon;
   options.encoding = vm["encoding"].as<std::string>();
+  options.encoding_fallback = vm["encoding"].defaulted();
   if (encodings::find_encoding(options.encoding) == nullptr) {
     throw UsageError("unknown encoding '" + options.encoding + "' (known: " + fmt::format("{}", fmt::join(encodings::encoding_names(), ", ")) + ")");
   }

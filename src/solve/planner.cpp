@@ -1,6 +1,8 @@
 #include "dartplan/solve/planner.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <string>
 #include <string_view>
 
 #include "dartplan/core/alarm.hpp"
@@ -29,6 +31,18 @@ bool goal_holds_initially(const ground::GroundTask& task) {
     return c.numeric.empty() && std::all_of(c.literals.begin(), c.literals.end(),
                                             [&](const ground::Literal& l) { return state[l.atom] == l.positive; });
   });
+}
+
+// The first registered encoding that expresses every construct of the task.
+std::optional<std::string> supporting_encoding(const ground::GroundTask& task) {
+  for (const encodings::EncodingInfo& info : encodings::registered_encodings()) {
+    try {
+      encodings::require_supported(info, task);
+      return info.name;
+    } catch (const encodings::UnsupportedTask&) {
+    }
+  }
+  return std::nullopt;
 }
 
 std::int64_t epsilon_in_units(const Rational& epsilon) {
@@ -142,6 +156,13 @@ SolveResult Planner::solve() {
       if (const encodings::EncodingInfo* info = encodings::find_encoding(options_.encoding)) encodings::require_supported(*info, task_);
     } catch (const encodings::UnsupportedTask& error) {
       refused = error.what();
+    }
+    if (refused && options_.encoding_fallback) {
+      if (const std::optional<std::string> other = supporting_encoding(task_)) {
+        observer_.on_encoding_fallback(*other, *refused);
+        options_.encoding = *other;
+        refused.reset();
+      }
     }
     if (options_.search_first && !options_.horizon) {
       std::optional<Stop> stop;

@@ -281,6 +281,33 @@ TEST(Cli, ACausalHorizonWithoutAPlanIsABoundedProofNotUnsolvable) {
   EXPECT_EQ(twice.exit_code, 0) << twice.err;
 }
 
+// A numeric task: by default the encoding that can express it takes over from the parallel one
+// (and says so); --encoding parallel keeps to it, so the search's plan is the answer, or the
+// task is refused by name without the search.
+TEST(Cli, SolveFallsBackToAnEncodingThatExpressesTheTaskUnlessOneIsNamed) {
+  const std::string domain = write_temp("hops.pddl", R"((define (domain hops) (:requirements :durative-actions :numeric-fluents)
+  (:predicates (at-a) (at-b)) (:functions (fuel))
+  (:durative-action hop :parameters () :duration (= ?duration 2)
+    :condition (and (at start (at-a)) (at start (>= (fuel) 1)))
+    :effect (and (at start (not (at-a))) (at end (at-b)) (at start (decrease (fuel) 1))))
+  (:durative-action refill :parameters () :duration (= ?duration 3) :condition () :effect (at end (increase (fuel) 1)))))");
+  // Without fuel, a refill comes first: the plan (5.001) is above the bound, which ignores fuel.
+  const std::string problem =
+      write_temp("hops-problem.pddl", "(define (problem p) (:domain hops) (:init (at-a) (= (fuel) 0)) (:goal (at-b)))");
+  const CommandResult fallback = run("solve " + domain + " " + problem + " --time-limit 20");
+  EXPECT_EQ(fallback.exit_code, 0) << fallback.err;
+  EXPECT_NE(fallback.err.find("optimal for horizon 1"), std::string::npos) << fallback.err;
+  EXPECT_NE(fallback.err.find("encoding causal (the default cannot take the task: the parallel encoding does not support numeric fluents"),
+            std::string::npos)
+      << fallback.err;
+  const CommandResult named = run("solve " + domain + " " + problem + " --encoding parallel --time-limit 20");
+  EXPECT_EQ(named.exit_code, 0) << named.err;
+  EXPECT_EQ(named.err.find("encoding causal"), std::string::npos) << named.err;
+  EXPECT_NE(named.err.find("the parallel encoding does not support numeric fluents"), std::string::npos) << named.err;
+  const CommandResult refused = run("solve " + domain + " " + problem + " --encoding parallel --no-search");
+  EXPECT_EQ(refused.exit_code, 1) << refused.err;
+}
+
 TEST(Cli, SolveStopsCleanlyAtTheMemoryLimit) {
   const CommandResult r = run("solve " + kDomain + " " + kExample + " --memory-limit 1 --no-search");
   EXPECT_EQ(r.exit_code, 4) << r.err;

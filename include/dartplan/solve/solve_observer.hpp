@@ -30,6 +30,8 @@ class SolveObserver {
                                 const std::string& /*result*/, double /*seconds*/) {}
   // The searches stopped at their time cap before their work budget was spent.
   virtual void on_search_capped(double /*seconds*/) {}
+  // The encoding asked for cannot express the task (`why`); `encoding` does and takes over.
+  virtual void on_encoding_fallback(const std::string& /*encoding*/, const std::string& /*why*/) {}
   virtual void on_parts(std::size_t /*parts*/) {}
   virtual void on_part(std::size_t /*index*/, std::size_t /*parts*/, const SolveResult& /*result*/) {}
 };

@@ -15,6 +15,9 @@ namespace dartplan::solve {
 
 struct SolveOptions {
   std::string encoding = "parallel";
+  // Where `encoding` cannot express the task (numeric fluents, say), the horizon loop takes the
+  // first registered encoding that can: what `dartplan solve` does unless --encoding is given.
+  bool encoding_fallback = false;
   Rational epsilon{1, 1000};
   double time_limit_seconds = 300;
   std::optional<std::size_t> memory_limit_mb;  // Z3's memory high watermark (process-wide, set once)
