@@ -271,11 +271,16 @@ z3::expr_vector CausalEncoding::plan_literals(const std::vector<PlannedAction>& 
   std::map<ActionId, std::size_t> copy;
   for (const PlannedAction& p : plan) {
     const OccurrenceId o = copies_of_[p.action][copy[p.action]++];
-    const std::int64_t d = task_.action(p.action).durative ? durations_[p.action].lower : 0;
-    when[o] = std::make_pair(p.start, p.start + d);
+    const bool durative = task_.action(p.action).durative;
+    when[o] = std::make_pair(p.start, p.start + (durative ? p.duration : 0));
     // Two bounds rather than an equation, which sends Z3 4.8 into a long search on large plans.
     const z3::expr at = context_.int_val(p.start);
     parts.push_back(occurrences_[o].used && occurrences_[o].start >= at && occurrences_[o].start <= at);
+    // A duration the plan chose (within bounds, or read from fluents) is the plan's too.
+    if (durative && !durations_[p.action].fixed()) {
+      const z3::expr end = context_.int_val(p.start + p.duration);
+      parts.push_back(occurrences_[o].end >= end && occurrences_[o].end <= end);
+    }
   }
   for (const OccurrenceId o : occurrences_.ids()) {
     if (occurrences_[o].fixed) {

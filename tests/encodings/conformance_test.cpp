@@ -215,7 +215,7 @@ TEST_P(EveryEncoding, TakesAPlanAsItsModelWhereItDeclaresWarmStarts) {
   z3::solver solver(context);
   const auto encoding = encodings::make_encoding(GetParam(), task, context, solver, {});
   std::vector<encodings::PlannedAction> planned;
-  for (const solve::TimedStep& step : plan.steps) planned.push_back({step.action, step.start});
+  for (const solve::TimedStep& step : plan.steps) planned.push_back({step.action, step.start, step.duration});
   if (!info.capabilities.warm_start) {
     EXPECT_THROW((void)encoding->plan_literals(planned), std::logic_error);
     return;

@@ -60,10 +60,12 @@ struct ScheduledHappening {
   std::size_t step = 0;
 };
 
-// An action of a plan found by other means, and when it starts (units).
+// An action of a plan found by other means, when it starts and how long it runs (units; 0 for
+// an instantaneous action).
 struct PlannedAction {
   ground::ActionId action;
   std::int64_t start = 0;
+  std::int64_t duration = 0;
 };
 
 struct EncodingSize {

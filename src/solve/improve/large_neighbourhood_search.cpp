@@ -185,7 +185,7 @@ void LargeNeighbourhoodSearch::split(const TimedPlan& plan, const std::set<std::
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
     const TimedStep& step = plan.steps[i];
     if (owner[i] && neighbourhood.count(*owner[i]) != 0) {
-      freed.push_back({step.action, step.start});
+      freed.push_back({step.action, step.start, step.duration});
       freed_end = std::max(freed_end, step.start + step.duration);
     } else {
       options.fixed.push_back({step.action, step.start, step.duration});

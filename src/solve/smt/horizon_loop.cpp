@@ -36,7 +36,7 @@ Stop HorizonLoop::run() {
   if (incumbent_.seed() && encodings::find_encoding(options_.encoding)->capabilities.warm_start) {
     incumbent_.adopt_seed();  // unless large-neighbourhood search found better
     std::vector<encodings::PlannedAction> planned;
-    for (const TimedStep& step : incumbent_.solved()->steps) planned.push_back({step.action, step.start});
+    for (const TimedStep& step : incumbent_.solved()->steps) planned.push_back({step.action, step.start, step.duration});
     warm_start_ = encoding_->plan_literals(planned);
   }
   for (;;) {
