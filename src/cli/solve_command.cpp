@@ -19,6 +19,7 @@
 #include "dartplan/pddl/parser.hpp"
 #include "dartplan/solve/decomposed_planner.hpp"
 #include "dartplan/solve/plan_validation.hpp"
+#include "dartplan/solve/z3_parameters.hpp"
 #include "plan_output.hpp"
 #include "progress_log.hpp"
 #include "watched_solve.hpp"
@@ -110,7 +111,11 @@ solve::SolveOptions read_options(const po::variables_map& vm) {
     for (const std::string& param : vm["z3-param"].as<std::vector<std::string>>()) {
       const auto eq = param.find('=');
       if (eq == std::string::npos || eq == 0) throw UsageError("--z3-param takes NAME=VALUE, not '" + param + "'");
-      options.z3_params.emplace_back(param.substr(0, eq), param.substr(eq + 1));
+      const std::string name = param.substr(0, eq);
+      const std::string value = param.substr(eq + 1);
+      const std::string problem = solve::z3_parameter_problem(name, value);
+      if (!problem.empty()) throw UsageError("--z3-param " + param + ": " + problem);
+      options.z3_params.emplace_back(name, value);
     }
   }
   if (vm.count("dump-smt2") != 0U) options.dump_smt2 = vm["dump-smt2"].as<std::string>();

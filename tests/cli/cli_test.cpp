@@ -359,6 +359,21 @@ TEST(Cli, SolveRejectsBadOptions) {
   EXPECT_NE(fine.err.find("multiple of 0.001"), std::string::npos) << fine.err;
 }
 
+// Z3 takes parameters typed: an unsigned given as text was an internal error (exit 70) once
+// solving had started, and an unknown name was ignored. Both are the user's error, found first.
+TEST(Cli, SolveTakesZ3ParametersTypedAndRefusesUnknownOnes) {
+  const CommandResult typed = run("solve " + kDomain + " " + kExample + " --quiet --z3-param random_seed=7 --z3-param arith.solver=2");
+  EXPECT_EQ(typed.exit_code, 0) << typed.err;
+  EXPECT_NE(typed.out.find("drive-train"), std::string::npos);
+  const CommandResult unknown = run("solve " + kDomain + " " + kExample + " --z3-param no_such_parameter=3");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.err;
+  EXPECT_NE(unknown.err.find("unknown parameter 'no_such_parameter'"), std::string::npos) << unknown.err;
+  EXPECT_EQ(unknown.err.find("Legal parameters"), std::string::npos) << unknown.err;  // one line, not Z3's list
+  const CommandResult mistyped = run("solve " + kDomain + " " + kExample + " --z3-param random_seed=seven");
+  EXPECT_EQ(mistyped.exit_code, 2) << mistyped.err;
+  EXPECT_NE(mistyped.err.find("random_seed"), std::string::npos) << mistyped.err;
+}
+
 // An epsilon longer than a turnout (1 min) is legal PDDL: a turnout's start and end interfere,
 // so none can run, and no train gets through. That is a reasoned "unsolvable", not the
 // internal error (a search plan failing validation) it was.

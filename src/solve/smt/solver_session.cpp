@@ -8,6 +8,8 @@
 #include <string>
 #include <mutex>
 
+#include "z3_parameter_setting.hpp"
+
 namespace dartplan::solve {
 
 void configure_z3_process(const SolveOptions& options) {
@@ -38,7 +40,7 @@ SolverSession::SolverSession(z3::context& context, const SolveOptions& options, 
   params_.set("arith.solver", 2U);
   // SIGINT is ours (the CLI prints the best plan so far), not Z3's own Ctrl-C handler's.
   params_.set("ctrl_c", false);
-  for (const auto& [name, value] : options.z3_params) params_.set(name.c_str(), value.c_str());
+  for (const auto& [name, value] : options.z3_params) set_z3_parameter(params_, name, value);
   solver_.set(params_);
 }
 
