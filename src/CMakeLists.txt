@@ -34,6 +34,7 @@ add_library(dartplan_ground
   ground/interference.cpp
   ground/join_plan.cpp
   ground/normalizer.cpp
+  ground/object_symmetry.cpp
   ground/reachability.cpp
   ground/relation_index.cpp
   ground/static_info.cpp

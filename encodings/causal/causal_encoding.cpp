@@ -237,6 +237,44 @@ void CausalEncoding::add_step() {
     if (durations_[a].usable && !never && free) all.push_back(a);
   }
   add_copies(all);
+  if (copies_ == 1) order_interchangeable_objects();
+}
+
+// For objects o, o' next in a class: if an action naming o' is used, one naming o starts no
+// later than every one naming o' (a point m between them). First copies suffice: later copies
+// of an action start after its first.
+void CausalEncoding::order_interchangeable_objects() {
+  if (!options_.fixed.empty()) return;
+  IdVector<ActionId, bool> has_copy(task_.actions.size(), false);
+  for (const ActionId a : task_.actions.ids()) has_copy[a] = !copies_of_[a].empty();
+  auto first_copies = [&](pddl::ObjectId o) {
+    std::vector<OccurrenceId> list;
+    for (const ActionId a : task_.actions.ids()) {
+      if (!has_copy[a]) continue;
+      const auto& args = task_.action(a).args;
+      if (std::find(args.begin(), args.end(), o) != args.end()) list.push_back(copies_of_[a].front());
+    }
+    return list;
+  };
+  std::size_t pair = 0;
+  for (const std::vector<pddl::ObjectId>& members : options_.interchangeable) {
+    std::vector<OccurrenceId> earlier = first_copies(members.front());
+    for (std::size_t i = 1; i < members.size(); ++i) {
+      std::vector<OccurrenceId> later = first_copies(members[i]);
+      const z3::expr m = new_int("first_use_" + std::to_string(pair++));
+      z3::expr_vector later_used(context_);
+      for (const OccurrenceId c : later) {
+        add(z3::implies(occurrences_[c].used, m <= occurrences_[c].start));
+        later_used.push_back(occurrences_[c].used);
+      }
+      z3::expr_vector earlier_first(context_);
+      for (const OccurrenceId c : earlier) earlier_first.push_back(occurrences_[c].used && occurrences_[c].start <= m);
+      if (!later_used.empty()) {
+        add(z3::implies(z3::mk_or(later_used), earlier_first.empty() ? context_.bool_val(false) : z3::mk_or(earlier_first)));
+      }
+      earlier = std::move(later);
+    }
+  }
 }
 
 // When a need of the plan below is read (INT64_MAX: a goal literal, read after everything);

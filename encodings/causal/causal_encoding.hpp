@@ -34,10 +34,11 @@ class CausalEncoding : public CountedEncoding {
   // durations read from them; it takes a plan as a warm start, and executions held fixed
   // (large-neighbourhood search): those are occurrences whose use and times are constants, and
   // only the free actions get copies. The timed literals of one time are such an occurrence
-  // too, of no action.
+  // too, of no action. Interchangeable objects are used in order of first use.
   static Capabilities capabilities() {
     return {{ground::TaskFeature::kConditionalEffects, ground::TaskFeature::kTimedInitialLiterals,
              ground::TaskFeature::kNumericFluents, ground::TaskFeature::kStateDurations},
+            true,
             true,
             true};
   }
@@ -187,6 +188,7 @@ class CausalEncoding : public CountedEncoding {
   void add_timed_events();
   std::int64_t fixed_time(EventId event) const;
   void add_copies(const std::vector<ground::ActionId>& actions);
+  void order_interchangeable_objects();
   void add_occurrence(ground::ActionId action);
   void register_event(EventId event);
   void separate(EventId event, EventId other, std::uint8_t roles, std::uint8_t other_roles);

@@ -53,6 +53,17 @@ void ProgressLog::on_encoding_fallback(const std::string& encoding, const std::s
   log_.info(fmt::format("encoding {} (the default cannot take the task: {})", encoding, why));
 }
 
+void ProgressLog::on_interchangeable(const std::vector<std::vector<std::string>>& classes) {
+  std::vector<std::string> shown;
+  for (const auto& members : classes) {
+    const std::size_t listed = std::min<std::size_t>(members.size(), 4);
+    std::string text = fmt::format("{}", fmt::join(members.begin(), members.begin() + static_cast<std::ptrdiff_t>(listed), " "));
+    if (listed < members.size()) text += fmt::format(" ... ({} in all)", members.size());
+    shown.push_back(text);
+  }
+  log_.info(fmt::format("interchangeable objects, used in order: {}", fmt::join(shown, "; ")));
+}
+
 void ProgressLog::on_parts(std::size_t parts) { log_.info(fmt::format("the task splits into {} independent parts", parts)); }
 
 void ProgressLog::on_part(std::size_t index, std::size_t parts, const solve::SolveResult& result) {

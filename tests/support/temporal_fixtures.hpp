@@ -56,7 +56,7 @@ inline const std::vector<Fixture>& temporal_fixtures() {
     :effect (and (at start (not (free))) (at start (not (todo ?j))) (at end (free)) (at end (done ?j))))))",
        "(define (problem p) (:domain machine) (:objects j1 j2 - job) (:init (free) (todo j1) (todo j2))"
        " (:goal (and (done j1) (done j2))))",
-       "6.001", false},
+       "6.001", true},  // the one-machine bound: both goals are added only by holders of (free)
       // Closing the door while painting would break paint's invariant: the door may only shut
       // (at close's end) an ε after painting ends.
       {"invariant", R"((define (domain invariant) (:requirements :durative-actions)

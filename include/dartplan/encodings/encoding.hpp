@@ -43,6 +43,10 @@ struct EncodingOptions {
   // either.
   std::vector<FixedExecution> fixed;
   IdVector<ground::ActionId, bool> free_actions;
+  // Classes of interchangeable objects (ground::ObjectSymmetry): an encoding may admit only the
+  // plans that use each class's objects in order of first use (the causal encoding does), as
+  // renaming them turns any plan into such a one of the same makespan. Not with `fixed`.
+  std::vector<std::vector<pddl::ObjectId>> interchangeable;
 };
 
 // What an encoding can do beyond the interface's minimum, declared by each encoding class as
@@ -51,6 +55,7 @@ struct Capabilities {
   std::vector<ground::TaskFeature> features;  // the constructs of task_features.hpp it expresses
   bool warm_start = false;                    // plan_literals() works
   bool fixed_executions = false;              // EncodingOptions::fixed and free_actions are honoured
+  bool orders_interchangeable = false;        // EncodingOptions::interchangeable is honoured
 };
 
 // One happening of the plan the model describes: which, when (in units), at which step.

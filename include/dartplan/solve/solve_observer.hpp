@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dartplan/encodings/encoding.hpp"
 #include "dartplan/solve/solve_result.hpp"
@@ -32,6 +33,8 @@ class SolveObserver {
   virtual void on_search_capped(double /*seconds*/) {}
   // The encoding asked for cannot express the task (`why`); `encoding` does and takes over.
   virtual void on_encoding_fallback(const std::string& /*encoding*/, const std::string& /*why*/) {}
+  // Classes of interchangeable objects the encoding orders by first use (names, each class).
+  virtual void on_interchangeable(const std::vector<std::vector<std::string>>& /*classes*/) {}
   virtual void on_parts(std::size_t /*parts*/) {}
   virtual void on_part(std::size_t /*index*/, std::size_t /*parts*/, const SolveResult& /*result*/) {}
 };

@@ -28,6 +28,9 @@ struct SolveOptions {
   // when it meets the lower bound, a fallback otherwise, and where the encoding can start from
   // a plan (causal) the solver's first model.
   bool search_first = true;
+  // Interchangeable objects (ground::ObjectSymmetry) used in order of first use, where the
+  // encoding takes that (causal): fewer equivalent plans for the solver to tell apart.
+  bool order_interchangeable_objects = true;
   // The sequential search's share of the time limit. It gets at least a quarter of the limit,
   // up to 5 s, and at most 30 s: on routes its plan is often the answer, and its first phase
   // (all goals at once) needs about 2.5 s on 8 loops × 8 trains.

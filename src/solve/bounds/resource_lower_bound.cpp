@@ -244,12 +244,15 @@ std::optional<ResourceBound> resource_lower_bound(const ground::GroundTask& task
       t.time_to_goal = time_to(t.positions, t.goal, epsilon_units);
     }
   }
+  IdVector<AtomId, bool> initially(task.atoms.size(), false);
+  for (const AtomId a : task.initial_atoms) initially[a] = true;
   std::uint64_t work = 0;
   std::optional<ResourceBound> best;
   for (const UnaryResource& resource : resources) {
     const std::set<ActionId> holding(resource.holders.begin(), resource.holders.end());
     std::vector<Job> jobs;
     std::set<ActionId> claimed;
+    std::set<AtomId> positioned;  // goal atoms with a job as an object's position
     bool shared = false;
     for (const Target& t : targets) {
       work += t.positions.moves.size() * 2 + 1;
@@ -271,6 +274,26 @@ std::optional<ResourceBound> resource_lower_bound(const ground::GroundTask& task
         job.tail = std::min(job.tail, std::max<std::int64_t>(0, to_goal->second - (durations[m.action].upper - m.delay)));
       }
       if (job.release == kNever || job.processing == kNever || job.tail == kNever) continue;
+      for (const ActionId a : job.holders) shared = shared || !claimed.insert(a).second;
+      jobs.push_back(std::move(job));
+      positioned.insert(t.goal);
+    }
+    // A goal atom false at the start that only holders add (a fuse mended while the one hand is
+    // busy): some holder runs for it. Its tail is 0: the makespan covers the holder's end.
+    for (const ground::Literal& l : task.goal.front().literals) {
+      const Writers& w = writers[l.atom];
+      if (!l.positive || initially[l.atom] || w.irregular || w.adders.empty() || positioned.count(l.atom) != 0U) continue;
+      Job job;
+      for (const HappeningId h : w.adders) job.holders.insert(task.happening(h).action);
+      if (!std::all_of(job.holders.begin(), job.holders.end(), [&](ActionId a) { return holding.count(a) != 0U; })) continue;
+      job.tail = 0;
+      for (const ActionId a : job.holders) {
+        job.release = std::min(job.release, earliest[task.action(a).start]);
+        job.processing = std::min(job.processing, durations[a].lower);
+      }
+      work += job.holders.size() + 1;
+      if (work > budget) return best;
+      if (job.release == kNever || job.processing == kNever) continue;
       for (const ActionId a : job.holders) shared = shared || !claimed.insert(a).second;
       jobs.push_back(std::move(job));
     }

@@ -1,6 +1,8 @@
 #include "horizon_loop.hpp"
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 namespace dartplan::solve {
 
@@ -8,9 +10,39 @@ HorizonLoop::HorizonLoop(const ground::GroundTask& task, const SolveOptions& opt
                          const Deadline& deadline, Incumbent& incumbent, SolveObserver& observer,
                          const encodings::EncodingOptions& encoding_options)
     : task_(task), options_(options), deadline_(deadline), incumbent_(incumbent), observer_(observer),
-      session_(context, options, deadline, incumbent.stats().checks),
-      encoding_(encodings::make_encoding(options.encoding, task, context, session_.solver(), encoding_options)),
-      bisection_(task, session_, *encoding_, incumbent, observer, deadline) {}
+      encoding_options_(encoding_options), session_(context, options, deadline, incumbent.stats().checks),
+      encoding_(nullptr), bisection_(nullptr) {
+  const encodings::EncodingInfo* info = encodings::find_encoding(options.encoding);
+  if (encoding_options_.fixed.empty() && options.order_interchangeable_objects && info != nullptr &&
+      info->capabilities.orders_interchangeable) {
+    symmetry_.emplace(task);
+    encoding_options_.interchangeable = symmetry_->classes();
+  }
+  encoding_ = encodings::make_encoding(options.encoding, task, context, session_.solver(), encoding_options_);
+  bisection_ = std::make_unique<MakespanBisection>(task, session_, *encoding_, incumbent, observer, deadline);
+  if (!encoding_options_.interchangeable.empty()) {
+    std::vector<std::vector<std::string>> names;
+    for (const auto& members : encoding_options_.interchangeable) {
+      names.emplace_back();
+      for (const pddl::ObjectId o : members) names.back().push_back(task.problem->objects[o.index()].name);
+    }
+    observer_.on_interchangeable(names);
+  }
+}
+
+std::vector<encodings::PlannedAction> HorizonLoop::in_first_use_order(std::vector<encodings::PlannedAction> plan) const {
+  if (encoding_options_.interchangeable.empty()) return plan;
+  std::vector<std::pair<ground::ActionId, std::int64_t>> starts;
+  for (const encodings::PlannedAction& p : plan) starts.emplace_back(p.action, p.start);
+  const std::vector<pddl::ObjectId> renaming = symmetry_->first_use_order(starts);
+  std::vector<encodings::PlannedAction> renamed = plan;
+  for (encodings::PlannedAction& p : renamed) {
+    const std::optional<ground::ActionId> image = symmetry_->image(p.action, renaming);
+    if (!image) return plan;  // cannot happen for a renaming within the classes
+    p.action = *image;
+  }
+  return renamed;
+}
 
 std::size_t HorizonLoop::goal_layer() const {
   std::size_t first = SIZE_MAX;
@@ -37,7 +69,7 @@ Stop HorizonLoop::run() {
     incumbent_.adopt_seed();  // unless large-neighbourhood search found better
     std::vector<encodings::PlannedAction> planned;
     for (const TimedStep& step : incumbent_.solved()->steps) planned.push_back({step.action, step.start, step.duration});
-    warm_start_ = encoding_->plan_literals(planned);
+    warm_start_ = encoding_->plan_literals(in_first_use_order(std::move(planned)));
   }
   for (;;) {
     if (deadline_.passed()) return stopped();
@@ -65,16 +97,16 @@ std::optional<Stop> HorizonLoop::solve_horizon() {
   const std::optional<TimedPlan>& best = incumbent_.solved();
   std::optional<std::int64_t> below;
   if (best) below = best->makespan - 1;
-  if (below) assumptions.push_back(bisection_.at_most(*below));
+  if (below) assumptions.push_back(bisection_->at_most(*below));
   // After a warm start the model is the given plan: asking for just below it first costs more
   // than bisecting at once (measured on routes through passing loops).
-  const z3::check_result r = warm ? z3::sat : bisection_.check(assumptions, below);
+  const z3::check_result r = warm ? z3::sat : bisection_->check(assumptions, below);
   if (r == z3::unknown) return stopped();
   if (r == z3::sat) {
     if (!warm) {
-      if (auto problem = bisection_.accept_model()) return Stop::rejected(*problem);
+      if (auto problem = bisection_->accept_model()) return Stop::rejected(*problem);
     }
-    if (std::optional<Stop> stop = bisection_.tighten(horizon, proven_below)) return stop;
+    if (std::optional<Stop> stop = bisection_->tighten(horizon, proven_below)) return stop;
     return optimal_for_horizon();
   }
   // No shorter plan at this horizon than the one found at a smaller one or by the search.
@@ -97,8 +129,8 @@ std::optional<Stop> HorizonLoop::warm_start(const z3::expr& horizon, bool& gave_
   z3::expr_vector assumptions(session_.context());
   assumptions.push_back(horizon);
   for (const z3::expr& l : *literals) assumptions.push_back(l);
-  if (bisection_.check(assumptions, std::nullopt, 1e9, "warm start: ") != z3::sat) return std::nullopt;
-  if (auto problem = bisection_.accept_model()) return Stop::rejected(*problem);
+  if (bisection_->check(assumptions, std::nullopt, 1e9, "warm start: ") != z3::sat) return std::nullopt;
+  if (auto problem = bisection_->accept_model()) return Stop::rejected(*problem);
   gave_plan = true;
   return std::nullopt;
 }
@@ -109,13 +141,13 @@ std::optional<Stop> HorizonLoop::probe_lower_bound(const z3::expr& horizon, std:
   const std::int64_t bound = *incumbent_.lower_bound();
   z3::expr_vector assumptions(session_.context());
   assumptions.push_back(horizon);
-  assumptions.push_back(bisection_.at_most(bound));
-  const z3::check_result o = bisection_.check(assumptions, bound, options_.time_limit_seconds * options_.bound_probe_share);
+  assumptions.push_back(bisection_->at_most(bound));
+  const z3::check_result o = bisection_->check(assumptions, bound, options_.time_limit_seconds * options_.bound_probe_share);
   if (o == z3::unknown && deadline_.passed()) return stopped();
   if (o == z3::unsat) proven_below = bound + 1;
   if (o != z3::sat) return std::nullopt;
-  if (auto problem = bisection_.accept_model()) return Stop::rejected(*problem);
-  if (auto problem = bisection_.drop_useless_actions(horizon)) return Stop::rejected(*problem);
+  if (auto problem = bisection_->accept_model()) return Stop::rejected(*problem);
+  if (auto problem = bisection_->drop_useless_actions(horizon)) return Stop::rejected(*problem);
   return Stop::plan(StopReason::kMeetsLowerBound, "the makespan equals the lower bound", MakespanStatus::kOptimal);
 }
 

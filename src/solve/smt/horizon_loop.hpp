@@ -16,6 +16,7 @@
 #include "../stop.hpp"
 #include "dartplan/encodings/registry.hpp"
 #include "dartplan/ground/ground_task.hpp"
+#include "dartplan/ground/object_symmetry.hpp"
 #include "dartplan/solve/solve_observer.hpp"
 #include "dartplan/solve/solve_options.hpp"
 #include "makespan_bisection.hpp"
@@ -43,6 +44,8 @@ class HorizonLoop {
   std::optional<Stop> probe_lower_bound(const z3::expr& horizon, std::int64_t& proven_below);
   // After the solver ended a horizon with the best plan it can have there.
   std::optional<Stop> optimal_for_horizon();
+  // The plan with interchangeable objects renamed into the order the encoding asks for.
+  std::vector<encodings::PlannedAction> in_first_use_order(std::vector<encodings::PlannedAction> plan) const;
   // Why the loop ends without a proof: a limit, or the solver gave up.
   Stop stopped() const;
 
@@ -51,9 +54,12 @@ class HorizonLoop {
   const Deadline& deadline_;
   Incumbent& incumbent_;
   SolveObserver& observer_;
+  // Where the encoding orders interchangeable objects, a warm start is renamed to that order.
+  std::optional<ground::ObjectSymmetry> symmetry_;
+  encodings::EncodingOptions encoding_options_;
   SolverSession session_;
   std::unique_ptr<encodings::Encoding> encoding_;
-  MakespanBisection bisection_;
+  std::unique_ptr<MakespanBisection> bisection_;
   std::optional<z3::expr_vector> warm_start_;
   std::size_t first_ = 1;
   bool probed_ = false;
