@@ -1,6 +1,7 @@
 #include "causal_encoding.hpp"
 
 #include <algorithm>
+#include <set>
 #include <tuple>
 
 namespace dartplan::encodings {
@@ -27,6 +28,7 @@ CausalEncoding::CausalEncoding(const ground::GroundTask& task, z3::context& cont
   }
   prepare_conditions();
   fixed_of_.resize(task_.actions.size());
+  find_unary_resources();
 
   makespan_ = new_int("makespan");
   add(makespan_ >= 0);
@@ -378,6 +380,77 @@ void CausalEncoding::add_copies(const std::vector<ActionId>& actions) {
     }
   }
   for (Need& need : needs_) extend_support(need);
+  keep_holders_apart(first_new_occurrence);
+}
+
+// An atom is a unary resource when its only deleters are starts of durative actions that need
+// it there and its only adders are those actions' ends: while one holder runs the atom is false,
+// so holders run one at a time, an ε apart. The supports and windows imply that; saying it
+// pairwise lets the solver order holders directly (8 jobs on one machine took seconds without).
+void CausalEncoding::find_unary_resources() {
+  holds_.resize(task_.actions.size());
+  std::vector<bool> irregular(task_.atoms.size(), false);
+  for (const ground::Happening& h : task_.happenings) {
+    for (const ground::ConditionalEffect& c : h.conditional) {
+      for (const AtomId a : c.effects.adds) irregular[a.index()] = true;
+      for (const AtomId a : c.effects.deletes) irregular[a.index()] = true;
+    }
+  }
+  for (const ground::TimedInitialLiteral& til : task_.timed_literals) irregular[til.literal.atom.index()] = true;
+  for (const AtomId atom : task_.atoms.ids()) {
+    const auto& deleters = task_.atom_deleters[atom];
+    if (irregular[atom.index()] || deleters.empty()) continue;
+    std::vector<ActionId> holders;
+    bool unary = true;
+    for (const ground::HappeningId d : deleters) {
+      const ground::Happening& start = task_.happening(d);
+      const GroundAction& action = task_.action(start.action);
+      const bool needs = std::any_of(start.condition.literals.begin(), start.condition.literals.end(),
+                                     [&](const ground::Literal& l) { return l.positive && l.atom == atom; });
+      if (start.kind != ground::Happening::Kind::kStart || !action.durative || !needs) {
+        unary = false;
+        break;
+      }
+      holders.push_back(start.action);
+    }
+    if (!unary) continue;
+    std::vector<ground::HappeningId> ends;
+    for (const ActionId a : holders) ends.push_back(task_.action(a).end);
+    std::vector<ground::HappeningId> adders(task_.atom_adders[atom].begin(), task_.atom_adders[atom].end());
+    std::sort(ends.begin(), ends.end());
+    std::sort(adders.begin(), adders.end());
+    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+    adders.erase(std::unique(adders.begin(), adders.end()), adders.end());
+    if (ends != adders || holders.size() < 2) continue;
+    std::sort(holders.begin(), holders.end());
+    holders.erase(std::unique(holders.begin(), holders.end()), holders.end());
+    if (std::find(unary_holders_.begin(), unary_holders_.end(), holders) != unary_holders_.end()) continue;
+    for (const ActionId a : holders) holds_[a].push_back(unary_holders_.size());
+    unary_holders_.push_back(std::move(holders));
+  }
+}
+
+// Each new holder against the holders of its resources before it (older occurrences, fixed ones
+// included, and new ones with smaller ids).
+void CausalEncoding::keep_holders_apart(OccurrenceId first_new) {
+  for (OccurrenceId o = first_new; o.index() < occurrences_.size(); o = OccurrenceId{o.index() + 1}) {
+    const Occurrence& x = occurrences_[o];
+    if (x.timed) continue;
+    std::set<OccurrenceId> done;
+    for (const std::size_t r : holds_[x.action]) {
+      for (const ActionId other : unary_holders_[r]) {
+        if (other == x.action) continue;  // copies of one action are ordered already
+        for (const std::vector<OccurrenceId>* list : {&copies_of_[other], &fixed_of_[other]}) {
+          for (const OccurrenceId p : *list) {
+            if (!(p < o)) continue;  // each pair once, from its later occurrence
+            if (!done.insert(p).second) continue;
+            const Occurrence& y = occurrences_[p];
+            add(z3::implies(x.used && y.used, x.end + eps_ <= y.start || y.end + eps_ <= x.start));
+          }
+        }
+      }
+    }
+  }
 }
 
 void CausalEncoding::add_occurrence(ActionId a) {

@@ -189,6 +189,8 @@ class CausalEncoding : public CountedEncoding {
   std::int64_t fixed_time(EventId event) const;
   void add_copies(const std::vector<ground::ActionId>& actions);
   void order_interchangeable_objects();
+  void find_unary_resources();
+  void keep_holders_apart(OccurrenceId first_new);
   void add_occurrence(ground::ActionId action);
   void register_event(EventId event);
   void separate(EventId event, EventId other, std::uint8_t roles, std::uint8_t other_roles);
@@ -218,6 +220,10 @@ class CausalEncoding : public CountedEncoding {
   IdVector<LiteralId, bool> initially_;
   IdVector<ground::ActionId, std::vector<OccurrenceId>> copies_of_;  // free copies, in copy order
   IdVector<ground::ActionId, std::vector<OccurrenceId>> fixed_of_;   // fixed executions
+  // Unary resources (atoms only holders write: taken at a holder's start, given back at its
+  // end), each as its holders; and, by action, the resources it holds.
+  std::vector<std::vector<ground::ActionId>> unary_holders_;
+  IdVector<ground::ActionId, std::vector<std::size_t>> holds_;
 
   std::size_t copies_ = 0;  // every action has at least this many copies
   bool goal_encoded_ = false;
