@@ -432,7 +432,11 @@ void CausalEncoding::find_unary_resources() {
 
 // Each new holder against the holders of its resources before it (older occurrences, fixed ones
 // included, and new ones with smaller ids).
+// Not beside fixed executions (large-neighbourhood search): there the fixed part orders most
+// holders already, and on 6 x 6 routes the extra pairs did not pay (seed 1: 829.8 against
+// 736.1 without them, seed 3: 812.7 against 847.4; unresolved, so left out).
 void CausalEncoding::keep_holders_apart(OccurrenceId first_new) {
+  if (!options_.fixed.empty()) return;
   for (OccurrenceId o = first_new; o.index() < occurrences_.size(); o = OccurrenceId{o.index() + 1}) {
     const Occurrence& x = occurrences_[o];
     if (x.timed) continue;
