@@ -43,6 +43,7 @@ add_library(dartplan_ground
   ground/task_builder.cpp
   ground/task_assembly.cpp
   ground/tuple_table.cpp
+  ground/unary_resources.cpp
   ground/unit_durations.cpp
 )
 target_link_libraries(dartplan_ground PUBLIC dartplan_pddl dartplan_core dartplan_options)

@@ -1,6 +1,7 @@
 #include "causal_encoding.hpp"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <tuple>
 
@@ -246,23 +247,26 @@ void CausalEncoding::add_step() {
 // later than every one naming o' (a point m between them). First copies suffice: later copies
 // of an action start after its first.
 void CausalEncoding::order_interchangeable_objects() {
-  if (!options_.fixed.empty()) return;
-  IdVector<ActionId, bool> has_copy(task_.actions.size(), false);
-  for (const ActionId a : task_.actions.ids()) has_copy[a] = !copies_of_[a].empty();
-  auto first_copies = [&](pddl::ObjectId o) {
-    std::vector<OccurrenceId> list;
-    for (const ActionId a : task_.actions.ids()) {
-      if (!has_copy[a]) continue;
-      const auto& args = task_.action(a).args;
-      if (std::find(args.begin(), args.end(), o) != args.end()) list.push_back(copies_of_[a].front());
+  if (!options_.fixed.empty() || options_.interchangeable.empty()) return;
+  // Each object's first copies, in one pass over the actions.
+  std::map<pddl::ObjectId, std::vector<OccurrenceId>> first_copies;
+  for (const auto& members : options_.interchangeable) {
+    for (const pddl::ObjectId o : members) first_copies[o];
+  }
+  for (const ActionId a : task_.actions.ids()) {
+    if (copies_of_[a].empty()) continue;
+    for (const pddl::ObjectId o : task_.action(a).args) {
+      const auto it = first_copies.find(o);
+      if (it != first_copies.end() && (it->second.empty() || it->second.back() != copies_of_[a].front())) {
+        it->second.push_back(copies_of_[a].front());
+      }
     }
-    return list;
-  };
+  }
   std::size_t pair = 0;
   for (const std::vector<pddl::ObjectId>& members : options_.interchangeable) {
-    std::vector<OccurrenceId> earlier = first_copies(members.front());
     for (std::size_t i = 1; i < members.size(); ++i) {
-      std::vector<OccurrenceId> later = first_copies(members[i]);
+      const std::vector<OccurrenceId>& earlier = first_copies[members[i - 1]];
+      const std::vector<OccurrenceId>& later = first_copies[members[i]];
       const z3::expr m = new_int("first_use_" + std::to_string(pair++));
       z3::expr_vector later_used(context_);
       for (const OccurrenceId c : later) {
@@ -274,7 +278,6 @@ void CausalEncoding::order_interchangeable_objects() {
       if (!later_used.empty()) {
         add(z3::implies(z3::mk_or(later_used), earlier_first.empty() ? context_.bool_val(false) : z3::mk_or(earlier_first)));
       }
-      earlier = std::move(later);
     }
   }
 }
@@ -383,50 +386,15 @@ void CausalEncoding::add_copies(const std::vector<ActionId>& actions) {
   keep_holders_apart(first_new_occurrence);
 }
 
-// An atom is a unary resource when its only deleters are starts of durative actions that need
-// it there and its only adders are those actions' ends: while one holder runs the atom is false,
-// so holders run one at a time, an ε apart. The supports and windows imply that; saying it
-// pairwise lets the solver order holders directly (8 jobs on one machine took seconds without).
+// Holders of a unary resource (ground/unary_resources.hpp) run one at a time, an ε apart. The
+// supports and windows imply that; saying it pairwise lets the solver order holders directly
+// (8 jobs on one machine took seconds without).
 void CausalEncoding::find_unary_resources() {
   holds_.resize(task_.actions.size());
-  std::vector<bool> irregular(task_.atoms.size(), false);
-  for (const ground::Happening& h : task_.happenings) {
-    for (const ground::ConditionalEffect& c : h.conditional) {
-      for (const AtomId a : c.effects.adds) irregular[a.index()] = true;
-      for (const AtomId a : c.effects.deletes) irregular[a.index()] = true;
-    }
-  }
-  for (const ground::TimedInitialLiteral& til : task_.timed_literals) irregular[til.literal.atom.index()] = true;
-  for (const AtomId atom : task_.atoms.ids()) {
-    const auto& deleters = task_.atom_deleters[atom];
-    if (irregular[atom.index()] || deleters.empty()) continue;
-    std::vector<ActionId> holders;
-    bool unary = true;
-    for (const ground::HappeningId d : deleters) {
-      const ground::Happening& start = task_.happening(d);
-      const GroundAction& action = task_.action(start.action);
-      const bool needs = std::any_of(start.condition.literals.begin(), start.condition.literals.end(),
-                                     [&](const ground::Literal& l) { return l.positive && l.atom == atom; });
-      if (start.kind != ground::Happening::Kind::kStart || !action.durative || !needs) {
-        unary = false;
-        break;
-      }
-      holders.push_back(start.action);
-    }
-    if (!unary) continue;
-    std::vector<ground::HappeningId> ends;
-    for (const ActionId a : holders) ends.push_back(task_.action(a).end);
-    std::vector<ground::HappeningId> adders(task_.atom_adders[atom].begin(), task_.atom_adders[atom].end());
-    std::sort(ends.begin(), ends.end());
-    std::sort(adders.begin(), adders.end());
-    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-    adders.erase(std::unique(adders.begin(), adders.end()), adders.end());
-    if (ends != adders || holders.size() < 2) continue;
-    std::sort(holders.begin(), holders.end());
-    holders.erase(std::unique(holders.begin(), holders.end()), holders.end());
-    if (std::find(unary_holders_.begin(), unary_holders_.end(), holders) != unary_holders_.end()) continue;
-    for (const ActionId a : holders) holds_[a].push_back(unary_holders_.size());
-    unary_holders_.push_back(std::move(holders));
+  for (ground::UnaryResource& resource : ground::unary_resources(task_, ground::atom_writers(task_))) {
+    if (resource.holders.size() < 2) continue;
+    for (const ActionId a : resource.holders) holds_[a].push_back(unary_holders_.size());
+    unary_holders_.push_back(std::move(resource.holders));
   }
 }
 

@@ -20,6 +20,7 @@
 #include "../common/timed_literals.hpp"
 #include "dartplan/encodings/encoding.hpp"
 #include "dartplan/ground/interference.hpp"
+#include "dartplan/ground/unary_resources.hpp"
 #include "dartplan/ground/unit_durations.hpp"
 
 namespace dartplan::encodings {
@@ -220,8 +221,7 @@ class CausalEncoding : public CountedEncoding {
   IdVector<LiteralId, bool> initially_;
   IdVector<ground::ActionId, std::vector<OccurrenceId>> copies_of_;  // free copies, in copy order
   IdVector<ground::ActionId, std::vector<OccurrenceId>> fixed_of_;   // fixed executions
-  // Unary resources (atoms only holders write: taken at a holder's start, given back at its
-  // end), each as its holders; and, by action, the resources it holds.
+  // Unary resources (ground/unary_resources.hpp) as their holders; by action, those it holds.
   std::vector<std::vector<ground::ActionId>> unary_holders_;
   IdVector<ground::ActionId, std::vector<std::size_t>> holds_;
 

@@ -47,12 +47,16 @@ ObjectSymmetry::ObjectSymmetry(const GroundTask& task, std::size_t max_pair_chec
   for (const ActionId id : task.actions.ids()) {
     const GroundAction& action = task.action(id);
     action_index_.emplace(std::make_tuple(action.schema, action.variant, action.args), id);
+    // Ids ascend, so each list is sorted; an action naming an object twice is listed once.
     for (const pddl::ObjectId o : action.args) add_unique(actions_of_[o.index()], id);
   }
-  for (auto& list : actions_of_) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
+  for (const Conjunction& disjunct : task.goal) {
+    goal_.push_back(disjunct.literals);
+    std::sort(goal_.back().begin(), goal_.back().end());
   }
+  std::sort(goal_.begin(), goal_.end());
+  for (const TimedInitialLiteral& til : task.timed_literals) timed_.emplace_back(til.time, til.literal);
+  std::sort(timed_.begin(), timed_.end());
   // Classes grow in id order among objects of one signature: an object joins the first class
   // whose first member it can be swapped with.
   std::map<Signature, std::vector<std::size_t>> classes_by_signature;  // indexes into candidates
@@ -151,31 +155,23 @@ bool ObjectSymmetry::transposition_maps_task(pddl::ObjectId a, pddl::ObjectId b)
     }
   }
   // The goal's disjuncts, and the timed literals, as sets.
-  std::vector<std::vector<Literal>> goal;
   std::vector<std::vector<Literal>> goal_image;
   for (const Conjunction& disjunct : task_.goal) {
     if (!disjunct.numeric.empty()) return false;
-    std::vector<Literal> own = disjunct.literals;
-    std::sort(own.begin(), own.end());
-    goal.push_back(std::move(own));
     std::optional<std::vector<Literal>> image = renamed(disjunct.literals, a, b);
     if (!image) return false;
     goal_image.push_back(std::move(*image));
   }
-  std::sort(goal.begin(), goal.end());
   std::sort(goal_image.begin(), goal_image.end());
-  if (goal != goal_image) return false;
-  std::vector<std::pair<Rational, Literal>> timed;
+  if (goal_ != goal_image) return false;
   std::vector<std::pair<Rational, Literal>> timed_image;
   for (const TimedInitialLiteral& til : task_.timed_literals) {
-    timed.emplace_back(til.time, til.literal);
     const std::optional<AtomId> image = image_atom(til.literal.atom, a, b);
     if (!image) return false;
     timed_image.emplace_back(til.time, Literal{*image, til.literal.positive});
   }
-  std::sort(timed.begin(), timed.end());
   std::sort(timed_image.begin(), timed_image.end());
-  if (timed != timed_image) return false;
+  if (timed_ != timed_image) return false;
   std::vector<pddl::ObjectId> renaming(task_.problem->objects.size());
   for (std::size_t i = 0; i < renaming.size(); ++i) renaming[i] = pddl::ObjectId{i};
   std::swap(renaming[a.index()], renaming[b.index()]);

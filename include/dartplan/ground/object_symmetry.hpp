@@ -28,8 +28,6 @@ class ObjectSymmetry {
 
   // Classes of at least two objects, each in ascending id order.
   const std::vector<std::vector<pddl::ObjectId>>& classes() const { return classes_; }
-  // Copy-0 users: the actions that name `object` among their arguments.
-  const std::vector<ActionId>& actions_of(pddl::ObjectId object) const { return actions_of_[object.index()]; }
 
   // The renaming that, applied to a plan of (action, start) pairs, puts the objects of each
   // class in order of first use (the earliest start of an action naming it; unused ones last):
@@ -54,6 +52,9 @@ class ObjectSymmetry {
   std::vector<std::vector<AtomId>> atoms_of_;      // by object
   std::vector<bool> initial_;                      // by atom
   std::vector<std::vector<pddl::ObjectId>> classes_;
+  // Sorted once: the goal's disjuncts and the timed literals, compared with each pair's image.
+  std::vector<std::vector<Literal>> goal_;
+  std::vector<std::pair<Rational, Literal>> timed_;
 };
 
 }  // namespace dartplan::ground

@@ -6,6 +6,7 @@
 #include <set>
 #include <tuple>
 
+#include "dartplan/ground/unary_resources.hpp"
 #include "dartplan/ground/unit_durations.hpp"
 
 namespace dartplan::solve {
@@ -15,77 +16,12 @@ namespace {
 using ground::ActionId;
 using ground::AtomId;
 using ground::HappeningId;
-
-// Who writes an atom: the happenings that add it and those that delete it, sorted. An atom a
-// conditional effect or a timed literal writes is not read as a resource or a position.
-struct Writers {
-  std::vector<HappeningId> adders;
-  std::vector<HappeningId> deleters;
-  bool irregular = false;
-  bool operator<(const Writers& o) const { return std::tie(adders, deleters) < std::tie(o.adders, o.deleters); }
-};
-
-IdVector<AtomId, Writers> writers_of(const ground::GroundTask& task) {
-  IdVector<AtomId, Writers> out(task.atoms.size());
-  for (const HappeningId h : task.happenings.ids()) {
-    const ground::Happening& happening = task.happening(h);
-    for (const AtomId a : happening.effects.adds) out[a].adders.push_back(h);
-    for (const AtomId a : happening.effects.deletes) out[a].deleters.push_back(h);
-    for (const ground::ConditionalEffect& c : happening.conditional) {
-      for (const AtomId a : c.effects.adds) out[a].irregular = true;
-      for (const AtomId a : c.effects.deletes) out[a].irregular = true;
-    }
-  }
-  for (const ground::TimedInitialLiteral& til : task.timed_literals) out[til.literal.atom].irregular = true;
-  for (Writers& w : out) {
-    for (auto* list : {&w.adders, &w.deleters}) {
-      std::sort(list->begin(), list->end());
-      list->erase(std::unique(list->begin(), list->end()), list->end());
-    }
-  }
-  return out;
-}
+using ground::UnaryResource;
+using Writers = ground::AtomWriters;
 
 bool requires_at_start(const ground::Happening& start, AtomId atom) {
   return std::any_of(start.condition.literals.begin(), start.condition.literals.end(),
                      [&](const ground::Literal& l) { return l.positive && l.atom == atom; });
-}
-
-// A unary resource: atoms written as one (the same adders and deleters), where every deleter is
-// the start of a durative action that needs one of them there and whose end, the only kind of
-// adder, gives them all back. While such a holder runs, every holder's start condition is
-// false, so holders run one at a time, an ε apart (a segment of single track both directions
-// use).
-struct UnaryResource {
-  std::vector<AtomId> atoms;
-  std::vector<ActionId> holders;
-};
-
-std::vector<UnaryResource> unary_resources(const ground::GroundTask& task, const IdVector<AtomId, Writers>& writers) {
-  std::map<Writers, std::vector<AtomId>> by_writers;
-  for (const AtomId a : task.atoms.ids()) {
-    if (!writers[a].irregular && !writers[a].deleters.empty()) by_writers[writers[a]].push_back(a);
-  }
-  std::vector<UnaryResource> out;
-  for (const auto& [w, atoms] : by_writers) {
-    std::vector<ActionId> holders;
-    std::vector<HappeningId> ends;
-    bool unary = true;
-    for (const HappeningId d : w.deleters) {
-      const ground::Happening& start = task.happening(d);
-      const ground::GroundAction& action = task.action(start.action);
-      const bool needs_one = std::any_of(atoms.begin(), atoms.end(), [&](AtomId a) { return requires_at_start(start, a); });
-      if (start.kind != ground::Happening::Kind::kStart || !action.durative || !needs_one) {
-        unary = false;
-        break;
-      }
-      holders.push_back(start.action);
-      ends.push_back(action.end);
-    }
-    std::sort(ends.begin(), ends.end());
-    if (unary && ends == w.adders) out.push_back({atoms, std::move(holders)});
-  }
-  return out;
 }
 
 // An object's position: the atoms of one predicate with the object first, of which at most one
@@ -219,8 +155,8 @@ std::optional<ResourceBound> resource_lower_bound(const ground::GroundTask& task
                                                   const IdVector<HappeningId, std::int64_t>& earliest,
                                                   std::int64_t epsilon_units, std::uint64_t budget) {
   if (task.goal.size() != 1) return std::nullopt;
-  const IdVector<AtomId, Writers> writers = writers_of(task);
-  const std::vector<UnaryResource> resources = unary_resources(task, writers);
+  const IdVector<AtomId, Writers> writers = ground::atom_writers(task);
+  const std::vector<UnaryResource> resources = ground::unary_resources(task, writers);
   if (resources.empty()) return std::nullopt;
   const IdVector<ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
 

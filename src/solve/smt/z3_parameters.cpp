@@ -2,6 +2,8 @@
 
 #include <z3++.h>
 
+#include <limits>
+
 #include "z3_parameter_setting.hpp"
 
 namespace dartplan::solve {
@@ -14,8 +16,8 @@ void set_z3_parameter(z3::params& params, const std::string& name, const std::st
     return;
   }
   const bool digits = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
-  if (digits && value.size() <= 9) {
-    params.set(name.c_str(), static_cast<unsigned>(std::stoul(value)));
+  if (digits && value.size() <= 10 && std::stoull(value) <= std::numeric_limits<unsigned>::max()) {
+    params.set(name.c_str(), static_cast<unsigned>(std::stoull(value)));
     return;
   }
   if (!value.empty() && value.find_first_not_of("0123456789.") == std::string::npos &&
