@@ -91,6 +91,7 @@ add_library(dartplan_solve
   solve/proofs/snap_reachability.cpp
   solve/proofs/unsolvability_prover.cpp
   solve/decomposed_planner.cpp
+  solve/feature_table.cpp
   solve/improve/large_neighbourhood_search.cpp
   solve/improve/neighbourhoods.cpp
   solve/incumbent.cpp
@@ -140,6 +141,7 @@ add_executable(dartplan
   cli/arguments.cpp
   cli/check_command.cpp
   cli/check_proof_command.cpp
+  cli/features_command.cpp
   cli/gantt_command.cpp
   cli/generate_command.cpp
   cli/ground_command.cpp

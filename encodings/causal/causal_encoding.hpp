@@ -37,8 +37,14 @@ class CausalEncoding : public CountedEncoding {
   // only the free actions get copies. The timed literals of one time are such an occurrence
   // too, of no action. Interchangeable objects are used in order of first use.
   static Capabilities capabilities() {
-    return {{ground::TaskFeature::kConditionalEffects, ground::TaskFeature::kTimedInitialLiterals,
-             ground::TaskFeature::kNumericFluents, ground::TaskFeature::kStateDurations},
+    using ground::TaskFeature;
+    return {{{TaskFeature::kDurationInequalities, ""},
+             {TaskFeature::kTimedInitialLiterals, "times on the 0.001 grid"},
+             {TaskFeature::kNumericFluents,
+              "a fluent's value before an event: the latest assignment's or the initial value plus the updates since"},
+             {TaskFeature::kConditionalEffects, "conditions at start and at end"},
+             {TaskFeature::kStateDurations, "read where the action starts, within the validator's tolerance; at-end constraints on them the grounder refuses"},
+             {TaskFeature::kRequiredConcurrency, ""}},
             true,
             true,
             true};

@@ -9,8 +9,8 @@ namespace dartplan::encodings {
 std::vector<EncodingInfo> generated_encoding_entries();
 
 bool EncodingInfo::supports(ground::TaskFeature feature) const {
-  const std::vector<ground::TaskFeature>& f = capabilities.features;
-  return std::find(f.begin(), f.end(), feature) != f.end();
+  const std::vector<ground::FeatureSupport>& f = capabilities.features;
+  return std::any_of(f.begin(), f.end(), [&](const ground::FeatureSupport& s) { return s.feature == feature; });
 }
 
 const std::vector<EncodingInfo>& registered_encodings() {

@@ -29,7 +29,13 @@ class StepEncoding : public CountedEncoding {
 
   // Conditional effects at start and at end, timed initial literals; no numeric fluents.
   static Capabilities capabilities() {
-    return {{ground::TaskFeature::kConditionalEffects, ground::TaskFeature::kTimedInitialLiterals}, false, false};
+    using ground::TaskFeature;
+    return {{{TaskFeature::kDurationInequalities, ""},
+             {TaskFeature::kTimedInitialLiterals, "times on the 0.001 grid"},
+             {TaskFeature::kConditionalEffects, "conditions at start and at end"},
+             {TaskFeature::kRequiredConcurrency, ""}},
+            false,
+            false};
   }
 
   void add_step() override;

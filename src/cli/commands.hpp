@@ -32,6 +32,7 @@ ExitCode run_analyze(const std::vector<std::string>& args);
 ExitCode run_check(const std::vector<std::string>& args);
 ExitCode run_check_proof(const std::vector<std::string>& args);
 ExitCode run_gantt(const std::vector<std::string>& args);
+ExitCode run_features(const std::vector<std::string>& args);
 ExitCode run_generate(const std::vector<std::string>& args);
 ExitCode run_ground(const std::vector<std::string>& args);
 ExitCode run_solve(const std::vector<std::string>& args);

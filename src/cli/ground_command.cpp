@@ -10,6 +10,7 @@
 #include "dartplan/io/diagnostics.hpp"
 #include "dartplan/io/ground_printer.hpp"
 #include "dartplan/pddl/parser.hpp"
+#include "dartplan/solve/feature_table.hpp"
 #include "dartplan/core/resource_usage.hpp"
 
 namespace po = boost::program_options;
@@ -47,6 +48,11 @@ ExitCode run_ground(const std::vector<std::string>& args) {
   } else if (vm.count("dump") == 0U) {
     std::cout << fmt::format("{} atoms, {} fluents, {} ground actions, {} happenings\n", task.atoms.size(),
                              task.fluents.size(), task.actions.size(), task.happenings.size());
+    // The constructs that decide which encodings can take the task (`dartplan features`).
+    for (const ground::FeatureUse& use : ground::task_features(task)) {
+      std::cout << fmt::format("uses {} (first in {}): taken by {}\n", ground::to_string(use.feature), use.where,
+                               solve::parts_taking(use.feature));
+    }
   }
   if (task.solvable_in_relaxation()) return ExitCode::kOk;
   std::cerr << "unsolvable: the goal cannot be reached even ignoring delete effects; unreachable goal atoms:";

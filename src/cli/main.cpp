@@ -20,6 +20,7 @@ const std::vector<Command>& commands() {
       {"solve", "find a validated temporal plan with the shortest makespan it can prove", run_solve},
       {"ground", "ground a task into happenings by relaxed reachability", run_ground},
       {"validate", "check a temporal plan against a domain and problem", run_validate},
+      {"features", "which PDDL constructs each encoding and the search take (a Markdown table)", run_features},
       {"check-proof", "re-check an unsolvability certificate against a domain and problem", run_check_proof},
       {"analyze", "the paper's railway metrics of a plan: makespan, delays, recovery overhead", run_analyze},
       {"gantt", "draw a plan as a Gantt chart (SVG): a row per train, engine, junction", run_gantt},

@@ -3,26 +3,34 @@
 #include <algorithm>
 #include <optional>
 
+#include "dartplan/ground/unary_resources.hpp"
 #include "dartplan/pddl/problem.hpp"
 
 namespace dartplan::ground {
 
 const char* to_string(TaskFeature feature) {
   switch (feature) {
+    case TaskFeature::kDurationInequalities: return "duration inequalities";
     case TaskFeature::kTimedInitialLiterals: return "timed initial literals";
     case TaskFeature::kNumericFluents: return "numeric fluents";
     case TaskFeature::kConditionalEffects: return "conditional effects";
     case TaskFeature::kConditionalOverAll: return "'over all' conditions of conditional effects";
     case TaskFeature::kStateDurations: return "durations on fluents the plan changes";
+    case TaskFeature::kRequiredConcurrency: return "required concurrency";
   }
   return "?";
 }
 
 const std::vector<TaskFeature>& all_task_features() {
-  static const std::vector<TaskFeature> kAll{TaskFeature::kTimedInitialLiterals, TaskFeature::kNumericFluents,
-                                             TaskFeature::kConditionalEffects, TaskFeature::kConditionalOverAll,
-                                             TaskFeature::kStateDurations};
+  static const std::vector<TaskFeature> kAll{
+      TaskFeature::kDurationInequalities, TaskFeature::kTimedInitialLiterals, TaskFeature::kNumericFluents,
+      TaskFeature::kConditionalEffects,   TaskFeature::kConditionalOverAll,   TaskFeature::kStateDurations,
+      TaskFeature::kRequiredConcurrency};
   return kAll;
+}
+
+const char* constructs_compiled_away() {
+  return "typing, negative and disjunctive conditions, quantifiers, static numeric fluents";
 }
 
 namespace {
@@ -67,6 +75,18 @@ const pddl::SourceLoc* first_comparison(const pddl::Condition& c) {
   return nullptr;
 }
 
+// Whether the happening's conditions, or those of its conditional effects, need an atom true
+// for which `wanted` holds.
+template <class Pred>
+bool needs_any(const Happening& h, const Pred& wanted) {
+  auto in = [&](const Conjunction& c) {
+    return std::any_of(c.literals.begin(), c.literals.end(), [&](const Literal& l) { return l.positive && wanted(l.atom); });
+  };
+  return in(h.condition) || std::any_of(h.conditional.begin(), h.conditional.end(), [&](const ConditionalEffect& c) {
+           return in(c.at_start) || in(c.over_all) || in(c.at_end);
+         });
+}
+
 // Where in the domain file the action's schema uses the feature: the construct itself where it
 // can be found, else the schema (a numeric condition on a changing fluent may be in either).
 std::string schema_location(const GroundTask& task, const GroundAction& action, TaskFeature feature) {
@@ -74,6 +94,9 @@ std::string schema_location(const GroundTask& task, const GroundAction& action, 
   const pddl::Action& schema = task.domain->actions[action.schema];
   const pddl::SourceLoc* loc = first_effect(schema.effect, feature);
   if (loc == nullptr && feature == TaskFeature::kNumericFluents) loc = first_comparison(schema.condition);
+  if (loc == nullptr && feature == TaskFeature::kDurationInequalities && !schema.duration.empty()) {
+    loc = &schema.duration.front().loc;
+  }
   return located(loc != nullptr ? *loc : schema.loc);
 }
 
@@ -100,12 +123,32 @@ std::vector<FeatureUse> task_features(const GroundTask& task) {
       });
     }
   }
-  for (const GroundAction& action : task.actions) {
+  // Atoms that only hold while the action giving them runs, needed by some other action: that
+  // one must run within the first (lighting a match to mend a fuse by).
+  IdVector<AtomId, std::vector<ActionId>> held_by(task.atoms.size());
+  for (const AtomId p : atoms_held_only_while_running(task)) {
+    for (const HappeningId h : task.atom_adders[p]) held_by[p].push_back(task.happening(h).action);
+  }
+  auto needs_another_running = [&](const GroundAction& action, ActionId self) {
+    auto needs = [&](AtomId p) {
+      return std::any_of(held_by[p].begin(), held_by[p].end(), [&](ActionId holder) { return holder != self; });
+    };
+    for (const Literal& l : action.invariant.literals) {
+      if (l.positive && needs(l.atom)) return true;
+    }
+    return needs_any(task.happening(action.start), needs) || needs_any(task.happening(action.end), needs);
+  };
+  for (const ActionId self : task.actions.ids()) {
+    const GroundAction& action = task.action(self);
     // "(mend f1), domain.pddl:12:5".
     const auto use = [&](TaskFeature feature) {
       note(feature, [&] { return action_name(task, action) + schema_location(task, action, feature); });
     };
     if (!action.invariant.numeric.empty()) use(TaskFeature::kNumericFluents);
+    if (action.durative && action.duration.by_state.empty() && !action.duration.fixed()) {
+      use(TaskFeature::kDurationInequalities);
+    }
+    if (needs_another_running(action, self)) use(TaskFeature::kRequiredConcurrency);
     if (action.duration.depends_on_state()) {
       note(TaskFeature::kStateDurations, [&] { return action_name(task, action) + located(action.duration.by_state.front().loc); });
     }

@@ -61,4 +61,21 @@ std::vector<UnaryResource> unary_resources(const GroundTask& task, const IdVecto
   return out;
 }
 
+std::vector<AtomId> atoms_held_only_while_running(const GroundTask& task) {
+  IdVector<AtomId, bool> initial(task.atoms.size(), false);
+  for (const AtomId a : task.initial_atoms) initial[a] = true;
+  std::vector<AtomId> held;
+  for (const AtomId p : task.atoms.ids()) {
+    if (initial[p] || task.atom_adders[p].empty()) continue;
+    const bool only_while_running = std::all_of(task.atom_adders[p].begin(), task.atom_adders[p].end(), [&](HappeningId h) {
+      const Happening& happening = task.happening(h);
+      if (happening.kind != Happening::Kind::kStart) return false;
+      const std::vector<AtomId>& deletes = task.happening(task.action(happening.action).end).effects.deletes;
+      return std::find(deletes.begin(), deletes.end(), p) != deletes.end();
+    });
+    if (only_while_running) held.push_back(p);
+  }
+  return held;
+}
+
 }  // namespace dartplan::ground

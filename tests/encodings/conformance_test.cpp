@@ -41,6 +41,19 @@ struct FeatureFixture {
 
 const std::vector<FeatureFixture>& feature_fixtures() {
   static const std::vector<FeatureFixture> kFixtures{
+      {ground::TaskFeature::kDurationInequalities, R"((define (domain soak) (:requirements :durative-actions :duration-inequalities)
+  (:predicates (wet))
+  (:durative-action soak :parameters () :duration (and (>= ?duration 2) (<= ?duration 5)) :condition ()
+    :effect (at end (wet)))))",
+       "(define (problem p) (:domain soak) (:init) (:goal (wet)))"},
+      // Mending needs light, which only holds while the match burns.
+      {ground::TaskFeature::kRequiredConcurrency, R"((define (domain fuse) (:requirements :durative-actions)
+  (:predicates (unused) (light) (mended))
+  (:durative-action strike :parameters () :duration (= ?duration 5) :condition (at start (unused))
+    :effect (and (at start (not (unused))) (at start (light)) (at end (not (light)))))
+  (:durative-action mend :parameters () :duration (= ?duration 2) :condition (over all (light))
+    :effect (at end (mended)))))",
+       "(define (problem p) (:domain fuse) (:init (unused)) (:goal (mended)))"},
       {ground::TaskFeature::kTimedInitialLiterals, R"((define (domain window) (:requirements :durative-actions :timed-initial-literals)
   (:predicates (open) (shipped))
   (:durative-action ship :parameters () :duration (= ?duration 3) :condition (over all (open)) :effect (at end (shipped)))))",

@@ -1,56 +1,73 @@
-// The README's table of what each encoding expresses says what the registry says: a row per
-// construct of task_features.hpp, a column per registered encoding, "yes" exactly where the
-// encoding's capabilities list the construct.
+// The README's table of what each part of the planner takes is `dartplan features`' output,
+// which is made from the declarations of the registered encodings and the search.
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <fstream>
-#include <sstream>
 #include <string>
-#include <vector>
 
 #include "dartplan/encodings/registry.hpp"
+#include "dartplan/ground/grounder.hpp"
+#include "dartplan/ground/simplifier.hpp"
+#include "dartplan/pddl/parser.hpp"
 #include "dartplan/ground/task_features.hpp"
+#include "dartplan/solve/feature_table.hpp"
 #include "support/pddl_fixtures.hpp"
 
 namespace dartplan::testing {
 namespace {
 
-// The cells of a Markdown table row, trimmed.
-std::vector<std::string> cells(const std::string& row) {
-  std::vector<std::string> out;
-  std::stringstream in(row.substr(1));
-  for (std::string cell; std::getline(in, cell, '|');) {
-    const std::size_t first = cell.find_first_not_of(' ');
-    const std::size_t last = cell.find_last_not_of(' ');
-    out.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
-  }
-  return out;
-}
-
-TEST(FeatureTable, TheReadmeSaysWhatEachEncodingExpresses) {
+TEST(FeatureTable, TheReadmeShowsTheGeneratedTable) {
   std::ifstream readme(source_dir() + "/README.md");
   ASSERT_TRUE(readme) << "README.md";
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
+  std::string table;
   for (std::string line; std::getline(readme, line);) {
-    if (line.rfind("| construct |", 0) == 0) header = cells(line);
-    if (!header.empty() && line.rfind("| ", 0) == 0) rows.push_back(cells(line));
-    if (!header.empty() && line.empty()) break;
+    if (table.empty() && line.rfind("| construct |", 0) != 0) continue;
+    if (line.empty()) break;
+    table += line + "\n";
   }
-  ASSERT_FALSE(header.empty()) << "no table with a 'construct' column in README.md";
+  EXPECT_EQ(table, solve::feature_table_markdown()) << "regenerate README.md's table with `build/dartplan features`";
+}
+
+TEST(FeatureTable, HasAColumnPerEncodingAndSaysYesWhereItDeclaresTheConstruct) {
+  const std::string table = solve::feature_table_markdown();
+  const std::string header = table.substr(0, table.find('\n'));
   for (const encodings::EncodingInfo& encoding : encodings::registered_encodings()) {
-    const auto column = std::find(header.begin(), header.end(), encoding.name);
-    ASSERT_NE(column, header.end()) << "README's feature table has no column for " << encoding.name;
-    const std::size_t c = static_cast<std::size_t>(column - header.begin());
-    for (const ground::TaskFeature feature : ground::all_task_features()) {
-      const std::string name = ground::to_string(feature);
-      const auto row = std::find_if(rows.begin(), rows.end(), [&](const auto& r) { return r.front().rfind(name, 0) == 0; });
-      ASSERT_NE(row, rows.end()) << "README's feature table has no row for " << name;
-      ASSERT_LT(c, row->size());
-      EXPECT_EQ((*row)[c].rfind("yes", 0) == 0, encoding.supports(feature)) << encoding.name << ", " << name << ": " << (*row)[c];
+    EXPECT_NE(header.find("| " + encoding.name + " |"), std::string::npos) << header;
+  }
+  for (const ground::TaskFeature feature : ground::all_task_features()) {
+    const std::size_t row = table.find("\n| " + std::string(ground::to_string(feature)) + " |");
+    ASSERT_NE(row, std::string::npos) << ground::to_string(feature);
+    const std::string parts = solve::parts_taking(feature);
+    for (const encodings::EncodingInfo& encoding : encodings::registered_encodings()) {
+      EXPECT_EQ(parts.find(encoding.name) != std::string::npos, encoding.supports(feature)) << parts;
     }
+  }
+  EXPECT_EQ(solve::parts_taking(ground::TaskFeature::kConditionalOverAll), "none");
+  EXPECT_EQ(solve::parts_taking(ground::TaskFeature::kRequiredConcurrency).find("search (partly)") != std::string::npos,
+            true);
+}
+
+std::vector<ground::FeatureUse> uses(const std::string& mend_condition) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain fuse) (:requirements :durative-actions)
+  (:predicates (unused) (light) (mended))
+  (:durative-action strike :parameters () :duration (= ?duration 5) :condition (and (at start (unused)) (at end (light)))
+    :effect (and (at start (not (unused))) (at start (light)) (at end (not (light)))))
+  (:durative-action mend :parameters () :duration (= ?duration 2) :condition )" + mend_condition + R"(
+    :effect (at end (mended)))))");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, "(define (problem p) (:domain fuse) (:init (unused)) (:goal (mended)))");
+  return ground::task_features(ground::simplify(ground::ground(domain, problem)));
+}
+
+TEST(FeatureTable, RequiredConcurrencyIsAnActionNeedingWhatOnlyHoldsWhileAnotherRuns) {
+  // Striking needs its own light at its end: no concurrency. Mending needs it too: it must run
+  // while the match burns, whether it reads the light at its start, its end or throughout.
+  EXPECT_TRUE(uses("()").empty());
+  for (const char* condition : {"(at start (light))", "(at end (light))", "(over all (light))"}) {
+    const std::vector<ground::FeatureUse> found = uses(condition);
+    ASSERT_EQ(found.size(), 1U) << condition;
+    EXPECT_EQ(found.front().feature, ground::TaskFeature::kRequiredConcurrency);
+    EXPECT_EQ(found.front().where.rfind("(mend)", 0), 0U) << found.front().where;
   }
 }
 

@@ -52,10 +52,10 @@ struct EncodingOptions {
 // What an encoding can do beyond the interface's minimum, declared by each encoding class as
 // `static Capabilities capabilities()` and read by the solve loop and the conformance tests.
 struct Capabilities {
-  std::vector<ground::TaskFeature> features;  // the constructs of task_features.hpp it expresses
-  bool warm_start = false;                    // plan_literals() works
-  bool fixed_executions = false;              // EncodingOptions::fixed and free_actions are honoured
-  bool orders_interchangeable = false;        // EncodingOptions::interchangeable is honoured
+  std::vector<ground::FeatureSupport> features;  // the constructs of task_features.hpp it expresses
+  bool warm_start = false;                       // plan_literals() works
+  bool fixed_executions = false;                 // EncodingOptions::fixed and free_actions are honoured
+  bool orders_interchangeable = false;           // EncodingOptions::interchangeable is honoured
 };
 
 // One happening of the plan the model describes: which, when (in units), at which step.

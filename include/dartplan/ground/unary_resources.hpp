@@ -29,4 +29,9 @@ struct UnaryResource {
 };
 std::vector<UnaryResource> unary_resources(const GroundTask& task, const IdVector<AtomId, AtomWriters>& writers);
 
+// Atoms that only hold while the action whose start gives them runs: false initially, every
+// adder a start whose own end deletes them (a match's light, a turned doorknob). An action that
+// needs one runs within such an action: the task requires concurrency.
+std::vector<AtomId> atoms_held_only_while_running(const GroundTask& task);
+
 }  // namespace dartplan::ground

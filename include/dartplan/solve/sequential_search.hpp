@@ -16,6 +16,7 @@
 #include "dartplan/ground/fluent_values.hpp"
 #include "dartplan/ground/ground_task.hpp"
 #include "dartplan/ground/interference.hpp"
+#include "dartplan/ground/task_features.hpp"
 #include "dartplan/ground/unit_durations.hpp"
 #include "dartplan/solve/timed_plan.hpp"
 
@@ -50,6 +51,10 @@ struct SequentialPlan {
   bool inside(std::size_t i) const { return i < inside_previous.size() && inside_previous[i]; }
   void append(const SequentialPlan& other);
 };
+
+// What the searches (this one and the interleaving search below) take, for the feature table
+// (solve/feature_table.hpp).
+std::vector<ground::FeatureSupport> search_features();
 
 // A plan, or nullopt if none was found within the limits. Tasks with conditional effects or
 // timed literals are not searched (nullopt). Numeric fluents are: each state holds their values,

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "dartplan/core/time_units.hpp"
+#include "dartplan/ground/unary_resources.hpp"
 #include "dartplan/ground/unit_durations.hpp"
 
 namespace dartplan::solve::search {
@@ -247,25 +248,12 @@ void MacroTask::add_envelopes(std::int64_t epsilon_units) {
     if (!m || macros_[*m].numeric() || !task.action(a).durative || !durations_[a].fixed()) return nullptr;
     return &macros_[*m];
   };
-  IdVector<AtomId, bool> initial(task.atoms.size(), false);
-  for (const AtomId a : task.initial_atoms) initial[a] = true;
-  // Atoms held only while their adder runs: never initially, every adder a start whose own end
-  // deletes it. Between whole macros they are always false, so no macro gives them in the
-  // relaxation either: only inside an envelope are they there (a kiln ready only while fired).
-  std::vector<AtomId> transient;
+  // Atoms held only while their adder runs are always false between whole macros, so no macro
+  // gives them in the relaxation either: only inside an envelope are they there (a kiln ready
+  // only while fired).
+  const std::vector<AtomId> transient = ground::atoms_held_only_while_running(task);
   IdVector<AtomId, bool> is_transient(task.atoms.size(), false);
-  for (const AtomId p : task.atoms.ids()) {
-    if (initial[p] || task.atom_adders[p].empty()) continue;
-    const bool only_while_running = std::all_of(task.atom_adders[p].begin(), task.atom_adders[p].end(), [&](ground::HappeningId h) {
-      const ground::Happening& happening = task.happening(h);
-      if (happening.kind != ground::Happening::Kind::kStart) return false;
-      const std::vector<AtomId>& deletes = task.happening(task.action(happening.action).end).effects.deletes;
-      return std::find(deletes.begin(), deletes.end(), p) != deletes.end();
-    });
-    if (!only_while_running) continue;
-    transient.push_back(p);
-    is_transient[p] = true;
-  }
+  for (const AtomId p : transient) is_transient[p] = true;
   if (transient.empty()) return;
   for (MacroAction& m : macros_) {
     std::erase_if(m.relaxed_adds, [&](AtomId a) { return a.index() < task.atoms.size() && is_transient[a]; });

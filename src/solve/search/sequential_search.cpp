@@ -81,6 +81,20 @@ std::optional<SequentialPlan> run(const ground::GroundTask& task, const Sequenti
 
 }  // namespace
 
+std::vector<ground::FeatureSupport> search_features() {
+  using ground::TaskFeature;
+  return {{TaskFeature::kDurationInequalities, "shortest duration"},
+          {TaskFeature::kTimedInitialLiterals, "the interleaving search: literals are fixed happenings of its timeline"},
+          {TaskFeature::kNumericFluents,
+           "each state holds the values the conditions read; the heuristic sees which updates can make a comparison "
+           "true: IPC rovers-time, zenotravel-time"},
+          {TaskFeature::kStateDurations, "read where the action starts; at-end constraints on them the grounder refuses"},
+          {TaskFeature::kRequiredConcurrency,
+           "an action needing what only holds while another runs goes inside it, as an envelope: IPC turn-and-open, "
+           "match-cellar; the interleaving search places an action while another runs",
+           true}};
+}
+
 std::optional<SequentialPlan> find_sequential_plan(const ground::GroundTask& task, const SequentialSearchLimits& limits) {
   // Its plans are sequences scheduled afterwards: a timed literal's time is not in them.
   if (!search::MacroTask::searchable(task) || !task.timed_literals.empty() || task.goal.empty()) return std::nullopt;
