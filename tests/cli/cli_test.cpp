@@ -133,6 +133,24 @@ TEST(Cli, GroundSummarisesTheSixPointExample) {
   EXPECT_EQ(r.out, "74 atoms, 0 fluents, 22 ground actions, 44 happenings\n");
 }
 
+TEST(Cli, GroundNamesTheConstructsATaskUsesAndWhichPartsTakeThem) {
+  const std::string domain = write_temp("fuse.pddl", R"((define (domain fuse) (:requirements :durative-actions)
+  (:predicates (unused) (light) (mended))
+  (:durative-action strike :parameters () :duration (= ?duration 5) :condition (at start (unused))
+    :effect (and (at start (not (unused))) (at start (light)) (at end (not (light)))))
+  (:durative-action mend :parameters () :duration (and (>= ?duration 1) (<= ?duration 2))
+    :condition (over all (light)) :effect (at end (mended)))))");
+  const std::string problem = write_temp("fuse-p.pddl", "(define (problem p) (:domain fuse) (:init (unused)) (:goal (mended)))");
+  const CommandResult r = run("ground " + domain + " " + problem);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("uses duration inequalities (first in (mend), " + domain + ":5:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("uses required concurrency (first in (mend), " + domain + ":5:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("taken by causal, parallel, sequential, search (partly)\n"), std::string::npos) << r.out;
+  const CommandResult table = run("features");
+  EXPECT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_EQ(table.out.rfind("| construct | causal | parallel | sequential | search (first plans) |\n", 0), 0U) << table.out;
+}
+
 TEST(Cli, GroundStatsListActionsPerSchemaAndPhases) {
   const CommandResult r = run("ground " + kDomain + " " + kExample + " --stats");
   EXPECT_EQ(r.exit_code, 0) << r.err;
