@@ -53,6 +53,10 @@ void ProgressLog::on_encoding_fallback(const std::string& encoding, const std::s
   log_.info(fmt::format("encoding {} (the default cannot take the task: {})", encoding, why));
 }
 
+void ProgressLog::on_probe(const std::string& encoding, double seconds) {
+  log_.info(fmt::format("the whole task's first horizon in the {} encoding, for at most {:.1f} s", encoding, seconds));
+}
+
 void ProgressLog::on_interchangeable(const std::vector<std::vector<std::string>>& classes) {
   std::vector<std::string> shown;
   for (const auto& members : classes) {

@@ -55,6 +55,8 @@ po::options_description solve_options() {
       "no warm start from the search's plan above this formula size (propagating it took over a minute at 217 k assertions, 14 s at 94 k)")(
       "lns-share", po::value<double>()->default_value(defaults.lns_share),
       "share of the time left after the search for large-neighbourhood search, before the horizon loop (0: none; on 4 loops x 4 trains it took 546.6 to 415.5 in 40 s, where the horizon loop improved nothing)")(
+      "proof-probe-share", po::value<double>()->default_value(defaults.proof_probe_share),
+      "share of the time left before large-neighbourhood search for the whole task's first horizon in the causal encoding, which orders interchangeable objects and the holders of unary resources (0: none; where it decides, that is the answer: IPC match-cellar 1 in 0.4 s, where the neighbourhoods took the whole minute)")(
       "bound-probe-share", po::value<double>()->default_value(defaults.bound_probe_share),
       "share of the time limit for the first check, at the lower bound (where the bound is loose, routes, proving so can cost more than finding a plan)")(
       "z3-param", po::value<std::vector<std::string>>()->composing(), "NAME=VALUE set on every Z3 solver (for experiments; repeatable)")(
@@ -91,7 +93,7 @@ solve::SolveOptions read_options(const po::variables_map& vm) {
   }
   options.epsilon = *epsilon;
   options.encoding = vm["encoding"].as<std::string>();
-  options.encoding_fallback = vm["encoding"].defaulted();
+  options.planner_picks_encoding = vm["encoding"].defaulted();
   if (encodings::find_encoding(options.encoding) == nullptr) {
     throw UsageError("unknown encoding '" + options.encoding + "' (known: " + fmt::format("{}", fmt::join(encodings::encoding_names(), ", ")) + ")");
   }
@@ -101,6 +103,10 @@ solve::SolveOptions read_options(const po::variables_map& vm) {
   options.search_share = share(vm, "search-share");
   options.bound_probe_share = share(vm, "bound-probe-share");
   options.lns_share = vm["lns-share"].as<double>();
+  options.proof_probe_share = vm["proof-probe-share"].as<double>();
+  if (!(options.proof_probe_share >= 0 && options.proof_probe_share <= 1)) {
+    throw UsageError("--proof-probe-share must be in [0, 1]");
+  }
   if (!(options.lns_share >= 0 && options.lns_share <= 1)) throw UsageError("--lns-share must be in [0, 1]");
   options.warm_start_max_assertions = vm["warm-start-max-assertions"].as<std::size_t>();
   if (vm.count("horizon") != 0U) {

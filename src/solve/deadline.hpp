@@ -4,6 +4,7 @@
 // before starting more work.
 
 #include <atomic>
+#include <algorithm>
 #include <chrono>
 
 #include "dartplan/solve/solve_result.hpp"
@@ -14,6 +15,10 @@ class Deadline {
  public:
   Deadline(double limit_seconds, const std::atomic<bool>& interrupted)
       : started_(std::chrono::steady_clock::now()), limit_(limit_seconds), interrupted_(interrupted) {}
+
+  // The same clock, stopping `limit_seconds` after its start (no later than `outer`).
+  Deadline(const Deadline& outer, double limit_seconds)
+      : started_(outer.started_), limit_(std::min(limit_seconds, outer.limit_)), interrupted_(outer.interrupted_) {}
 
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count(); }
   double limit() const { return limit_; }

@@ -127,6 +127,56 @@ TEST(Planner, LargeNeighbourhoodSearchImprovesOnTheSearchPlan) {
   EXPECT_GT(observer.calls, 0U);
 }
 
+// Fuses mended by the light of matches, one hand for mending: the goal falls into groups (a
+// fuse each), so large-neighbourhood search would run, but the whole task in the causal
+// encoding, with the matches and fuses used in order and the hand's holders ordered, decides
+// first: the plan is optimal for one copy of each action.
+class CountsProbes : public solve::SolveObserver {
+ public:
+  void on_probe(const std::string& encoding, double) override { probed.push_back(encoding); }
+  void on_neighbourhood(const std::string&, std::int64_t, const std::string&, double) override { ++neighbourhoods; }
+  std::vector<std::string> probed;
+  std::size_t neighbourhoods = 0;
+};
+
+TEST(Planner, TheWholeTaskDecidesBeforeNeighbourhoodsWhereItCan) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain cellar) (:requirements :typing :durative-actions)
+  (:types match fuse)
+  (:predicates (unlit ?m - match) (light ?m - match) (hand-free) (mended ?f - fuse))
+  (:durative-action strike :parameters (?m - match) :duration (= ?duration 8)
+    :condition (at start (unlit ?m))
+    :effect (and (at start (not (unlit ?m))) (at start (light ?m)) (at end (not (light ?m)))))
+  (:durative-action mend :parameters (?f - fuse ?m - match) :duration (= ?duration 3)
+    :condition (and (at start (hand-free)) (over all (light ?m)))
+    :effect (and (at start (not (hand-free))) (at end (hand-free)) (at end (mended ?f))))))");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, R"((define (problem p) (:domain cellar)
+  (:objects m1 m2 - match f1 f2 f3 f4 - fuse)
+  (:init (unlit m1) (unlit m2) (hand-free))
+  (:goal (and (mended f1) (mended f2) (mended f3) (mended f4)))))");
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  for (const double share : {0.1, 0.0}) {
+    solve::SolveOptions options;
+    options.time_limit_seconds = share > 0 ? 60 : 3;
+    options.proof_probe_share = share;
+    options.planner_picks_encoding = true;  // as `dartplan solve` without --encoding
+    CountsProbes observer;
+    solve::Planner planner(task, options, observer, solve::validating_checker(domain, problem, task, options.epsilon));
+    const solve::SolveResult result = planner.solve();
+    ASSERT_EQ(result.outcome, solve::Outcome::kPlan) << result.reason;  // validated as printed
+    if (share == 0) {
+      EXPECT_TRUE(observer.probed.empty());
+      EXPECT_GT(observer.neighbourhoods, 0U);
+      continue;
+    }
+    EXPECT_EQ(observer.probed, std::vector<std::string>{"causal"});
+    EXPECT_EQ(observer.neighbourhoods, 0U);
+    EXPECT_EQ(result.status, solve::MakespanStatus::kOptimalForHorizon) << result.reason;
+    EXPECT_NE(result.reason.find("the whole task in the causal encoding"), std::string::npos) << result.reason;
+    // Two fuses to a match, one after the other, an ε apart: 2 x (3 + 3) + ε-separations.
+    EXPECT_LT(result.plan.makespan, 16000) << result.plan.makespan;
+  }
+}
+
 // No encoding expresses numeric fluents: the search's plan is the answer, and the reason says
 // what the encoding lacks; without the search, the task is refused by name.
 TEST(Planner, AnswersWithTheSearchsPlanWhereTheEncodingCannotExpressTheTask) {

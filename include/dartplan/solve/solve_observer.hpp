@@ -34,6 +34,8 @@ class SolveObserver {
   // The encoding asked for cannot express the task (`why`); `encoding` does and takes over.
   virtual void on_encoding_fallback(const std::string& /*encoding*/, const std::string& /*why*/) {}
   // Classes of interchangeable objects the encoding orders by first use (names, each class).
+  // The whole task's first horizon in `encoding` gets `seconds` before large-neighbourhood search.
+  virtual void on_probe(const std::string& /*encoding*/, double /*seconds*/) {}
   virtual void on_interchangeable(const std::vector<std::vector<std::string>>& /*classes*/) {}
   virtual void on_parts(std::size_t /*parts*/) {}
   virtual void on_part(std::size_t /*index*/, std::size_t /*parts*/, const SolveResult& /*result*/) {}

@@ -15,9 +15,11 @@ namespace dartplan::solve {
 
 struct SolveOptions {
   std::string encoding = "parallel";
-  // Where `encoding` cannot express the task (numeric fluents, say), the horizon loop takes the
-  // first registered encoding that can: what `dartplan solve` does unless --encoding is given.
-  bool encoding_fallback = false;
+  // What `dartplan solve` does unless --encoding is given: where `encoding` cannot express the
+  // task (numeric fluents, say), the horizon loop takes the first registered encoding that can;
+  // and before large-neighbourhood search or a horizon loop in another encoding, the whole task
+  // gets a short try in the encoding that orders interchangeable objects (proof_probe_share).
+  bool planner_picks_encoding = false;
   Rational epsilon{1, 1000};
   double time_limit_seconds = 300;
   std::optional<std::size_t> memory_limit_mb;  // Z3's memory high watermark (process-wide, set once)
@@ -59,6 +61,14 @@ struct SolveOptions {
   // it applies (an encoding holding executions fixed takes the task, the goal falls into groups
   // by object); 0: none. The horizon loop has the rest.
   double lns_share = 0.8;
+  // Where the planner picks encodings, before that search or a horizon loop in another
+  // encoding: the whole task's first horizon in an encoding that orders interchangeable objects
+  // (causal, which also orders the holders of unary resources) gets this share of the time left;
+  // where it decides (the plan optimal for that horizon), that is the answer. Neighbourhoods
+  // hold executions fixed and so have neither ordering: on IPC match-cellar 1 they spent 47 s on
+  // what the whole task proves in 0.4 s. Not where that formula would be larger than
+  // `warm_start_max_assertions`. 0: none.
+  double proof_probe_share = 0.1;
   std::vector<std::pair<std::string, std::string>> z3_params;  // set on every solver (research)
   std::string dump_smt2;  // if set: write the formula of the last check there, assumptions asserted
   std::size_t threads = 0;  // for independent parts: 0 = one per core
