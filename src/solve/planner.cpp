@@ -114,16 +114,22 @@ std::optional<Stop> probe_whole_task(const ground::GroundTask& task, const Solve
     return std::nullopt;
   }
   if (!neighbourhoods_next && encoding->name == options.encoding) return std::nullopt;  // the horizon loop does it
-  // One copy of each action takes about 2.5 assertions a (condition, writer) pair (measured from
-  // 8.5 k assertions on 3 loops x 2 trains to 263 k on 8 x 8, and IPC match-cellar and
-  // turn-and-open): no probe where that is more than a warm start is given, as encoding alone
-  // would take seconds (6 s at 263 k) and the solver would start from nothing.
-  if (condition_writer_pairs(task) * 5 / 2 > options.warm_start_max_assertions) return std::nullopt;
+  // One copy of each action takes about 2.5 assertions a (condition, writer) pair, encoded at
+  // about 50 k a second (measured from 8.5 k assertions on 3 loops x 2 trains to 263 k on 8 x 8,
+  // and IPC match-cellar and turn-and-open). No probe where that is more than a warm start is
+  // given (the solver would start from nothing), nor where encoding would take more than a
+  // quarter of the probe's time: on 6 x 6 routes (112 k, 2 s of 5.4) it decided nothing and the
+  // neighbourhoods' lost time showed (2 of 3 seeds worse).
+  const double seconds = options.proof_probe_share * deadline.remaining();
+  const double assertions = 2.5 * static_cast<double>(condition_writer_pairs(task));
+  constexpr double kAssertionsPerSecond = 50'000;
+  if (assertions > static_cast<double>(options.warm_start_max_assertions) || assertions / kAssertionsPerSecond > seconds / 4) {
+    return std::nullopt;
+  }
   SolveOptions probe = options;
   probe.encoding = encoding->name;
   probe.anytime = false;
   probe.max_horizon = 1;  // the encoding's first horizon only
-  const double seconds = options.proof_probe_share * deadline.remaining();
   const Deadline until(deadline, deadline.elapsed() + seconds);
   observer.on_probe(encoding->name, seconds);
   // Its checks' own timeouts end it, not an interrupt of the context, which the neighbourhoods'

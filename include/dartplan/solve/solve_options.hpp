@@ -67,7 +67,7 @@ struct SolveOptions {
   // where it decides (the plan optimal for that horizon), that is the answer. Neighbourhoods
   // hold executions fixed and so have neither ordering: on IPC match-cellar 1 they spent 47 s on
   // what the whole task proves in 0.4 s. Not where that formula would be larger than
-  // `warm_start_max_assertions`. 0: none.
+  // `warm_start_max_assertions` or take more than a quarter of the share to encode. 0: none.
   double proof_probe_share = 0.1;
   std::vector<std::pair<std::string, std::string>> z3_params;  // set on every solver (research)
   std::string dump_smt2;  // if set: write the formula of the last check there, assumptions asserted
