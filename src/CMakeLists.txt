@@ -113,6 +113,7 @@ add_library(dartplan_solve
   solve/smt/makespan_bisection.cpp
   solve/smt/plan_extraction.cpp
   solve/smt/solver_session.cpp
+  solve/smt/whole_task_probe.cpp
   solve/smt/z3_parameters.cpp
   solve/solve_result.cpp
   solve/timed_plan.cpp
