@@ -35,6 +35,17 @@ std::vector<std::string> encoding_names() {
   return names;
 }
 
+const EncodingInfo* first_encoding_expressing(const ground::GroundTask& task,
+                                              const std::function<bool(const EncodingInfo&)>& wanted) {
+  std::vector<ground::TaskFeature> used;
+  for (const ground::FeatureUse& use : ground::task_features(task)) used.push_back(use.feature);
+  for (const EncodingInfo& info : registered_encodings()) {
+    if (!wanted(info)) continue;
+    if (std::all_of(used.begin(), used.end(), [&](ground::TaskFeature f) { return info.supports(f); })) return &info;
+  }
+  return nullptr;
+}
+
 void require_supported(const EncodingInfo& encoding, const ground::GroundTask& task) {
   std::string missing;
   for (const ground::FeatureUse& use : ground::task_features(task)) {

@@ -56,7 +56,7 @@ po::options_description solve_options() {
       "lns-share", po::value<double>()->default_value(defaults.lns_share),
       "share of the time left after the search for large-neighbourhood search, before the horizon loop (0: none; on 4 loops x 4 trains it took 546.6 to 415.5 in 40 s, where the horizon loop improved nothing)")(
       "proof-probe-share", po::value<double>()->default_value(defaults.proof_probe_share),
-      "share of the time left before large-neighbourhood search for the whole task's first horizon in the causal encoding, which orders interchangeable objects and the holders of unary resources (0: none; where it decides, that is the answer: IPC match-cellar 1 in 0.4 s, where the neighbourhoods took the whole minute)")(
+      "without --encoding: share of the time left, before large-neighbourhood search or another encoding's horizon loop, for the whole task's first horizon in the causal encoding, which orders interchangeable objects and the holders of unary resources (0: none; where it decides, that is the answer: IPC match-cellar 1 in 0.4 s, where the neighbourhoods took the whole minute)")(
       "bound-probe-share", po::value<double>()->default_value(defaults.bound_probe_share),
       "share of the time limit for the first check, at the lower bound (where the bound is loose, routes, proving so can cost more than finding a plan)")(
       "z3-param", po::value<std::vector<std::string>>()->composing(), "NAME=VALUE set on every Z3 solver (for experiments; repeatable)")(

@@ -11,17 +11,22 @@ namespace dartplan::solve {
 namespace {
 
 struct Column {
-  std::string name;
+  std::string name;     // as parts_taking names it
+  std::string heading;  // in the table
   std::vector<ground::FeatureSupport> features;
+
+  const ground::FeatureSupport* find(ground::TaskFeature feature) const {
+    const auto it = std::find_if(features.begin(), features.end(), [&](const ground::FeatureSupport& s) { return s.feature == feature; });
+    return it == features.end() ? nullptr : &*it;
+  }
 };
 
 // "yes", "yes (how)", "partly (how)" or "no".
 std::string cell(const Column& column, ground::TaskFeature feature) {
-  const auto it = std::find_if(column.features.begin(), column.features.end(),
-                               [&](const ground::FeatureSupport& s) { return s.feature == feature; });
-  if (it == column.features.end()) return "no";
-  const std::string word = it->partly ? "partly" : "yes";
-  return it->how.empty() ? word : word + " (" + it->how + ")";
+  const ground::FeatureSupport* support = column.find(feature);
+  if (support == nullptr) return "no";
+  const std::string word = support->partly ? "partly" : "yes";
+  return support->how.empty() ? word : word + " (" + support->how + ")";
 }
 
 std::string row(const std::vector<std::string>& cells) {
@@ -34,9 +39,9 @@ const std::vector<Column>& columns() {
   static const std::vector<Column> kColumns = [] {
     std::vector<Column> all;
     for (const encodings::EncodingInfo& info : encodings::registered_encodings()) {
-      all.push_back({info.name, info.capabilities.features});
+      all.push_back({info.name, info.name, info.capabilities.features});
     }
-    all.push_back({"search", search_features()});
+    all.push_back({"search", "search (first plans)", search_features()});
     return all;
   }();
   return kColumns;
@@ -47,9 +52,9 @@ const std::vector<Column>& columns() {
 std::string parts_taking(ground::TaskFeature feature) {
   std::string out;
   for (const Column& c : columns()) {
-    const std::string word = cell(c, feature);
-    if (word == "no") continue;
-    out += (out.empty() ? "" : ", ") + c.name + (word.rfind("partly", 0) == 0 ? " (partly)" : "");
+    const ground::FeatureSupport* support = c.find(feature);
+    if (support == nullptr) continue;
+    out += (out.empty() ? "" : ", ") + c.name + (support->partly ? " (partly)" : "");
   }
   return out.empty() ? "none" : out;
 }
@@ -59,7 +64,7 @@ std::string feature_table_markdown() {
   std::vector<std::string> rule{"---"};
   std::vector<std::string> compiled{ground::constructs_compiled_away()};
   for (const Column& c : columns()) {
-    header.push_back(c.name == "search" ? "search (first plans)" : c.name);
+    header.push_back(c.heading);
     rule.emplace_back("---");
     compiled.emplace_back("yes");
   }

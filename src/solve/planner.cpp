@@ -34,18 +34,6 @@ bool goal_holds_initially(const ground::GroundTask& task) {
   });
 }
 
-// The first registered encoding that expresses every construct of the task.
-std::optional<std::string> supporting_encoding(const ground::GroundTask& task) {
-  for (const encodings::EncodingInfo& info : encodings::registered_encodings()) {
-    try {
-      encodings::require_supported(info, task);
-      return info.name;
-    } catch (const encodings::UnsupportedTask&) {
-    }
-  }
-  return std::nullopt;
-}
-
 std::int64_t epsilon_in_units(const Rational& epsilon) {
   return std::max<std::int64_t>(1, to_units(epsilon, Rounding::kUp).value_or(1));
 }
@@ -159,9 +147,10 @@ SolveResult Planner::solve() {
       refused = error.what();
     }
     if (refused && options_.planner_picks_encoding) {
-      if (const std::optional<std::string> other = supporting_encoding(task_)) {
-        observer_.on_encoding_fallback(*other, *refused);
-        options_.encoding = *other;
+      if (const encodings::EncodingInfo* other =
+              encodings::first_encoding_expressing(task_, [](const encodings::EncodingInfo&) { return true; })) {
+        observer_.on_encoding_fallback(other->name, *refused);
+        options_.encoding = other->name;
         refused.reset();
       }
     }

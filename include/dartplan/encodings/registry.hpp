@@ -37,6 +37,11 @@ const std::vector<EncodingInfo>& registered_encodings();
 const EncodingInfo* find_encoding(std::string_view name);
 std::vector<std::string> encoding_names();
 
+// The first registered encoding (by name) that expresses every construct of the task and of
+// which `wanted` holds; nullptr if none.
+const EncodingInfo* first_encoding_expressing(const ground::GroundTask& task,
+                                              const std::function<bool(const EncodingInfo&)>& wanted);
+
 // Throws UnsupportedTask naming every construct of the task the encoding does not express,
 // where it is first used, and which encodings do.
 void require_supported(const EncodingInfo& encoding, const ground::GroundTask& task);

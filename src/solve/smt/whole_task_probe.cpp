@@ -8,20 +8,6 @@
 namespace dartplan::solve {
 namespace {
 
-// The first registered encoding that orders interchangeable objects, takes a warm start and
-// expresses the task; nullptr if none does.
-const encodings::EncodingInfo* ordering_encoding(const ground::GroundTask& task) {
-  for (const encodings::EncodingInfo& info : encodings::registered_encodings()) {
-    if (!info.capabilities.orders_interchangeable || !info.capabilities.warm_start) continue;
-    try {
-      encodings::require_supported(info, task);
-      return &info;
-    } catch (const encodings::UnsupportedTask&) {
-    }
-  }
-  return nullptr;
-}
-
 // How many (condition, writer) pairs the task has: every condition literal of every action
 // with each happening that adds or deletes its atom. The causal encoding's size grows with it
 // (each is a support to choose or a threat to order).
@@ -43,7 +29,10 @@ std::size_t condition_writer_pairs(const ground::GroundTask& task) {
 std::optional<Stop> probe_whole_task(const ground::GroundTask& task, const SolveOptions& options, bool neighbourhoods_next,
                                      z3::context& context, const Deadline& deadline, Incumbent& incumbent,
                                      SolveObserver& observer, const encodings::EncodingOptions& encoding_options) {
-  const encodings::EncodingInfo* encoding = ordering_encoding(task);
+  // An encoding that orders interchangeable objects and starts from the search's plan.
+  const encodings::EncodingInfo* encoding = encodings::first_encoding_expressing(task, [](const encodings::EncodingInfo& info) {
+    return info.capabilities.orders_interchangeable && info.capabilities.warm_start;
+  });
   if (!options.planner_picks_encoding || encoding == nullptr || options.proof_probe_share <= 0 || options.horizon) {
     return std::nullopt;
   }
