@@ -52,7 +52,7 @@ set_tests_properties(bench.ground PROPERTIES LABELS bench)
 
 add_executable(encoding_tests encodings/conformance_test.cpp encodings/feature_table_test.cpp
   encodings/timed_literals_test.cpp)
-target_link_libraries(encoding_tests PRIVATE dartplan_test_support dartplan_solve dartplan_options)
+target_link_libraries(encoding_tests PRIVATE dartplan_test_support dartplan_solve dartplan_railway dartplan_options)
 gtest_discover_tests(encoding_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(solve_tests solve/planner_test.cpp solve/lower_bound_test.cpp solve/sequential_search_test.cpp

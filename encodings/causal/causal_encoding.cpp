@@ -660,6 +660,29 @@ z3::expr CausalEncoding::horizon_literal() {
   return literal;
 }
 
+// One copy of each action takes about 2.5 assertions a (condition, writer) pair — every condition
+// literal of every action with each happening that adds or deletes its atom: a support to
+// choose or a threat to order — encoded at about 50 k a second (measured from 8.5 k assertions
+// on 3 loops x 2 trains to 263 k on 8 x 8, and IPC match-cellar and turn-and-open). With k
+// copies, each condition of each copy meets the writers' k copies.
+PredictedCost CausalEncoding::predicted_cost(std::size_t horizon) const {
+  double pairs = 0;
+  auto count = [&](const ground::Conjunction& c) {
+    for (const ground::Literal& l : c.literals) {
+      pairs += static_cast<double>(task_.atom_adders[l.atom].size() + task_.atom_deleters[l.atom].size());
+    }
+  };
+  for (const GroundAction& action : task_.actions) {
+    count(task_.happening(action.start).condition);
+    if (action.end != action.start) count(task_.happening(action.end).condition);
+    count(action.invariant);
+  }
+  const double copies = static_cast<double>(horizon);
+  const double assertions = 2.5 * pairs * copies * copies;
+  constexpr double kAssertionsPerSecond = 50'000;
+  return {assertions, assertions / kAssertionsPerSecond};
+}
+
 z3::expr CausalEncoding::at_most_actions(std::size_t n) const {
   z3::expr_vector used(context_);
   for (const Occurrence& o : occurrences_) {

@@ -67,6 +67,7 @@ class CausalEncoding : public CountedEncoding {
   const z3::expr& free_makespan() const override { return free_makespan_; }
   std::vector<ScheduledHappening> schedule(const z3::model& model) const override;
   z3::expr at_most_actions(std::size_t n) const override;
+  PredictedCost predicted_cost(std::size_t horizon) const override;
 
  private:
   using OccurrenceId = StrongId<struct CausalOccurrenceTag>;

@@ -252,6 +252,29 @@ void StepEncoding::separate(AtomId atom, const std::vector<Touch>& touches, cons
   }
 }
 
+PredictedCost StepEncoding::predicted_cost(std::size_t horizon) const {
+  // The occurrences of every step (as make_occurrences makes them) and their touches.
+  double occurrences = 0;
+  double touches = 0;
+  for (std::size_t k = 1; k <= horizon; ++k) {
+    for (const ground::HappeningId h : task_.happenings.ids()) {
+      if (task_.happening(h).layer + 1 > k || !durations_[task_.happening(h).action].usable) continue;
+      occurrences += 1;
+      touches += static_cast<double>(touches_by_happening_[h].size());
+    }
+    for (const TimedEvent& e : timed_events_) {
+      occurrences += 1;
+      touches += static_cast<double>(e.event.touches.size());
+    }
+  }
+  // About one assertion an occurrence and 5.8 a touch, encoded at about 150 k a second
+  // (parallel: routes 3 x 2 to 6 x 6, 111 k to 923 k assertions, IPC turn-and-open, depots,
+  // elevator, match-cellar, within 20%; the sequential encoding makes some 10% fewer).
+  const double assertions = occurrences + 5.8 * touches;
+  constexpr double kAssertionsPerSecond = 150'000;
+  return {assertions, assertions / kAssertionsPerSecond};
+}
+
 z3::expr StepEncoding::horizon_literal() {
   const z3::expr literal = new_bool("horizon_" + std::to_string(steps_));
   z3::expr_vector goal(context_);

@@ -44,6 +44,7 @@ class StepEncoding : public CountedEncoding {
   const z3::expr& makespan() const override { return makespan_; }
   std::vector<ScheduledHappening> schedule(const z3::model& model) const override;
   z3::expr at_most_actions(std::size_t n) const override;
+  PredictedCost predicted_cost(std::size_t horizon) const override;
 
  protected:
   struct Occurrence {

@@ -54,7 +54,7 @@ po::options_description solve_options() {
       "warm-start-max-assertions", ranged<std::size_t>("warm-start-max-assertions", 0, 1000000000)->default_value(defaults.warm_start_max_assertions),
       "no warm start from the search's plan above this formula size (propagating it took over a minute at 217 k assertions, 14 s at 94 k)")(
       "lns-share", po::value<double>()->default_value(defaults.lns_share),
-      "share of the time left after the search for large-neighbourhood search, before the horizon loop (0: none; on 4 loops x 4 trains it took 546.6 to 415.5 in 40 s, where the horizon loop improved nothing)")(
+      "share of the time left after the search for large-neighbourhood search, before the horizon loop (0: none; on 4 loops x 4 trains it took 546.6 to 415.5 in 40 s, where the horizon loop improved nothing); without --encoding, all of it where the loop's first horizon is predicted to take more than a quarter of the rest to encode (6 x 6 routes: 923 k assertions)")(
       "proof-probe-share", po::value<double>()->default_value(defaults.proof_probe_share),
       "without --encoding: share of the time left, before large-neighbourhood search or another encoding's horizon loop, for the whole task's first horizon in the causal encoding, which orders interchangeable objects and the holders of unary resources (0: none; where it decides, that is the answer: IPC match-cellar 1 in 0.4 s, where the neighbourhoods took the whole minute)")(
       "bound-probe-share", po::value<double>()->default_value(defaults.bound_probe_share),

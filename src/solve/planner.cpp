@@ -188,11 +188,18 @@ SolveResult Planner::solve() {
     if (auto decided = probe_whole_task(task_, options_, neighbourhoods, context, deadline, incumbent, observer_, encoding_options)) {
       return or_proof(*decided);
     }
+    HorizonLoop loop(task_, options_, context, deadline, incumbent, observer_, encoding_options);
     if (neighbourhoods) {
-      if (auto rejected = lns.run(deadline.elapsed() + options_.lns_share * deadline.remaining())) return or_proof(*rejected);
+      double until = deadline.elapsed() + options_.lns_share * deadline.remaining();
+      // Where the loop could not even encode its first horizon in a quarter of the time the
+      // neighbourhoods would leave it, they keep that time too (6 x 6 routes: 923 k assertions,
+      // 5.4 s of 11 s, 810 MB, and the first check timed out). Not with --encoding named.
+      if (options_.planner_picks_encoding && loop.first_horizon_cost().seconds > (deadline.limit() - until) / 4) {
+        until = deadline.limit();
+      }
+      if (auto rejected = lns.run(until)) return or_proof(*rejected);
     }
     if (auto proof = proven()) return finish(std::move(*proof));
-    HorizonLoop loop(task_, options_, context, deadline, incumbent, observer_, encoding_options);
     return or_proof(loop.run());
   } catch (const z3::exception& error) {
     // Z3 out of memory (past --memory-limit) is the memory limit, not a failure.

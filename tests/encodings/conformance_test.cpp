@@ -17,6 +17,7 @@
 #include "dartplan/ground/task_features.hpp"
 #include "dartplan/solve/sequential_search.hpp"
 #include "support/pddl_fixtures.hpp"
+#include "support/random_routes.hpp"
 #include "support/solving.hpp"
 #include "support/temporal_fixtures.hpp"
 
@@ -245,6 +246,28 @@ TEST_P(EveryEncoding, TakesAPlanAsItsModelWhereItDeclaresWarmStarts) {
   for (const solve::TimedStep& step : plan.steps) expected.push_back(step.start);
   std::sort(starts.begin(), starts.end());
   EXPECT_EQ(starts, expected);
+}
+
+// What the planner reads before encoding (whether a horizon is worth starting): the predicted
+// formula is the encoded one within a factor of two, on random routes through passing loops, at
+// the horizon the encoding would start with for a goal ten layers away.
+TEST_P(EveryEncoding, PredictsTheSizeOfAHorizonWithinAFactorOfTwo) {
+  const pddl::Domain railway = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  for (const std::uint64_t seed : {4, 7}) {
+    const pddl::Problem problem = pddl::parse_problem_text(railway, random_route_problem(seed));
+    const ground::GroundTask task = ground::simplify(ground::ground(railway, problem));
+    z3::context context;
+    z3::solver solver(context);
+    const auto encoding = encodings::make_encoding(GetParam(), task, context, solver, {});
+    const std::size_t horizon = encoding->first_horizon(10);
+    const double predicted = encoding->predicted_cost(horizon).assertions;
+    while (encoding->steps() < horizon) encoding->add_step();
+    (void)encoding->horizon_literal();
+    const double actual = static_cast<double>(encoding->size().assertions);
+    EXPECT_GT(predicted, actual / 2) << "seed " << seed;
+    EXPECT_LT(predicted, actual * 2) << "seed " << seed;
+    EXPECT_GT(encoding->predicted_cost(horizon).seconds, 0.0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Conformance, EveryEncoding, ::testing::ValuesIn(names()),

@@ -81,6 +81,14 @@ struct EncodingSize {
   EncodingSize& operator+=(const EncodingSize& other);
 };
 
+// What encoding a horizon is expected to cost before it is encoded: the formula's assertions
+// and the seconds to build them (each encoding's own measured rates; a guide for whether to
+// start, not a limit).
+struct PredictedCost {
+  double assertions = 0;
+  double seconds = 0;
+};
+
 class Encoding {
  public:
   virtual ~Encoding() = default;
@@ -114,6 +122,8 @@ class Encoding {
   // A constraint: at most `n` actions are started (or happen, if instantaneous) in the plan.
   virtual z3::expr at_most_actions(std::size_t n) const = 0;
   virtual EncodingSize size() const = 0;
+  // The cost of encoding every horizon up to `horizon` from nothing.
+  virtual PredictedCost predicted_cost(std::size_t horizon) const = 0;
 };
 
 }  // namespace dartplan::encodings

@@ -20,14 +20,6 @@ HorizonLoop::HorizonLoop(const ground::GroundTask& task, const SolveOptions& opt
   }
   encoding_ = encodings::make_encoding(options.encoding, task, context, session_.solver(), encoding_options_);
   bisection_ = std::make_unique<MakespanBisection>(task, session_, *encoding_, incumbent, observer, deadline);
-  if (!encoding_options_.interchangeable.empty()) {
-    std::vector<std::vector<std::string>> names;
-    for (const auto& members : encoding_options_.interchangeable) {
-      names.emplace_back();
-      for (const pddl::ObjectId o : members) names.back().push_back(task.problem->objects[o.index()].name);
-    }
-    observer_.on_interchangeable(names);
-  }
 }
 
 std::vector<encodings::PlannedAction> HorizonLoop::in_first_use_order(std::vector<encodings::PlannedAction> plan) const {
@@ -56,8 +48,22 @@ std::size_t HorizonLoop::goal_layer() const {
   return first;
 }
 
+std::size_t HorizonLoop::first_horizon() const {
+  return options_.horizon ? *options_.horizon : encoding_->first_horizon(goal_layer());
+}
+
+encodings::PredictedCost HorizonLoop::first_horizon_cost() const { return encoding_->predicted_cost(first_horizon()); }
+
 Stop HorizonLoop::run() {
-  first_ = options_.horizon ? *options_.horizon : encoding_->first_horizon(goal_layer());
+  if (!encoding_options_.interchangeable.empty()) {
+    std::vector<std::vector<std::string>> names;
+    for (const auto& members : encoding_options_.interchangeable) {
+      names.emplace_back();
+      for (const pddl::ObjectId o : members) names.back().push_back(task_.problem->objects[o.index()].name);
+    }
+    observer_.on_interchangeable(names);
+  }
+  first_ = first_horizon();
   observer_.on_start(incumbent_.lower_bound(), first_);
   while (encoding_->steps() < first_) {
     if (deadline_.passed()) return stopped();

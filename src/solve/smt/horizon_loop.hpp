@@ -30,10 +30,13 @@ class HorizonLoop {
               const Deadline& deadline, Incumbent& incumbent, SolveObserver& observer,
               const encodings::EncodingOptions& encoding_options);
   Stop run();
+  // What encoding its first horizon is predicted to cost (before run() encodes it).
+  encodings::PredictedCost first_horizon_cost() const;
 
  private:
   // The relaxed layer of the goal: step encodings need at least that many steps.
   std::size_t goal_layer() const;
+  std::size_t first_horizon() const;
   // One horizon: the warm start, the lower-bound probe, a plan below the best one, bisection.
   // nullopt: go on with the next horizon.
   std::optional<Stop> solve_horizon();
