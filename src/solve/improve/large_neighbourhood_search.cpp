@@ -225,13 +225,18 @@ LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::se
       return unknown(session);
     }
   }
-  // Bisection between what the freed part cannot beat (the lower bound where it ends last) and
-  // its end now: the first check asks for any improvement.
+  // Down from its end now towards what the freed part cannot beat (the lower bound where it
+  // ends last): the first check asks for a step of 1/64 of that gap, each plan found doubles
+  // the step, and the first step without one is bisected. Asking for any improvement first
+  // gave plans an ε better, call after call (830.149, 830.148, ... on a 6 x 6 route), each
+  // followed by a midpoint that timed out.
   std::int64_t low = freed_end == plan.makespan ? std::max(fixed_end, incumbent_.lower_bound().value_or(0)) : 0;
   std::int64_t best = freed_end;
+  std::int64_t stride = std::max<std::int64_t>(1, (best - low) / 64);
+  bool galloping = true;
   Result result = Result::kNoBetter;
-  for (bool first = true; low < best; first = false) {
-    const std::int64_t ask = first ? best - 1 : low + (best - 1 - low) / 2;
+  while (low < best) {
+    const std::int64_t ask = galloping ? std::max(low, best - stride) : low + (best - 1 - low) / 2;
     z3::expr_vector assumptions(context_);
     assumptions.push_back(horizon);
     assumptions.push_back(keep);
@@ -242,8 +247,9 @@ LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::se
     observer_.on_neighbourhood(what, ask, session.describe(r), deadline_.elapsed());
     if (r == z3::unknown) return result == Result::kImproved ? result : unknown(session);
     if (r == z3::unsat) {
-      if (first) return result;
+      if (result == Result::kNoBetter) return result;  // nothing a step better in it
       low = ask + 1;
+      galloping = false;
       continue;
     }
     TimedPlan better = extract_plan(task_, session.solver().get_model(), *encoding);
@@ -256,7 +262,8 @@ LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::improve(const std::se
     rejected = adopt(std::move(better), what, SeedSource::kNeighbourhoodSolver);
     if (rejected) return result;
     result = Result::kImproved;
-    best = std::min(best - 1, end);
+    best = std::min(ask, end);
+    stride *= 2;
   }
   return result;
 }
