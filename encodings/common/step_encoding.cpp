@@ -253,19 +253,21 @@ void StepEncoding::separate(AtomId atom, const std::vector<Touch>& touches, cons
 }
 
 PredictedCost StepEncoding::predicted_cost(std::size_t horizon) const {
-  // The occurrences of every step (as make_occurrences makes them) and their touches.
+  // The occurrences of every step (as make_occurrences makes them: happening h at the steps
+  // after its relaxed layer) and their touches; the timed events at every step.
   double occurrences = 0;
   double touches = 0;
-  for (std::size_t k = 1; k <= horizon; ++k) {
-    for (const ground::HappeningId h : task_.happenings.ids()) {
-      if (task_.happening(h).layer + 1 > k || !durations_[task_.happening(h).action].usable) continue;
-      occurrences += 1;
-      touches += static_cast<double>(touches_by_happening_[h].size());
-    }
-    for (const TimedEvent& e : timed_events_) {
-      occurrences += 1;
-      touches += static_cast<double>(e.event.touches.size());
-    }
+  const double steps = static_cast<double>(horizon);
+  for (const ground::HappeningId h : task_.happenings.ids()) {
+    const ground::Happening& happening = task_.happening(h);
+    if (happening.layer >= horizon || !durations_[happening.action].usable) continue;
+    const double at = steps - static_cast<double>(happening.layer);
+    occurrences += at;
+    touches += at * static_cast<double>(touches_by_happening_[h].size());
+  }
+  for (const TimedEvent& e : timed_events_) {
+    occurrences += steps;
+    touches += steps * static_cast<double>(e.event.touches.size());
   }
   // About one assertion an occurrence and 5.8 a touch, encoded at about 150 k a second
   // (parallel: routes 3 x 2 to 6 x 6, 111 k to 923 k assertions, IPC turn-and-open, depots,

@@ -115,15 +115,15 @@ std::string LargeNeighbourhoodSearch::describe(const std::vector<std::size_t>& g
 
 std::optional<Stop> LargeNeighbourhoodSearch::run(double until) {
   // A size starts with calls of 2 s; a call that times out doubles them (up to 16 s, then the
-  // size shrinks); a neighbourhood that holds nothing better is not tried again for this
-  // incumbent, and two of them in a row make the neighbourhoods bigger.
+  // size shrinks); a neighbourhood that holds nothing a step better (improve()'s first ask) is
+  // not tried again for this incumbent, and two of them in a row make the neighbourhoods bigger.
   constexpr double kFirstCallSeconds = 2;
   constexpr double kMaxCallSeconds = 16;
   const std::size_t groups = neighbourhoods_.groups();
   std::vector<double> call_seconds(groups + 1, kFirstCallSeconds);
   std::size_t size = 1;
   std::size_t no_better = 0;
-  std::set<std::set<std::size_t>> tabu;  // holding nothing better than the incumbent
+  std::set<std::set<std::size_t>> tabu;  // holding nothing a step better than the incumbent
   // Cheap repairs first and between Z3 calls, for as long as they keep finding better.
   constexpr std::size_t kFirstStall = 200;
   constexpr std::size_t kLaterStall = 30;
@@ -148,7 +148,7 @@ std::optional<Stop> LargeNeighbourhoodSearch::run(double until) {
       if (tabu.count(candidate) == 0) neighbourhood = std::move(candidate);
     }
     if (!neighbourhood) {
-      if (size == groups) break;  // every neighbourhood of every size holds nothing better
+      if (size == groups) break;  // no neighbourhood of any size holds a step better
       ++size;
       continue;
     }

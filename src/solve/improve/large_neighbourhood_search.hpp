@@ -7,8 +7,8 @@
 // at the same makespan, the sum of the groups' finishing times; and Z3 (the rest as fixed
 // executions, constants in the formula, so it is small), asked under a short limit per call for
 // a plan of the freed part that lowers the makespan or ends earlier. Every plan kept is
-// validated. The Z3 neighbourhood grows when calls prove there is nothing better in it and
-// shrinks when they time out.
+// validated. The Z3 neighbourhood grows when calls prove there is nothing a step better in it
+// (1/64 of the gap to the bound) and shrinks when they time out.
 
 #include <z3++.h>
 
