@@ -38,6 +38,9 @@ struct Positions {
   std::vector<AtomId> atoms;
   std::vector<Move> moves;
   std::optional<AtomId> initial;
+  // The moves (indices) leaving and entering each position: a scan of every move per position
+  // visited was nine tenths of this bound on the paper suite's 74-train networks (5 s).
+  std::map<AtomId, std::vector<std::size_t>> leaving, entering;
 };
 
 std::optional<Positions> positions(const ground::GroundTask& task, const IdVector<AtomId, Writers>& writers,
@@ -75,13 +78,15 @@ std::optional<Positions> positions(const ground::GroundTask& task, const IdVecto
       }
     }
     if (found.size() != 1) return std::nullopt;  // two positions at once
+    out.leaving[found.front().from].push_back(out.moves.size());
+    out.entering[found.front().to].push_back(out.moves.size());
     out.moves.push_back(found.front());
   }
   return out;
 }
 
 // Whether `goal` can be reached from the initial position without the moves `banned` marks.
-bool reachable_without(const Positions& p, AtomId goal, const std::set<ActionId>& banned) {
+bool reachable_without(const Positions& p, AtomId goal, const IdVector<ActionId, bool>& banned) {
   if (!p.initial) return false;
   std::set<AtomId> seen{*p.initial};
   std::vector<AtomId> stack{*p.initial};
@@ -89,8 +94,11 @@ bool reachable_without(const Positions& p, AtomId goal, const std::set<ActionId>
     const AtomId at = stack.back();
     stack.pop_back();
     if (at == goal) return true;
-    for (const Move& m : p.moves) {
-      if (m.from == at && banned.count(m.action) == 0U && seen.insert(m.to).second) stack.push_back(m.to);
+    const auto leaving = p.leaving.find(at);
+    if (leaving == p.leaving.end()) continue;
+    for (const std::size_t i : leaving->second) {
+      const Move& m = p.moves[i];
+      if (!banned[m.action] && seen.insert(m.to).second) stack.push_back(m.to);
     }
   }
   return false;
@@ -107,8 +115,10 @@ std::map<AtomId, std::int64_t> time_to(const Positions& p, AtomId goal, std::int
     const auto [t, at] = queue.top();
     queue.pop();
     if (out[at] != t) continue;
-    for (const Move& m : p.moves) {
-      if (m.to != at) continue;
+    const auto entering = p.entering.find(at);
+    if (entering == p.entering.end()) continue;
+    for (const std::size_t i : entering->second) {
+      const Move& m = p.moves[i];
       const std::int64_t before = t + epsilon + m.delay;
       const auto it = out.find(m.from);
       if (it == out.end() || before < it->second) {
@@ -130,20 +140,20 @@ struct Job {
 
 // The one-machine bound of jobs run one at a time, an ε apart: for the jobs released no earlier
 // than one job's release and with tails no shorter than another's, that release, their
-// processing and gaps, and that tail.
-std::int64_t one_machine_bound(const std::vector<Job>& jobs, std::int64_t epsilon) {
+// processing and gaps, and that tail. Taken by tail, longest first, the jobs released late
+// enough give every such set as a prefix (ties included at the last of them; a prefix that
+// splits a tie is a smaller set, whose bound is no larger): O(J²), not J³.
+std::int64_t one_machine_bound(std::vector<Job> jobs, std::int64_t epsilon) {
+  std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.tail > b.tail; });
   std::int64_t best = 0;
   for (const Job& a : jobs) {
-    for (const Job& b : jobs) {
-      std::int64_t work = 0;
-      std::int64_t count = 0;
-      for (const Job& j : jobs) {
-        if (j.release >= a.release && j.tail >= b.tail) {
-          work += j.processing;
-          ++count;
-        }
-      }
-      if (count > 0) best = std::max(best, a.release + work + (count - 1) * epsilon + b.tail);
+    std::int64_t work = 0;
+    std::int64_t count = 0;
+    for (const Job& j : jobs) {
+      if (j.release < a.release) continue;
+      work += j.processing;
+      ++count;
+      best = std::max(best, a.release + work + (count - 1) * epsilon + j.tail);
     }
   }
   return best;
@@ -184,8 +194,14 @@ std::optional<ResourceBound> resource_lower_bound(const ground::GroundTask& task
   for (const AtomId a : task.initial_atoms) initially[a] = true;
   std::uint64_t work = 0;
   std::optional<ResourceBound> best;
+  IdVector<ActionId, bool> holding(task.actions.size(), false);
+  std::vector<ActionId> previous_holders;
   for (const UnaryResource& resource : resources) {
-    const std::set<ActionId> holding(resource.holders.begin(), resource.holders.end());
+    // The resource's holders, marked for this resource only (a set's lookups per move of every
+    // object were most of what was left of this bound).
+    for (const ActionId a : previous_holders) holding[a] = false;
+    for (const ActionId a : resource.holders) holding[a] = true;
+    previous_holders = resource.holders;
     std::vector<Job> jobs;
     std::set<ActionId> claimed;
     std::set<AtomId> positioned;  // goal atoms with a job as an object's position
@@ -195,9 +211,10 @@ std::optional<ResourceBound> resource_lower_bound(const ground::GroundTask& task
       if (work > budget) return best;
       Job job;
       for (const Move& m : t.positions.moves) {
-        if (holding.count(m.action) != 0U) job.holders.insert(m.action);
+        if (holding[m.action]) job.holders.insert(m.action);
       }
-      if (job.holders.empty() || reachable_without(t.positions, t.goal, job.holders)) continue;
+      // Banning every holder is banning this object's: the others are not its moves.
+      if (job.holders.empty() || reachable_without(t.positions, t.goal, holding)) continue;
       for (const Move& m : t.positions.moves) {
         if (job.holders.count(m.action) == 0U) continue;
         const ground::GroundAction& action = task.action(m.action);
@@ -221,7 +238,7 @@ std::optional<ResourceBound> resource_lower_bound(const ground::GroundTask& task
       if (!l.positive || initially[l.atom] || w.irregular || w.adders.empty() || positioned.count(l.atom) != 0U) continue;
       Job job;
       for (const HappeningId h : w.adders) job.holders.insert(task.happening(h).action);
-      if (!std::all_of(job.holders.begin(), job.holders.end(), [&](ActionId a) { return holding.count(a) != 0U; })) continue;
+      if (!std::all_of(job.holders.begin(), job.holders.end(), [&](ActionId a) { return holding[a]; })) continue;
       job.tail = 0;
       for (const ActionId a : job.holders) {
         job.release = std::min(job.release, earliest[task.action(a).start]);
@@ -235,8 +252,9 @@ std::optional<ResourceBound> resource_lower_bound(const ground::GroundTask& task
     }
     // A holder that moves two objects at once could serve two jobs: their work is not additive.
     if (shared || jobs.size() < 2) continue;
-    const std::int64_t bound = one_machine_bound(jobs, epsilon_units);
-    if (!best || bound > best->makespan) best = ResourceBound{bound, resource.atoms, jobs.size()};
+    const std::size_t count = jobs.size();
+    const std::int64_t bound = one_machine_bound(std::move(jobs), epsilon_units);
+    if (!best || bound > best->makespan) best = ResourceBound{bound, resource.atoms, count};
   }
   return best;
 }
