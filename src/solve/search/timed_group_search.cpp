@@ -36,6 +36,7 @@ class PathOverlay {
     journal_.push_back({Entry::kNeed, atom.index()});
   }
   void add_write(AtomId atom, AtomWrite write) {
+    last_writes_known_ = false;
     std::vector<AtomWrite>& writes = by_atom_[atom.index()].writes;
     if (writes.empty()) written_.push_back(atom);
     writes.push_back(write);
@@ -55,6 +56,7 @@ class PathOverlay {
     for (auto& [action, list] : executions_) list.clear();
     journal_.clear();
     written_.clear();
+    last_writes_known_ = false;
   }
   // Everything added since `mark()` taken away again: a child's action tried on its parent's
   // path without building the path's overlay anew.
@@ -66,6 +68,7 @@ class PathOverlay {
         case Entry::kExecution: executions_[e.key].pop_back(); break;
         case Entry::kNeed: by_atom_[e.key].needs.pop_back(); break;
         case Entry::kWrite: {
+          last_writes_known_ = false;
           std::vector<AtomWrite>& writes = by_atom_[e.key].writes;
           writes.pop_back();
           if (writes.empty()) written_.pop_back();  // the last atom written first (journal order)
@@ -84,17 +87,19 @@ class PathOverlay {
     const auto it = executions_.find(id.index());
     return it == executions_.end() ? nullptr : &it->second;
   }
-  // The atoms the path writes, with its last write of each (by time), by atom.
-  std::vector<std::pair<AtomId, AtomWrite>> last_writes() const {
-    std::vector<std::pair<AtomId, AtomWrite>> out;
-    out.reserve(written_.size());
+  // The atoms the path writes, with its last write of each (by time), by atom. Kept until the
+  // next write or rollback: a child's key and its heuristic's state both read it.
+  const std::vector<std::pair<AtomId, AtomWrite>>& last_writes() const {
+    if (last_writes_known_) return last_writes_;
+    last_writes_.clear();
     for (const AtomId atom : written_) {
       const std::vector<AtomWrite>& writes = by_atom_.at(atom.index()).writes;
       const auto last = std::max_element(writes.begin(), writes.end(), [](const AtomWrite& a, const AtomWrite& b) { return a.time < b.time; });
-      out.emplace_back(atom, *last);
+      last_writes_.emplace_back(atom, *last);
     }
-    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    return out;
+    std::sort(last_writes_.begin(), last_writes_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    last_writes_known_ = true;
+    return last_writes_;
   }
   // The atoms the path makes true at some time from x on (a match lit, to burn out later).
   std::vector<AtomId> true_from(std::int64_t x) const {
@@ -121,6 +126,8 @@ class PathOverlay {
   std::unordered_map<std::size_t, std::vector<std::pair<std::int64_t, std::int64_t>>> executions_;
   std::vector<Entry> journal_;
   std::vector<AtomId> written_;  // the atoms with writes, in the order of their first
+  mutable std::vector<std::pair<AtomId, AtomWrite>> last_writes_;
+  mutable bool last_writes_known_ = false;
 };
 
 // The timeline and the path together.
@@ -492,11 +499,6 @@ std::vector<PlacedAction> path_to(const std::vector<Node>& nodes, std::size_t n)
   return out;
 }
 
-void build_overlay(const Timeline& base, const std::vector<PlacedAction>& path, PathOverlay& overlay) {
-  overlay.clear();
-  for (const PlacedAction& p : path) emit_execution(base.task(), base.shape(p.action), base.all_touches(), p.action, p.start, overlay);
-}
-
 // The atoms the timeline makes true at some time from x on, for any x: those true for good once,
 // the others by the last state they are true in, latest first (on a busy line most of the
 // timeline lies before x, and a scan of every atom per node was a tenth of the weave).
@@ -567,6 +569,8 @@ class GroupSearch {
     nodes_.clear();
     best_.clear();
     open_ = {};
+    overlay_.clear();
+    on_overlay_.clear();
     every_successor_ = true;
     return run_once(not_before, owed, limits);
   }
@@ -580,6 +584,7 @@ class GroupSearch {
       const std::size_t n = std::get<2>(open_.top());
       open_.pop();
       if ((expanded & 15U) == 0 && out_of_limits(limits)) return std::nullopt;
+      if (limits.expanded != nullptr) ++*limits.expanded;
       if (std::optional<std::vector<PlacedAction>> done = expand(n)) return done;
     }
     return std::nullopt;
@@ -587,11 +592,10 @@ class GroupSearch {
 
   // Expands node n; its path if it reaches the goal with nothing owed.
   std::optional<std::vector<PlacedAction>> expand(std::size_t n) {
-    const std::vector<PlacedAction> path = path_to(nodes_, n);
+    move_overlay_to(n);
     PathOverlay& overlay = overlay_;
-    build_overlay(timeline_, path, overlay);
     const View view(timeline_, overlay);
-    if (nodes_[n].obligations.empty() && goal_reached(view, goal_.front().literals)) return path;
+    if (nodes_[n].obligations.empty() && goal_reached(view, goal_.front().literals)) return path_to(nodes_, n);
     const State state = estimate(overlay, nodes_[n].start);
     IdVector<MacroId, bool> helpful;
     const std::optional<std::uint64_t> count =
@@ -702,6 +706,27 @@ class GroupSearch {
     return list;
   }
 
+  // Brings overlay_ to node n's path. What it holds of the path before stays (best-first search
+  // mostly goes on from a child of the node it expanded last): only the rest is taken back and
+  // the new part added, in path order, so the overlay is the one a build from scratch makes (on
+  // paths of 300 actions, the builds were a tenth of the weave).
+  void move_overlay_to(std::size_t n) {
+    std::vector<std::size_t> chain;  // n's path, the root's child first
+    for (std::optional<std::size_t> at = n; at && nodes_[*at].parent; at = nodes_[*at].parent) chain.push_back(*at);
+    std::reverse(chain.begin(), chain.end());
+    std::size_t common = 0;
+    while (common < chain.size() && common < on_overlay_.size() && on_overlay_[common].node == chain[common]) ++common;
+    if (common < on_overlay_.size()) {
+      overlay_.rollback(on_overlay_[common].mark);
+      on_overlay_.resize(common);
+    }
+    for (std::size_t i = common; i < chain.size(); ++i) {
+      on_overlay_.push_back({chain[i], overlay_.mark()});
+      const Node& node = nodes_[chain[i]];
+      emit_execution(timeline_.task(), timeline_.shape(node.action), timeline_.all_touches(), node.action, node.start, overlay_);
+    }
+  }
+
   // `overlay` is node n's path's: the child's action is added to it for a while.
   void add_child(std::size_t n, PathOverlay& overlay, ActionId id, Fit fit, std::uint64_t parent_count) {
     const std::int64_t finish = std::max(nodes_[n].finish, fit.start + timeline_.shape(id).duration);
@@ -754,6 +779,11 @@ class GroupSearch {
   const TrueLater true_later_;
   std::vector<Node> nodes_;
   PathOverlay overlay_;  // the path of the node being expanded
+  struct OnOverlay {
+    std::size_t node;
+    std::size_t mark;  // the overlay's mark before the node's action
+  };
+  std::vector<OnOverlay> on_overlay_;  // the nodes whose actions overlay_ holds, in path order
   bool every_successor_ = false;
   // By own state and obligations: the earliest start a node had them with (a later one is
   // dominated: it could have waited).
