@@ -87,6 +87,39 @@ TimedGroupLimits group_limits_of(const InterleaveLimits& limits) {
 // that get through from a later start do so within a few hundred).
 constexpr std::size_t kLaterExpansions = 500;
 
+// Shares the clock among the groups still to place where their expansions would not fit in it
+// (the paper suite's 69-train p61: a third of the groups spend a first try of 3000 expansions
+// failing to weave in, and the cap struck with 8 groups left): a group's tries from the start
+// get at most half of its share of the time left, counted in expansions at the rate of this
+// plan's so far; the tries from later starts keep theirs (bisecting them finds where the group
+// fits at all). Where the time is ample nothing changes, and the plans do not depend on the
+// clock.
+class GroupPacer {
+ public:
+  // From now on, with `expanded` counting every try's expansions and the time the limits
+  // give less what has passed since `since`.
+  GroupPacer(const InterleaveLimits& limits, std::chrono::steady_clock::time_point since, const std::size_t& expanded)
+      : enabled_(limits.share_the_clock), started_(std::chrono::steady_clock::now()),
+        seconds_(limits.seconds - std::chrono::duration<double>(started_ - since).count()), expanded_(expanded) {}
+
+  // The expansions of a first try of one of `groups_left`, at most `cap`.
+  std::size_t first_try(std::size_t cap, std::size_t groups_left) const {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    if (!enabled_ || expanded_ == 0 || elapsed <= 0 || groups_left == 0) return cap;
+    constexpr double kFirstTryShare = 0.5;
+    const double affordable = kFirstTryShare * std::max(0.0, seconds_ - elapsed) / static_cast<double>(groups_left) *
+                              (static_cast<double>(expanded_) / elapsed);
+    if (affordable >= static_cast<double>(cap)) return cap;
+    return std::min(cap, std::max(kLaterExpansions, static_cast<std::size_t>(affordable)));
+  }
+
+ private:
+  bool enabled_;
+  std::chrono::steady_clock::time_point started_;
+  double seconds_;
+  const std::size_t& expanded_;
+};
+
 }  // namespace
 
 std::optional<std::vector<SequentialPlan>> solo_plans(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
@@ -110,8 +143,11 @@ std::optional<std::vector<SequentialPlan>> solo_plans(const ground::GroundTask& 
 std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
                                        const std::vector<TimedStep>& kept, const std::vector<std::size_t>& replan,
                                        std::int64_t epsilon_units, const InterleaveLimits& limits) {
+  const auto started = std::chrono::steady_clock::now();
   const std::set<pddl::ObjectId> group_objects = objects_of(groups);
-  const TimedGroupLimits group_limits = group_limits_of(limits);
+  std::size_t expanded = 0;
+  TimedGroupLimits group_limits = group_limits_of(limits);
+  group_limits.expanded = &expanded;
   TimedGroupLimits helpful = group_limits;
   helpful.helpful_only = true;
   TimedGroupLimits later = helpful;
@@ -124,11 +160,16 @@ std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std
   }
   const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
   std::vector<std::int64_t> ends;  // when each group placed here finishes, in order
-  for (const std::size_t g : replan) {
-    const ObjectGroup& group = groups[g];
+  const GroupPacer pacer(limits, started, expanded);  // after setting up the timeline
+  for (std::size_t placed = 0; placed < replan.size(); ++placed) {
+    const ObjectGroup& group = groups[replan[placed]];
     GroupActions actions(task, group, group_objects, durations);
+    TimedGroupLimits first = helpful;
+    first.max_expansions = pacer.first_try(helpful.max_expansions, replan.size() - placed);
+    TimedGroupLimits every = group_limits;
+    every.max_expansions = first.max_expansions;
     // Woven in from the start with helpful actions, which fail fast where the group cannot.
-    std::optional<std::vector<PlacedAction>> path = actions.plan(timeline, 0, helpful);
+    std::optional<std::vector<PlacedAction>> path = actions.plan(timeline, 0, first);
     // Else from the end of a group placed before (a train that cannot cross the opposing
     // ones waits until they are through): the earliest such end that works, by bisection
     // (a later start has less in its way).
@@ -153,7 +194,7 @@ std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std
     }
     // Else with every successor from the start (a fuse mended while a match burns), or after
     // everything.
-    if (!path) path = actions.plan(timeline, 0, group_limits);
+    if (!path) path = actions.plan(timeline, 0, every);
     if (!path) path = actions.plan(timeline, timeline.end() + epsilon_units, group_limits);
     if (!path) return std::nullopt;
     std::int64_t end = 0;

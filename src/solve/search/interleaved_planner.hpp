@@ -28,6 +28,9 @@ struct InterleaveLimits {
   std::size_t max_expansions_per_group = 20'000;
   const std::atomic<bool>* interrupted = nullptr;
   bool* cut_short = nullptr;  // set when the cap struck
+  // Share the cap among the groups where their expansions would not fit in it (a first plan:
+  // a plan whose last groups are cut short is worse than any plan); see GroupPacer.
+  bool share_the_clock = false;
 };
 
 // The groups planned in this order; nullopt if one of them finds no plan within the limits

@@ -145,7 +145,7 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
     const bool whole = order.size() == 1 && !order.front().object;
     const std::size_t expansions = kExpansionsPerGroup * (whole ? scale * std::max<std::size_t>(1, order.front().goals.size()) : 1);
     std::optional<TimedPlan> plan =
-        search::interleaved_plan(task, order, epsilon_units, {left(), expansions, limits.interrupted, limits.cut_short});
+        search::interleaved_plan(task, order, epsilon_units, {left(), expansions, limits.interrupted, limits.cut_short, true});
     if (plan && (!best || plan->makespan < best->makespan)) {
       best = std::move(plan);
       return !better || better(*best);

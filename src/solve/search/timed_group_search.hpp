@@ -34,6 +34,7 @@ struct TimedGroupLimits {
   const std::atomic<bool>* interrupted = nullptr;
   bool* cut_short = nullptr;
   bool helpful_only = false;  // no second round with every successor
+  std::size_t* expanded = nullptr;  // if given, counts the expansions made
 };
 
 // The group's actions with their start times, in order; nullopt if none found within the
