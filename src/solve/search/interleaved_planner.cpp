@@ -43,17 +43,23 @@ std::set<pddl::ObjectId> objects_of(const std::vector<ObjectGroup>& groups) {
 }
 
 // What one group plans with: its own actions (about its object) and the shared ones (about no
-// group's object: turnouts, rescue engines), with the heuristics over them.
+// group's object) whose objects all appear in its own actions (turnouts at the points a train
+// can reach; a rescue engine, for the train it can be attached to), with the heuristics over
+// them. A shared action about an object none of the group's own actions mentions (another
+// train's rescue engine) is left to the groups it serves: on the paper suite's disrupted
+// networks such engines' drives were 2000-6000 of a train's 3000-7000 actions, each heuristic
+// call exploring them.
 class GroupActions {
  public:
   GroupActions(const ground::GroundTask& task, const ObjectGroup& group, const std::set<pddl::ObjectId>& group_objects,
                const IdVector<ground::ActionId, ground::UnitDuration>& durations)
-      : task_(task), group_(group),
+      : task_(task), group_(group), mentioned_(mentioned_by_own(task)),
         macros_(task,
                 [&](ground::ActionId a) {
                   const std::vector<pddl::ObjectId>& args = task.action(a).args;
-                  return own(a) ||
-                         std::none_of(args.begin(), args.end(), [&](pddl::ObjectId o) { return group_objects.count(o) != 0; });
+                  return own(a) || std::all_of(args.begin(), args.end(), [&](pddl::ObjectId o) {
+                           return group_objects.count(o) == 0 && mentioned_[o.index()];
+                         });
                 },
                 durations),
         heuristic_(macros_), remaining_(macros_) {}
@@ -69,9 +75,19 @@ class GroupActions {
     const std::vector<pddl::ObjectId>& args = task_.action(a).args;
     return !group_.object || std::find(args.begin(), args.end(), *group_.object) != args.end();
   }
+  // By object index: whether one of the group's own actions has it as an argument.
+  std::vector<bool> mentioned_by_own(const ground::GroundTask& task) const {
+    std::vector<bool> out(task.problem->objects.size(), false);
+    for (const ground::ActionId a : task.actions.ids()) {
+      if (!own(a)) continue;
+      for (const pddl::ObjectId o : task.action(a).args) out[o.index()] = true;
+    }
+    return out;
+  }
 
   const ground::GroundTask& task_;
   const ObjectGroup& group_;
+  const std::vector<bool> mentioned_;
   const MacroTask macros_;
   RelaxedHeuristic heuristic_;
   RelaxedDuration remaining_;
