@@ -12,6 +12,8 @@
 #include "dartplan/railway/pddl_writer.hpp"
 #include "dartplan/solve/plan_validation.hpp"
 #include "dartplan/solve/sequential_search.hpp"
+#include "solve/search/goal_groups.hpp"
+#include "solve/search/interleaved_planner.hpp"
 #include "support/pddl_fixtures.hpp"
 #include "support/random_routes.hpp"
 
@@ -79,6 +81,29 @@ TEST(InterleavedSearch, ATrainThatCannotCrossWaitsForTheOpposingOnesInsteadOfGoi
   ASSERT_TRUE(woven);
   EXPECT_EQ(solve::validating_checker(w->domain, w->problem, w->task, Rational(1, 1000))(*woven), "");
   EXPECT_LT(woven->makespan, 1'300'000) << woven->makespan;
+}
+
+// Sharing the clock among the groups changes nothing where the time is ample: eight trains each
+// way through eight loops, some of which cannot weave in from the start and spend their first
+// try's expansions failing, are planned step for step as without it when ten minutes are left.
+TEST(InterleavedSearch, SharingAnAmpleClockChangesNoPlan) {
+  railway::RouteParams params;
+  params.loops = 8;
+  params.trains = 8;
+  const auto w = load(railway::write_problem(railway::generate_route(params)));
+  const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(w->task, w->task.goal.front());
+  solve::search::InterleaveLimits alone{600, 3000};
+  solve::search::InterleaveLimits shared = alone;
+  shared.share_the_clock = true;
+  const std::optional<solve::TimedPlan> own = solve::search::interleaved_plan(w->task, groups, 1, alone);
+  const std::optional<solve::TimedPlan> paced = solve::search::interleaved_plan(w->task, groups, 1, shared);
+  ASSERT_TRUE(own && paced);
+  EXPECT_EQ(own->makespan, paced->makespan);
+  ASSERT_EQ(own->steps.size(), paced->steps.size());
+  for (std::size_t i = 0; i < own->steps.size(); ++i) {
+    EXPECT_EQ(own->steps[i].action, paced->steps[i].action);
+    EXPECT_EQ(own->steps[i].start, paced->steps[i].start);
+  }
 }
 
 // The searches stop by work, not by the clock: with ten minutes of cap, a tiny work budget ends
