@@ -171,6 +171,25 @@ TEST(InterleavedSearch, MendsFusesWhileAMatchBurns) {
   EXPECT_LE(plan->makespan, 15100);
 }
 
+// Goals about objects no action takes as an argument (constants in the effects): each group has
+// no action of its own, so it plans with the shared ones, whatever objects they are about.
+TEST(InterleavedSearch, AGroupWithoutActionsOfItsOwnUsesTheSharedOnes) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain lamps) (:requirements :typing :durative-actions)
+  (:types lamp switch)
+  (:constants l1 l2 - lamp)
+  (:predicates (lit ?l - lamp) (works ?s - switch))
+  (:durative-action press_one :parameters (?s - switch) :duration (= ?duration 2)
+    :condition (at start (works ?s)) :effect (at end (lit l1)))
+  (:durative-action press_two :parameters (?s - switch) :duration (= ?duration 3)
+    :condition (at start (works ?s)) :effect (at end (lit l2)))))");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, R"((define (problem p) (:domain lamps)
+  (:objects s1 - switch) (:init (works s1)) (:goal (and (lit l1) (lit l2)))))");
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(task, 1, kGenerous);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << solve::plan_text(task, *plan);
+}
+
 // IPC 2004 satellite with time windows: images are sent only while an antenna sees the
 // satellite (timed literals). The whole goal as one group needs more expansions than a group's
 // per goal literal on instances 4 and 5; the doubling after every order failed finds both.

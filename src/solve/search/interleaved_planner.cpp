@@ -75,13 +75,17 @@ class GroupActions {
     const std::vector<pddl::ObjectId>& args = task_.action(a).args;
     return !group_.object || std::find(args.begin(), args.end(), *group_.object) != args.end();
   }
-  // By object index: whether one of the group's own actions has it as an argument.
+  // By object index: whether one of the group's own actions has it as an argument. Every object,
+  // where the group has no action of its own (its goals reached by shared actions alone).
   std::vector<bool> mentioned_by_own(const ground::GroundTask& task) const {
     std::vector<bool> out(task.problem->objects.size(), false);
+    bool any = false;
     for (const ground::ActionId a : task.actions.ids()) {
       if (!own(a)) continue;
+      any = true;
       for (const pddl::ObjectId o : task.action(a).args) out[o.index()] = true;
     }
+    if (!any) out.assign(out.size(), true);
     return out;
   }
 
