@@ -195,13 +195,15 @@ std::optional<ResourceBound> resource_lower_bound(const ground::GroundTask& task
   std::uint64_t work = 0;
   std::optional<ResourceBound> best;
   IdVector<ActionId, bool> holding(task.actions.size(), false);
-  std::vector<ActionId> previous_holders;
+  const UnaryResource* previous = nullptr;
   for (const UnaryResource& resource : resources) {
     // The resource's holders, marked for this resource only (a set's lookups per move of every
     // object were most of what was left of this bound).
-    for (const ActionId a : previous_holders) holding[a] = false;
+    if (previous != nullptr) {
+      for (const ActionId a : previous->holders) holding[a] = false;
+    }
     for (const ActionId a : resource.holders) holding[a] = true;
-    previous_holders = resource.holders;
+    previous = &resource;
     std::vector<Job> jobs;
     std::set<ActionId> claimed;
     std::set<AtomId> positioned;  // goal atoms with a job as an object's position
