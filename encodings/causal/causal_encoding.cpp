@@ -267,17 +267,18 @@ void CausalEncoding::order_interchangeable_objects() {
     for (std::size_t i = 1; i < members.size(); ++i) {
       const std::vector<OccurrenceId>& earlier = first_copies[members[i - 1]];
       const std::vector<OccurrenceId>& later = first_copies[members[i]];
+      if (later.empty()) continue;
+      if (!ordered_) ordered_ = new_bool("ordered");
       const z3::expr m = new_int("first_use_" + std::to_string(pair++));
       z3::expr_vector later_used(context_);
       for (const OccurrenceId c : later) {
-        add(z3::implies(occurrences_[c].used, m <= occurrences_[c].start));
+        add(z3::implies(*ordered_ && occurrences_[c].used, m <= occurrences_[c].start));
         later_used.push_back(occurrences_[c].used);
       }
       z3::expr_vector earlier_first(context_);
       for (const OccurrenceId c : earlier) earlier_first.push_back(occurrences_[c].used && occurrences_[c].start <= m);
-      if (!later_used.empty()) {
-        add(z3::implies(z3::mk_or(later_used), earlier_first.empty() ? context_.bool_val(false) : z3::mk_or(earlier_first)));
-      }
+      add(z3::implies(*ordered_ && z3::mk_or(later_used),
+                      earlier_first.empty() ? context_.bool_val(false) : z3::mk_or(earlier_first)));
     }
   }
 }

@@ -61,6 +61,7 @@ class CausalEncoding : public CountedEncoding {
   }
   std::size_t first_horizon(std::size_t /*relaxed_layers*/) const override { return 1; }
   z3::expr horizon_literal() override;
+  std::optional<z3::expr> ordering_literal() const override { return ordered_; }
   // Adds copies where the plan uses an action more often than there are copies.
   z3::expr_vector plan_literals(const std::vector<PlannedAction>& plan) override;
   const z3::expr& makespan() const override { return makespan_; }
@@ -241,6 +242,7 @@ class CausalEncoding : public CountedEncoding {
   IdVector<LiteralId, LiteralUse> literals_;
   std::vector<Need> needs_;
   std::vector<z3::expr> goal_choices_;  // by goal disjunct
+  std::optional<z3::expr> ordered_;     // implies the order of interchangeable objects, if any
 };
 
 }  // namespace dartplan::encodings

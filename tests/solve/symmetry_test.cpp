@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "dartplan/encodings/registry.hpp"
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/object_symmetry.hpp"
 #include "dartplan/ground/simplifier.hpp"
@@ -107,6 +108,35 @@ TEST(OneMachine, GoalAtomsOnlyHoldersAddQueueOnTheResource) {
   ASSERT_TRUE(bound);
   EXPECT_EQ(bound->jobs, 3U);
   EXPECT_GE(bound->makespan, 6002);  // three mends of 2 and two ε gaps
+}
+
+// The order of first use binds only where its literal is assumed: the search for a first plan
+// goes without it, proofs and plans renamed into that order with it.
+TEST(ObjectSymmetry, TheCausalEncodingOrdersObjectsOnlyUnderItsLiteral) {
+  const Grounded g = ground_text(torches_domain(5, 2), R"((define (problem p) (:domain torches)
+    (:objects t1 t2 - torch s1 - socket)
+    (:init (hands-free) (fresh t1) (fresh t2)) (:goal (mended s1))))");
+  auto find = [&](const std::string& name) {
+    for (const ground::ActionId a : g.task.actions.ids()) {
+      if (ground::action_name(g.task, g.task.action(a)) == name) return a;
+    }
+    ADD_FAILURE() << "no action " << name;
+    return ground::ActionId{};
+  };
+  encodings::EncodingOptions options;
+  options.interchangeable = ground::ObjectSymmetry(g.task).classes();
+  ASSERT_EQ(options.interchangeable.size(), 1U);
+  z3::context context;
+  z3::solver solver(context);
+  const auto encoding = encodings::make_encoding("causal", g.task, context, solver, options);
+  encoding->add_step();
+  ASSERT_TRUE(encoding->ordering_literal());
+  // t2 where the order wants t1.
+  z3::expr_vector assumptions = encoding->plan_literals({{find("(light t2)"), 0, 5000}, {find("(mend s1 t2)"), 1, 2000}});
+  assumptions.push_back(encoding->horizon_literal());
+  EXPECT_EQ(solver.check(assumptions), z3::sat);
+  assumptions.push_back(*encoding->ordering_literal());
+  EXPECT_EQ(solver.check(assumptions), z3::unsat);
 }
 
 solve::SolveResult solve_causal(const Grounded& g, bool order) {

@@ -10,6 +10,7 @@
 #include <z3++.h>
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -113,6 +114,11 @@ class Encoding {
   // start the search. It may add steps or copies the plan needs; call it before taking the
   // horizon literal of the current horizon. The base class throws std::logic_error.
   virtual z3::expr_vector plan_literals(const std::vector<PlannedAction>& plan);
+  // Where the encoding orders interchangeable objects (EncodingOptions::interchangeable): the
+  // literal that, assumed, admits only the plans using them in order of first use; without it,
+  // any plan. nullopt: nothing is ordered. The order prunes proofs, but a first plan is found
+  // faster without it (IPC match-cellar 4, causal: none in 40 s ordered, 14.6 s free).
+  virtual std::optional<z3::expr> ordering_literal() const { return std::nullopt; }
   // The makespan (in units): the time of the last happening.
   virtual const z3::expr& makespan() const = 0;
   // The time of the last happening of the free actions (units): with executions held fixed,

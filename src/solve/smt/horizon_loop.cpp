@@ -88,8 +88,16 @@ Stop HorizonLoop::run() {
   }
 }
 
+z3::expr HorizonLoop::ordered(const z3::expr& horizon) {
+  const std::optional<z3::expr> order = encoding_->ordering_literal();
+  return order ? session_.guard(horizon && *order, "ordered_horizon") : horizon;
+}
+
 std::optional<Stop> HorizonLoop::solve_horizon() {
-  const z3::expr horizon = encoding_->horizon_literal();
+  // Checks that may prove or that start from a plan (renamed into first-use order) assume the
+  // order of interchangeable objects; the search for a first plan does not.
+  const z3::expr free_horizon = encoding_->horizon_literal();
+  const z3::expr horizon = ordered(free_horizon);
   observer_.on_encoded(encoding_->steps(), encoding_->size(), deadline_.elapsed());
   incumbent_.stats().size = encoding_->size();  // also when the plan is the sequential search's
   bool warm = false;
@@ -99,8 +107,8 @@ std::optional<Stop> HorizonLoop::solve_horizon() {
     if (std::optional<Stop> stop = probe_lower_bound(horizon, proven_below)) return stop;
   }
   z3::expr_vector assumptions(session_.context());
-  assumptions.push_back(horizon);
   const std::optional<TimedPlan>& best = incumbent_.solved();
+  assumptions.push_back(best ? horizon : free_horizon);
   std::optional<std::int64_t> below;
   if (best) below = best->makespan - 1;
   if (below) assumptions.push_back(bisection_->at_most(*below));

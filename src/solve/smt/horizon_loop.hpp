@@ -37,6 +37,8 @@ class HorizonLoop {
   // The relaxed layer of the goal: step encodings need at least that many steps.
   std::size_t goal_layer() const;
   std::size_t first_horizon() const;
+  // The horizon literal, and the order of interchangeable objects where the encoding has one.
+  z3::expr ordered(const z3::expr& horizon);
   // One horizon: the warm start, the lower-bound probe, a plan below the best one, bisection.
   // nullopt: go on with the next horizon.
   std::optional<Stop> solve_horizon();
