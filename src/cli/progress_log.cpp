@@ -50,7 +50,7 @@ void ProgressLog::on_search_capped(double seconds) {
 }
 
 void ProgressLog::on_encoding_fallback(const std::string& encoding, const std::string& why) {
-  log_.info(fmt::format("encoding {} (the default cannot take the task: {})", encoding, why));
+  log_.info(fmt::format("encoding {} ({})", encoding, why));
 }
 
 void ProgressLog::on_probe(const std::string& encoding, double seconds) {

@@ -149,7 +149,7 @@ SolveResult Planner::solve() {
     if (refused && options_.planner_picks_encoding) {
       if (const encodings::EncodingInfo* other =
               encodings::first_encoding_expressing(task_, [](const encodings::EncodingInfo&) { return true; })) {
-        observer_.on_encoding_fallback(other->name, *refused);
+        observer_.on_encoding_fallback(other->name, "the default cannot take the task: " + *refused);
         options_.encoding = other->name;
         refused.reset();
       }
@@ -176,6 +176,17 @@ SolveResult Planner::solve() {
       }
     }
     if (refused) throw encodings::UnsupportedTask(*refused);
+    // With no plan to start from (the search found none, or did not run), the default's horizon
+    // loop is the causal encoding's: without the search, on the first instance of each of the
+    // 27 IPC temporal domains (20 s), it plans 17 where the parallel encoding plans 15, shorter
+    // on 6 of the 15 and longer on none.
+    if (options_.planner_picks_encoding && !options_.horizon && !incumbent.best()) {
+      const encodings::EncodingInfo* whole = whole_task_encoding(task_);
+      if (whole != nullptr && whole->name != options_.encoding) {
+        observer_.on_encoding_fallback(whole->name, "no plan to start from");
+        options_.encoding = whole->name;
+      }
+    }
     // Z3 does not always look at its timeout (a large formula's first check overran a 60 s limit
     // by 90 s): at the limit an alarm interrupts it.
     z3::context& context = context_->get();

@@ -31,7 +31,8 @@ class SolveObserver {
                                 const std::string& /*result*/, double /*seconds*/) {}
   // The searches stopped at their time cap before their work budget was spent.
   virtual void on_search_capped(double /*seconds*/) {}
-  // The encoding asked for cannot express the task (`why`); `encoding` does and takes over.
+  // `encoding` takes over from the one asked for, because of `why` (the default cannot express
+  // the task; no plan to start from).
   virtual void on_encoding_fallback(const std::string& /*encoding*/, const std::string& /*why*/) {}
   // Classes of interchangeable objects the encoding orders by first use (names, each class).
   // The whole task's first horizon in `encoding` gets `seconds` before large-neighbourhood search.

@@ -7,13 +7,16 @@
 
 namespace dartplan::solve {
 
+const encodings::EncodingInfo* whole_task_encoding(const ground::GroundTask& task) {
+  return encodings::first_encoding_expressing(task, [](const encodings::EncodingInfo& info) {
+    return info.capabilities.orders_interchangeable && info.capabilities.warm_start;
+  });
+}
+
 std::optional<Stop> probe_whole_task(const ground::GroundTask& task, const SolveOptions& options, bool neighbourhoods_next,
                                      z3::context& context, const Deadline& deadline, Incumbent& incumbent,
                                      SolveObserver& observer, const encodings::EncodingOptions& encoding_options) {
-  // An encoding that orders interchangeable objects and starts from the search's plan.
-  const encodings::EncodingInfo* encoding = encodings::first_encoding_expressing(task, [](const encodings::EncodingInfo& info) {
-    return info.capabilities.orders_interchangeable && info.capabilities.warm_start;
-  });
+  const encodings::EncodingInfo* encoding = whole_task_encoding(task);
   if (!options.planner_picks_encoding || encoding == nullptr || options.proof_probe_share <= 0 || options.horizon) {
     return std::nullopt;
   }

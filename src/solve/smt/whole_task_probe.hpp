@@ -14,11 +14,16 @@
 #include "../incumbent.hpp"
 #include "../stop.hpp"
 #include "dartplan/encodings/encoding.hpp"
+#include "dartplan/encodings/registry.hpp"
 #include "dartplan/ground/ground_task.hpp"
 #include "dartplan/solve/solve_observer.hpp"
 #include "dartplan/solve/solve_options.hpp"
 
 namespace dartplan::solve {
+
+// The first encoding that expresses the task, orders interchangeable objects and starts from a
+// given plan (causal); nullptr if none does.
+const encodings::EncodingInfo* whole_task_encoding(const ground::GroundTask& task);
 
 // The answer where the probe decides (a plan optimal for that horizon, or meeting the bound;
 // a rejected plan too), else nothing; `neighbourhoods_next` says whether large-neighbourhood
