@@ -326,6 +326,17 @@ TEST(Cli, SolveFallsBackToAnEncodingThatExpressesTheTaskUnlessOneIsNamed) {
   EXPECT_EQ(refused.exit_code, 1) << refused.err;
 }
 
+// With no plan from the search, the default's horizon loop is the causal encoding's (it says
+// so), not with --encoding named.
+TEST(Cli, SolveWithoutASearchPlanUsesTheCausalEncodingUnlessOneIsNamed) {
+  const CommandResult picked = run("solve " + kDomain + " " + kExample + " --no-search --time-limit 30");
+  EXPECT_EQ(picked.exit_code, 0) << picked.err;
+  EXPECT_NE(picked.err.find("encoding causal (no plan to start from)"), std::string::npos) << picked.err;
+  EXPECT_NE(picked.err.find("134.640"), std::string::npos) << picked.err;
+  const CommandResult named = run("solve " + kDomain + " " + kExample + " --no-search --encoding parallel --horizon 1");
+  EXPECT_EQ(named.err.find("encoding causal"), std::string::npos) << named.err;
+}
+
 TEST(Cli, SolveStopsCleanlyAtTheMemoryLimit) {
   const CommandResult r = run("solve " + kDomain + " " + kExample + " --memory-limit 1 --no-search");
   EXPECT_EQ(r.exit_code, 4) << r.err;
