@@ -48,7 +48,7 @@ po::options_description solve_options() {
       "epsilon", po::value<std::string>()->default_value("0.001"), "separation of interfering happenings")(
       "encoding", po::value<std::string>()->default_value(defaults.encoding), encoding_help().c_str())(
       "anytime", "print each better plan as it is found (IPC format after a '; improvement N' line, or with --json one JSON object per line; with --out, the file is replaced by each), then the final answer; the horizon loop also tries longer horizons while time remains")(
-      "no-search", "skip the quick sequential search run before the solver (its plan is the answer when it meets the lower bound, a fallback otherwise, and the causal encoding starts from it)")(
+      "no-search", "skip the quick sequential search run before the solver (its plan is the answer when it meets the lower bound, a fallback otherwise, and the causal encoding starts from it; without it, or without its plan, the default encoding is causal)")(
       "search-share", po::value<double>()->default_value(defaults.search_share),
       "share of the time limit whose work the searches get (at least a quarter of the limit up to 5 s, at most 30 s), counted in states as the reference machine does 40 M units a second, so the same command gives the same search plans on any machine; the clock caps them at twice that share (on 8 loops x 8 trains they need about 5.4 s)")(
       "warm-start-max-assertions", ranged<std::size_t>("warm-start-max-assertions", 0, 1000000000)->default_value(defaults.warm_start_max_assertions),
