@@ -85,6 +85,26 @@ TEST(Planner, TheCausalEncodingSolvesARouteThroughPassingLoops) {
   EXPECT_GE(s->result.plan.steps.size(), 18U) << s->text;  // 14 drives and 4 boardings at least
 }
 
+// A first horizon that could not be encoded in the time left is not started: the answer says
+// what was predicted, rather than coming after memory filled up to the limit.
+TEST(Planner, DoesNotStartAFirstHorizonThatCannotBeEncodedInTheTimeLeft) {
+  railway::RouteParams params;
+  params.loops = 8;
+  params.trains = 8;
+  params.seed = 1;
+  solve::SolveOptions options;
+  options.encoding = "parallel";
+  options.planner_picks_encoding = false;
+  options.search_first = false;
+  options.time_limit_seconds = 2;  // the parallel encoding's first horizon: some 3 M assertions
+  const auto s = solve_problem(pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl"),
+                               railway::write_problem(railway::generate_route(params)), "", options);
+  ASSERT_EQ(s->result.outcome, solve::Outcome::kNoPlan) << s->result.reason;
+  EXPECT_NE(s->result.reason.find("of the parallel encoding (predicted: "), std::string::npos) << s->result.reason;
+  EXPECT_NE(s->result.reason.find("does not fit in the"), std::string::npos) << s->result.reason;
+  EXPECT_EQ(s->result.stats.size.assertions, 0U);  // nothing was encoded
+}
+
 // Watches large-neighbourhood search: counts its calls, and stops the planner once a plan is at
 // most `target` (so that the test does not wait for the time limit).
 class StopAtTarget : public solve::SolveObserver {

@@ -1,6 +1,8 @@
 #include "horizon_loop.hpp"
 
 #include <algorithm>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -65,6 +67,15 @@ Stop HorizonLoop::run() {
   }
   first_ = first_horizon();
   observer_.on_start(incumbent_.lower_bound(), first_);
+  // A first horizon that could not be encoded in the time left even were its prediction twice
+  // too high is not started: building it would only fill memory until the limit (the paper
+  // suite's p71, 101 k actions, without a search plan: 257 M assertions predicted in the causal
+  // encoding, 8.5 GB reached in 150 s; 3.4 G in the parallel one, 18.4 GB).
+  const encodings::PredictedCost cost = encoding_->predicted_cost(first_);
+  if (encoding_->steps() == 0 && !deadline_.passed() && cost.seconds > 2 * deadline_.remaining()) {
+    too_large_ = cost;
+    return stopped();
+  }
   while (encoding_->steps() < first_) {
     if (deadline_.passed()) return stopped();
     encoding_->add_step();
@@ -178,6 +189,15 @@ Stop HorizonLoop::stopped() const {
   if (horizon_limit_) {
     why = StopReason::kHorizonLimit;
     text = "the horizon limit, " + std::to_string(options_.max_horizon) + " steps";
+  }
+  if (too_large_) {
+    why = StopReason::kTimeLimit;
+    std::ostringstream out;
+    out << "horizon " << first_ << " of the " << options_.encoding << " encoding (predicted: " << std::setprecision(3)
+        << too_large_->assertions << " assertions, " << std::fixed << std::setprecision(1) << too_large_->seconds
+        << " s to encode) does not fit in the " << std::max(0.0, deadline_.remaining()) << " s left";
+    text = out.str();
+    if (!incumbent_.solved()) return Stop::no_plan(why, text);
   }
   // Anytime: a plan proven optimal for an earlier horizon keeps that status.
   const MakespanStatus status =

@@ -69,6 +69,7 @@ class HorizonLoop {
   std::size_t first_ = 1;
   bool probed_ = false;
   bool horizon_limit_ = false;
+  std::optional<encodings::PredictedCost> too_large_;  // the first horizon's, where it was not started
   std::size_t unsat_steps_ = 0;  // the largest horizon proven to have no plan (none found before)
 };
 
