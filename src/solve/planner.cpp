@@ -211,7 +211,10 @@ SolveResult Planner::solve() {
       if (auto rejected = lns.run(until)) return or_proof(*rejected);
     }
     if (auto proof = proven()) return finish(std::move(*proof));
-    return or_proof(loop.run());
+    Stop stop = loop.run();
+    // Without a plan, a loop that could not start leaves its time to the prover's share.
+    if (prover && loop.did_not_start() && !incumbent.best()) prover->wait();
+    return or_proof(std::move(stop));
   } catch (const z3::exception& error) {
     // Z3 out of memory (past --memory-limit) is the memory limit, not a failure.
     if (std::string_view(error.msg()).find("memory") != std::string_view::npos) {

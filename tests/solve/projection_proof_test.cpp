@@ -11,6 +11,7 @@
 #include "dartplan/railway/generator.hpp"
 #include "dartplan/railway/pddl_writer.hpp"
 #include "dartplan/solve/projection_proof.hpp"
+#include "solve/proofs/unsolvability_prover.hpp"
 #include "support/pddl_fixtures.hpp"
 #include "support/random_routes.hpp"
 #include "support/solving.hpp"
@@ -115,6 +116,17 @@ TEST(ProjectionProof, ThePlannerAnswersUnsolvableNamingTheTrains) {
   EXPECT_EQ(s->result.proof->set_aside, (std::vector<std::string>{"t3", "t4"}));
   ASSERT_TRUE(s->result.proof->missing);
   EXPECT_FALSE(s->result.proof->missing->facts.empty());
+}
+
+// The planner waits for the prover where the horizon loop cannot start (its first horizon would
+// not fit in the time left: a paper-suite task of 101 k actions), so the prover keeps its share:
+// wait() returns once the proof is there (12 x 8 takes about a second).
+TEST(ProjectionProof, TheBackgroundProverCanBeWaitedFor) {
+  const auto g = ground_problem(railway_domain(), head_on(12, 8, false, 12));
+  solve::proofs::BackgroundProver prover(g->task, 60, {}, [] {});
+  prover.wait();
+  ASSERT_TRUE(prover.proof());
+  EXPECT_EQ(prover.proof()->kept.size(), 2U);
 }
 
 // Soundness: the twins (one siding dual gauge), the random routes, the six-point example and

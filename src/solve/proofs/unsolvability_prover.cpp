@@ -150,7 +150,11 @@ BackgroundProver::BackgroundProver(const ground::GroundTask& task, double second
 
 BackgroundProver::~BackgroundProver() {
   stop_ = true;
-  thread_.join();
+  if (thread_.joinable()) thread_.join();
+}
+
+void BackgroundProver::wait() {
+  if (thread_.joinable()) thread_.join();
 }
 
 std::optional<ProjectionProof> BackgroundProver::proof() const {

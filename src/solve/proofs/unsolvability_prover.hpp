@@ -27,6 +27,8 @@ class BackgroundProver {
   BackgroundProver& operator=(const BackgroundProver&) = delete;
 
   std::optional<ProjectionProof> proof() const;
+  // Until the prover is done: a proof, or its time share over.
+  void wait();
 
  private:
   std::atomic<bool> stop_{false};

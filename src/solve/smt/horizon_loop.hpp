@@ -32,6 +32,8 @@ class HorizonLoop {
   Stop run();
   // What encoding its first horizon is predicted to cost (before run() encodes it).
   encodings::PredictedCost first_horizon_cost() const;
+  // run() stopped at once: the first horizon would not have fitted in the time left.
+  bool did_not_start() const { return too_large_.has_value(); }
 
  private:
   // The relaxed layer of the goal: step encodings need at least that many steps.
