@@ -213,7 +213,7 @@ SolveResult Planner::solve() {
     if (auto proof = proven()) return finish(std::move(*proof));
     Stop stop = loop.run();
     // Without a plan, a loop that could not start leaves its time to the prover's share.
-    if (prover && loop.did_not_start() && !incumbent.best()) prover->wait();
+    if (prover && loop.did_not_start() && !incumbent.best()) prover->wait(interrupted_);
     return or_proof(std::move(stop));
   } catch (const z3::exception& error) {
     // Z3 out of memory (past --memory-limit) is the memory limit, not a failure.

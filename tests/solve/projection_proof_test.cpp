@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 
@@ -120,13 +121,23 @@ TEST(ProjectionProof, ThePlannerAnswersUnsolvableNamingTheTrains) {
 
 // The planner waits for the prover where the horizon loop cannot start (its first horizon would
 // not fit in the time left: a paper-suite task of 101 k actions), so the prover keeps its share:
-// wait() returns once the proof is there (12 x 8 takes about a second).
+// wait() returns once the proof is there.
 TEST(ProjectionProof, TheBackgroundProverCanBeWaitedFor) {
   const auto g = ground_problem(railway_domain(), head_on(12, 8, false, 12));
   solve::proofs::BackgroundProver prover(g->task, 60, {}, [] {});
-  prover.wait();
+  const std::atomic<bool> interrupted{false};
+  prover.wait(interrupted);
   ASSERT_TRUE(prover.proof());
   EXPECT_EQ(prover.proof()->kept.size(), 2U);
+}
+
+// ...but not past an interrupt (SIGINT): the prover is stopped before it gets to its proof.
+TEST(ProjectionProof, WaitingForTheBackgroundProverEndsAtAnInterrupt) {
+  const auto g = ground_problem(railway_domain(), head_on(12, 8, false, 12));
+  solve::proofs::BackgroundProver prover(g->task, 60, {}, [] {});
+  const std::atomic<bool> interrupted{true};
+  prover.wait(interrupted);
+  EXPECT_FALSE(prover.proof());
 }
 
 // Soundness: the twins (one siding dual gauge), the random routes, the six-point example and

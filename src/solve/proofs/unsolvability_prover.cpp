@@ -1,7 +1,9 @@
 #include "unsolvability_prover.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <new>
+#include <thread>
 
 #include "../search/goal_groups.hpp"
 #include "certificate_writer.hpp"
@@ -131,6 +133,10 @@ std::optional<ProjectionProof> prove_by_projections(const ground::GroundTask& ta
 BackgroundProver::BackgroundProver(const ground::GroundTask& task, double seconds, ProverLimits limits,
                                    std::function<void()> on_proof)
     : thread_([this, &task, seconds, limits, on_proof = std::move(on_proof)]() mutable {
+        struct MarkDone {
+          std::atomic<bool>& done;
+          ~MarkDone() { done = true; }
+        } mark{done_};
         limits.stop = &stop_;
         limits.until = std::chrono::steady_clock::now() +
                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
@@ -153,7 +159,9 @@ BackgroundProver::~BackgroundProver() {
   if (thread_.joinable()) thread_.join();
 }
 
-void BackgroundProver::wait() {
+void BackgroundProver::wait(const std::atomic<bool>& interrupted) {
+  while (!done_ && !interrupted) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  stop_ = true;
   if (thread_.joinable()) thread_.join();
 }
 

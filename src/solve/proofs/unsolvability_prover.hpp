@@ -27,11 +27,13 @@ class BackgroundProver {
   BackgroundProver& operator=(const BackgroundProver&) = delete;
 
   std::optional<ProjectionProof> proof() const;
-  // Until the prover is done: a proof, or its time share over.
-  void wait();
+  // Until the prover is done (a proof, or its time share over) or `interrupted` is raised
+  // (SIGINT: then it is stopped).
+  void wait(const std::atomic<bool>& interrupted);
 
  private:
   std::atomic<bool> stop_{false};
+  std::atomic<bool> done_{false};
   mutable std::mutex mutex_;
   std::optional<ProjectionProof> proof_;
   std::thread thread_;
