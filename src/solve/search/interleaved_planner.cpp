@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <set>
+#include <iterator>
+#include <memory>
 
 #include "dartplan/core/time_units.hpp"
-#include "dartplan/ground/unit_durations.hpp"
 
 #include "macro_task.hpp"
 #include "relaxed_heuristic.hpp"
@@ -34,13 +34,44 @@ std::optional<TimedPlan> interleaved_plan(const ground::GroundTask& task, const 
 
 namespace {
 
-std::set<pddl::ObjectId> objects_of(const std::vector<ObjectGroup>& groups) {
-  std::set<pddl::ObjectId> out;
-  for (const ObjectGroup& g : groups) {
-    if (g.object) out.insert(*g.object);
+// The actions each group may use, found once for all groups (a filter over every action per
+// group was, with the macro task's set-up, a sixth of the weave on the paper suite's 101 k
+// actions): by group object, the actions with it as an argument; and the shared ones, about no
+// group's object.
+class GroupActionIndex {
+ public:
+  GroupActionIndex(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups)
+      : task_(task), basis_(std::make_shared<const MacroTaskBasis>(task)), by_object_(task.problem->objects.size()),
+        is_group_object_(task.problem->objects.size(), false) {
+    for (const ObjectGroup& g : groups) {
+      if (g.object) is_group_object_[g.object->index()] = true;
+    }
+    for (const ground::ActionId a : task.actions.ids()) {
+      bool about_a_group = false;
+      for (const pddl::ObjectId o : task.action(a).args) {
+        if (!is_group_object_[o.index()]) continue;
+        about_a_group = true;
+        std::vector<ground::ActionId>& list = by_object_[o.index()];
+        if (list.empty() || list.back() != a) list.push_back(a);  // an object twice in one action
+      }
+      if (!about_a_group) shared_.push_back(a);
+    }
   }
-  return out;
-}
+
+  const ground::GroundTask& task() const { return task_; }
+  const std::shared_ptr<const MacroTaskBasis>& basis() const { return basis_; }
+  // The actions with the object as an argument, in id order.
+  const std::vector<ground::ActionId>& about(pddl::ObjectId object) const { return by_object_[object.index()]; }
+  // The actions about no group's object, in id order.
+  const std::vector<ground::ActionId>& shared() const { return shared_; }
+
+ private:
+  const ground::GroundTask& task_;
+  std::shared_ptr<const MacroTaskBasis> basis_;
+  std::vector<std::vector<ground::ActionId>> by_object_;  // by object index; group objects only
+  std::vector<bool> is_group_object_;
+  std::vector<ground::ActionId> shared_;
+};
 
 // What one group plans with: its own actions (about its object) and the shared ones (about no
 // group's object) whose objects all appear in its own actions (turnouts at the points a train
@@ -48,20 +79,11 @@ std::set<pddl::ObjectId> objects_of(const std::vector<ObjectGroup>& groups) {
 // them. A shared action about an object none of the group's own actions mentions (another
 // train's rescue engine) is left to the groups it serves: on the paper suite's disrupted
 // networks such engines' drives were 2000-6000 of a train's 3000-7000 actions, each heuristic
-// call exploring them.
+// call exploring them. A group without an object (the whole goal) uses every action.
 class GroupActions {
  public:
-  GroupActions(const ground::GroundTask& task, const ObjectGroup& group, const std::set<pddl::ObjectId>& group_objects,
-               const IdVector<ground::ActionId, ground::UnitDuration>& durations)
-      : task_(task), group_(group), mentioned_(mentioned_by_own(task)),
-        macros_(task,
-                [&](ground::ActionId a) {
-                  const std::vector<pddl::ObjectId>& args = task.action(a).args;
-                  return own(a) || std::all_of(args.begin(), args.end(), [&](pddl::ObjectId o) {
-                           return group_objects.count(o) == 0 && mentioned_[o.index()];
-                         });
-                },
-                durations),
+  GroupActions(const GroupActionIndex& index, const ObjectGroup& group)
+      : task_(index.task()), group_(group), macros_(index.task(), index.basis(), actions_of(index, group)),
         heuristic_(macros_), remaining_(macros_) {}
 
   std::optional<std::vector<PlacedAction>> plan(const Timeline& timeline, std::int64_t not_before,
@@ -75,23 +97,34 @@ class GroupActions {
     const std::vector<pddl::ObjectId>& args = task_.action(a).args;
     return !group_.object || std::find(args.begin(), args.end(), *group_.object) != args.end();
   }
-  // By object index: whether one of the group's own actions has it as an argument. Every object,
-  // where the group has no action of its own (its goals reached by shared actions alone).
-  std::vector<bool> mentioned_by_own(const ground::GroundTask& task) const {
-    std::vector<bool> out(task.problem->objects.size(), false);
-    bool any = false;
-    for (const ground::ActionId a : task.actions.ids()) {
-      if (!own(a)) continue;
-      any = true;
-      for (const pddl::ObjectId o : task.action(a).args) out[o.index()] = true;
+  static std::vector<ground::ActionId> actions_of(const GroupActionIndex& index, const ObjectGroup& group) {
+    const ground::GroundTask& task = index.task();
+    if (!group.object) {
+      std::vector<ground::ActionId> all;
+      for (const ground::ActionId a : task.actions.ids()) all.push_back(a);
+      return all;
     }
-    if (!any) out.assign(out.size(), true);
+    const std::vector<ground::ActionId>& own = index.about(*group.object);
+    // By object index: whether one of the group's own actions has it as an argument. Every
+    // object, where the group has no action of its own (its goals reached by shared actions
+    // alone).
+    std::vector<bool> mentioned(task.problem->objects.size(), own.empty());
+    for (const ground::ActionId a : own) {
+      for (const pddl::ObjectId o : task.action(a).args) mentioned[o.index()] = true;
+    }
+    std::vector<ground::ActionId> shared;
+    for (const ground::ActionId a : index.shared()) {
+      const std::vector<pddl::ObjectId>& args = task.action(a).args;
+      if (std::all_of(args.begin(), args.end(), [&](pddl::ObjectId o) { return mentioned[o.index()]; })) shared.push_back(a);
+    }
+    std::vector<ground::ActionId> out;
+    out.reserve(own.size() + shared.size());
+    std::merge(own.begin(), own.end(), shared.begin(), shared.end(), std::back_inserter(out));
     return out;
   }
 
   const ground::GroundTask& task_;
   const ObjectGroup& group_;
-  const std::vector<bool> mentioned_;
   const MacroTask macros_;
   RelaxedHeuristic heuristic_;
   RelaxedDuration remaining_;
@@ -140,19 +173,48 @@ class GroupPacer {
   const std::size_t& expanded_;
 };
 
+// The starts after the ends of the groups placed before that lie inside the timeline, in order.
+std::vector<std::int64_t> later_starts(const std::vector<std::int64_t>& ends, std::int64_t timeline_end, std::int64_t epsilon_units) {
+  std::vector<std::int64_t> starts;
+  for (const std::int64_t e : ends) {
+    if (e < timeline_end) starts.push_back(e + epsilon_units);
+  }
+  std::sort(starts.begin(), starts.end());
+  starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+  return starts;
+}
+
+// The group's plan from the earliest of `starts` that works, by bisection (a later start has
+// less in its way).
+std::optional<std::vector<PlacedAction>> from_earliest_start(GroupActions& actions, const Timeline& timeline,
+                                                             const std::vector<std::int64_t>& starts,
+                                                             const TimedGroupLimits& limits) {
+  std::optional<std::vector<PlacedAction>> path;
+  std::size_t low = 0;
+  std::size_t high = starts.size();
+  while (low < high) {
+    const std::size_t mid = low + (high - low) / 2;
+    if (auto found = actions.plan(timeline, starts[mid], limits)) {
+      path = std::move(found);
+      high = mid;
+    } else {
+      low = mid + 1;
+    }
+  }
+  return path;
+}
+
 }  // namespace
 
 std::optional<std::vector<SequentialPlan>> solo_plans(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
                                                      std::int64_t epsilon_units, const InterleaveLimits& limits) {
-  const std::set<pddl::ObjectId> group_objects = objects_of(groups);
+  const GroupActionIndex index(task, groups);
   TimedGroupLimits helpful = group_limits_of(limits);
   helpful.helpful_only = true;
   const Timeline empty(task, epsilon_units);
-  const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
   std::vector<SequentialPlan> out;
   for (const ObjectGroup& group : groups) {
-    const std::optional<std::vector<PlacedAction>> path =
-        GroupActions(task, group, group_objects, durations).plan(empty, 0, helpful);
+    const std::optional<std::vector<PlacedAction>> path = GroupActions(index, group).plan(empty, 0, helpful);
     if (!path) return std::nullopt;
     SequentialPlan& plan = out.emplace_back();
     for (const PlacedAction& p : *path) plan.actions.push_back(p.action);
@@ -164,7 +226,7 @@ std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std
                                        const std::vector<TimedStep>& kept, const std::vector<std::size_t>& replan,
                                        std::int64_t epsilon_units, const InterleaveLimits& limits) {
   const auto started = std::chrono::steady_clock::now();
-  const std::set<pddl::ObjectId> group_objects = objects_of(groups);
+  const GroupActionIndex index(task, groups);
   std::size_t expanded = 0;
   TimedGroupLimits group_limits = group_limits_of(limits);
   group_limits.expanded = &expanded;
@@ -178,12 +240,11 @@ std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std
     if (std::find(replan.begin(), replan.end(), g) != replan.end()) continue;
     for (const ground::Literal& l : groups[g].goals) timeline.require_forever(l);
   }
-  const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
   std::vector<std::int64_t> ends;  // when each group placed here finishes, in order
   const GroupPacer pacer(limits, started, expanded);  // after setting up the timeline
   for (std::size_t placed = 0; placed < replan.size(); ++placed) {
     const ObjectGroup& group = groups[replan[placed]];
-    GroupActions actions(task, group, group_objects, durations);
+    GroupActions actions(index, group);
     TimedGroupLimits first = helpful;
     first.max_expansions = pacer.first_try(helpful.max_expansions, replan.size() - placed);
     TimedGroupLimits every = group_limits;
@@ -191,27 +252,8 @@ std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std
     // Woven in from the start with helpful actions, which fail fast where the group cannot.
     std::optional<std::vector<PlacedAction>> path = actions.plan(timeline, 0, first);
     // Else from the end of a group placed before (a train that cannot cross the opposing
-    // ones waits until they are through): the earliest such end that works, by bisection
-    // (a later start has less in its way).
-    if (!path) {
-      std::vector<std::int64_t> starts;
-      for (const std::int64_t e : ends) {
-        if (e < timeline.end()) starts.push_back(e + epsilon_units);
-      }
-      std::sort(starts.begin(), starts.end());
-      starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
-      std::size_t low = 0;
-      std::size_t high = starts.size();
-      while (low < high) {
-        const std::size_t mid = low + (high - low) / 2;
-        if (auto found = actions.plan(timeline, starts[mid], later)) {
-          path = std::move(found);
-          high = mid;
-        } else {
-          low = mid + 1;
-        }
-      }
-    }
+    // ones waits until they are through): the earliest such end that works.
+    if (!path) path = from_earliest_start(actions, timeline, later_starts(ends, timeline.end(), epsilon_units), later);
     // Else with every successor from the start (a fuse mended while a match burns), or after
     // everything.
     if (!path) path = actions.plan(timeline, 0, every);

@@ -183,17 +183,25 @@ bool MacroTask::searchable(const ground::GroundTask& task) {
                      [](const ground::Happening& h) { return h.conditional.empty(); });
 }
 
+MacroTaskBasis::MacroTaskBasis(const ground::GroundTask& task)
+    : durations(ground::unit_durations(task)), tracked(tracked_fluents(task)) {}
+
 MacroTask::MacroTask(const ground::GroundTask& task) : MacroTask(task, [](ground::ActionId) { return true; }) {}
 
 MacroTask::MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep)
-    : MacroTask(task, keep, ground::unit_durations(task)) {}
+    : MacroTask(task, std::make_shared<const MacroTaskBasis>(task), [&] {
+        std::vector<ground::ActionId> kept;
+        for (const ground::ActionId a : task.actions.ids()) {
+          if (keep(a)) kept.push_back(a);
+        }
+        return kept;
+      }()) {}
 
-MacroTask::MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep,
-                     IdVector<ground::ActionId, ground::UnitDuration> durations)
-    : task_(task), durations_(std::move(durations)), tracked_(tracked_fluents(task)),
-      atom_words_((task.atoms.size() + 63) / 64) {
-  for (const ground::ActionId a : task.actions.ids()) {
-    if (durations_[a].usable && keep(a)) macros_.push_back(make_macro(task, a, tracked_));
+MacroTask::MacroTask(const ground::GroundTask& task, std::shared_ptr<const MacroTaskBasis> basis,
+                     const std::vector<ground::ActionId>& actions)
+    : task_(task), basis_(std::move(basis)), atom_words_((task.atoms.size() + 63) / 64) {
+  for (const ground::ActionId a : actions) {
+    if (basis_->durations[a].usable) macros_.push_back(make_macro(task, a, basis_->tracked));
   }
   // Each macro's numeric start conditions become facts of the relaxation.
   for (MacroAction& m : macros_) {
@@ -245,7 +253,7 @@ void MacroTask::add_envelopes(std::int64_t epsilon_units) {
   for (const MacroId m : macros_.ids()) macro_of[macros_[m].action] = m;
   auto plain = [&](ground::ActionId a) -> const MacroAction* {
     const std::optional<MacroId> m = macro_of[a];
-    if (!m || macros_[*m].numeric() || !task.action(a).durative || !durations_[a].fixed()) return nullptr;
+    if (!m || macros_[*m].numeric() || !task.action(a).durative || !duration(a).fixed()) return nullptr;
     return &macros_[*m];
   };
   // Atoms held only while their adder runs are always false between whole macros, so no macro
@@ -270,7 +278,7 @@ void MacroTask::add_envelopes(std::int64_t epsilon_units) {
         const ground::ActionId inner_id = task.happening(reader).action;
         const MacroAction* inner = plain(inner_id);
         if (inner == nullptr || inner_id == outer_id || !paired.emplace(outer_id, inner_id).second) continue;
-        if (durations_[inner_id].lower + 2 * epsilon_units > durations_[outer_id].lower) continue;
+        if (duration(inner_id).lower + 2 * epsilon_units > duration(outer_id).lower) continue;
         const std::vector<Literal>& outer_invariant = task.action(outer_id).invariant.literals;
         const std::vector<Literal>& inner_invariant = task.action(inner_id).invariant.literals;
         MacroAction e = *outer;
@@ -326,8 +334,8 @@ std::size_t MacroTask::TrackedHash::operator()(const ground::FluentValues& value
 
 std::uint64_t MacroTask::intern(ground::FluentValues values) const {
   ground::FluentValues key;
-  key.reserve(tracked_.size());
-  for (const ground::FluentId f : tracked_) key.push_back(values[f.index()]);
+  key.reserve(basis_->tracked.size());
+  for (const ground::FluentId f : basis_->tracked) key.push_back(values[f.index()]);
   const auto [it, fresh] = valuation_index_.emplace(std::move(key), valuations_.size());
   if (fresh) valuations_.push_back(std::move(values));
   return it->second;
@@ -393,7 +401,7 @@ std::optional<State> MacroTask::step(const State& s, MacroId m, bool check) cons
   }
   // The duration is read where the action starts; the updates use it as the plan prints it.
   ground::FluentValues v = values(s);
-  const ground::UnitDuration& unit = durations_[macro.action];
+  const ground::UnitDuration& unit = duration(macro.action);
   const ground::GroundAction& action = task_.action(macro.action);
   std::optional<std::int64_t> units =
       action.duration.depends_on_state() ? ground::duration_in_state(action.duration, unit.lower, unit.upper, v) : unit.lower;

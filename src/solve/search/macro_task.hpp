@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -67,6 +68,16 @@ struct MacroAction {
 
 bool holds(const State& s, const std::vector<ground::Literal>& literals);
 
+// What every macro task of one ground task shares, computed once for many: the unit durations
+// (exact arithmetic over every action) and the tracked fluents. One task per goal group paid for
+// them again and again (with the filter over every action, a sixth of the weave on the paper
+// suite's 101 k actions).
+struct MacroTaskBasis {
+  explicit MacroTaskBasis(const ground::GroundTask& task);
+  IdVector<ground::ActionId, ground::UnitDuration> durations;
+  std::vector<ground::FluentId> tracked;
+};
+
 class MacroTask {
  public:
   // Only for tasks without conditional effects (searchable()). Timed literals are not macros:
@@ -76,10 +87,9 @@ class MacroTask {
   explicit MacroTask(const ground::GroundTask& task);
   // Only the actions `keep` takes.
   MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep);
-  // With the task's unit durations given (computing them takes exact arithmetic over every
-  // action: one task per goal group would pay for it again and again).
-  MacroTask(const ground::GroundTask& task, const std::function<bool(ground::ActionId)>& keep,
-            IdVector<ground::ActionId, ground::UnitDuration> durations);
+  // Only the actions listed (in id order), over a shared basis.
+  MacroTask(const ground::GroundTask& task, std::shared_ptr<const MacroTaskBasis> basis,
+            const std::vector<ground::ActionId>& actions);
   // With envelopes (MacroAction::inner) for the sequential search: where an atom only holds while
   // the action whose start adds it runs (never initially, every adder a start whose end deletes
   // it), each action needing it runs inside each such adder that outlasts it by two ε. Capped
@@ -88,12 +98,12 @@ class MacroTask {
   static MacroTask with_envelopes(const ground::GroundTask& task, std::int64_t epsilon_units);
   static bool searchable(const ground::GroundTask& task);
   // Whether the task has fluents the search tracks (the timed searches take none).
-  bool tracks_fluents() const { return !tracked_.empty(); }
+  bool tracks_fluents() const { return !basis_->tracked.empty(); }
   // The words of a state that hold atoms (the rest name fluent values).
   std::size_t atom_words() const { return atom_words_; }
 
   const ground::GroundTask& task() const { return task_; }
-  const ground::UnitDuration& duration(ground::ActionId a) const { return durations_[a]; }
+  const ground::UnitDuration& duration(ground::ActionId a) const { return basis_->durations[a]; }
   const IdVector<MacroId, MacroAction>& macros() const { return macros_; }
   const MacroAction& macro(MacroId m) const { return macros_[m]; }
   // The macros needing this atom or numeric fact before they start (relaxed_needs).
@@ -132,8 +142,7 @@ class MacroTask {
   std::uint64_t intern(ground::FluentValues values) const;
 
   const ground::GroundTask& task_;
-  IdVector<ground::ActionId, ground::UnitDuration> durations_;
-  std::vector<ground::FluentId> tracked_;
+  std::shared_ptr<const MacroTaskBasis> basis_;
   std::size_t atom_words_ = 0;
   // Every valuation of the tracked fluents a state has named, and its index: states stay words
   // to hash and compare. Growing them does not change what a state means.
