@@ -11,6 +11,7 @@
 
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/simplifier.hpp"
+#include "solve/search/group_estimates.hpp"
 #include "solve/search/macro_task.hpp"
 #include "solve/search/need_counts.hpp"
 #include "solve/search/relaxed_duration.hpp"
@@ -94,6 +95,52 @@ TEST(RelaxedHeuristics, GiveWhatAFreshEvaluationGivesAfterOtherStates) {
       reachable += expected_duration.has_value() ? 1 : 0;
     }
     EXPECT_GT(reachable, 0) << "seed " << seed << ": the walk should keep some states that reach the goal";
+  }
+}
+
+// The remembered estimates are the heuristics' own, asked again for the state or for one that
+// differs only in atoms no macro needs and the goal does not name (which they do not read).
+TEST(GroupEstimates, GiveWhatTheHeuristicsGiveForEveryStateTheyRemember) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const auto loaded = load(seed);
+    const solve::search::MacroTask macros(loaded->task);
+    const std::vector<ground::Literal>& goal = loaded->task.goal.front().literals;
+    const std::vector<ground::Conjunction> goals{ground::Conjunction{goal, {}, {}}};
+    std::vector<bool> read(loaded->task.atoms.size(), false);
+    for (const solve::search::MacroAction& m : macros.macros()) {
+      for (const ground::AtomId a : m.relaxed_needs) read[a.index()] = true;
+    }
+    for (const ground::Literal& l : goal) read[l.atom.index()] = true;
+    std::vector<ground::AtomId> unread;
+    for (const ground::AtomId a : loaded->task.atoms.ids()) {
+      if (!read[a.index()]) unread.push_back(a);
+    }
+    ASSERT_FALSE(unread.empty()) << "seed " << seed << ": some atom should be only added or only read by the goal's complement";
+    solve::search::GroupEstimates estimates(macros, goal);
+    std::mt19937_64 random(seed);
+    for (const State& visited : walk(macros, seed)) {
+      State elsewhere = visited;
+      for (int k = 0; k < 5; ++k) {
+        const ground::AtomId a = unread[random() % unread.size()];
+        solve::search::set(elsewhere, a, !solve::search::test(elsewhere, a));
+      }
+      for (const State& s : {visited, elsewhere, visited}) {
+        solve::search::RelaxedHeuristic ff(macros);
+        IdVector<MacroId, bool> marks;
+        const std::optional<std::uint64_t> size = ff.relaxed_plan(s, goals, &marks, solve::search::RelaxedHeuristic::Marks::kFirstLayer);
+        const auto& remembered = estimates.relaxed_plan(s);
+        ASSERT_EQ(remembered.has_value(), size.has_value()) << "seed " << seed;
+        if (size) {
+          EXPECT_EQ(remembered->size, *size) << "seed " << seed;
+          std::vector<MacroId> helpful;
+          for (const MacroId m : macros.macros().ids()) {
+            if (marks[m]) helpful.push_back(m);
+          }
+          EXPECT_EQ(remembered->helpful, helpful) << "seed " << seed;
+        }
+        EXPECT_EQ(estimates.time_to_goal(s), solve::search::RelaxedDuration(macros).time_to_goal(s, goals)) << "seed " << seed;
+      }
+    }
   }
 }
 

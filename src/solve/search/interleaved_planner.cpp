@@ -8,7 +8,7 @@
 #include "dartplan/core/time_units.hpp"
 
 #include "macro_task.hpp"
-#include "relaxed_heuristic.hpp"
+#include "group_estimates.hpp"
 #include "timed_group_search.hpp"
 #include "timeline.hpp"
 
@@ -84,11 +84,11 @@ class GroupActions {
  public:
   GroupActions(const GroupActionIndex& index, const ObjectGroup& group)
       : task_(index.task()), group_(group), macros_(index.task(), index.basis(), actions_of(index, group)),
-        heuristic_(macros_), remaining_(macros_) {}
+        estimates_(macros_, group.goals) {}
 
   std::optional<std::vector<PlacedAction>> plan(const Timeline& timeline, std::int64_t not_before,
                                                 const TimedGroupLimits& limits) {
-    return plan_group(timeline, macros_, heuristic_, remaining_, group_.goals, not_before,
+    return plan_group(timeline, macros_, estimates_, not_before,
                       [&](ground::ActionId a) { return !own(a); }, limits);
   }
 
@@ -126,8 +126,7 @@ class GroupActions {
   const ground::GroundTask& task_;
   const ObjectGroup& group_;
   const MacroTask macros_;
-  RelaxedHeuristic heuristic_;
-  RelaxedDuration remaining_;
+  GroupEstimates estimates_;
 };
 
 TimedGroupLimits group_limits_of(const InterleaveLimits& limits) {

@@ -553,10 +553,10 @@ namespace {
 // One group's search: nodes, the best time per own state and obligations, the open list.
 class GroupSearch {
  public:
-  GroupSearch(const Timeline& timeline, const MacroTask& macros, RelaxedHeuristic& heuristic, RelaxedDuration& remaining,
-              const std::vector<ground::Literal>& goals, const std::function<bool(ground::ActionId)>& shared)
-      : timeline_(timeline), macros_(macros), heuristic_(heuristic), remaining_(remaining),
-        goal_{ground::Conjunction{goals, {}, {}}}, shared_(macros.macros().size(), false), true_later_(timeline) {
+  GroupSearch(const Timeline& timeline, const MacroTask& macros, GroupEstimates& estimates,
+              const std::function<bool(ground::ActionId)>& shared)
+      : timeline_(timeline), macros_(macros), estimates_(estimates), shared_(macros.macros().size(), false),
+        true_later_(timeline) {
     for (const MacroId m : macros.macros().ids()) shared_[m] = shared(macros.macro(m).action);
   }
 
@@ -595,12 +595,13 @@ class GroupSearch {
     move_overlay_to(n);
     PathOverlay& overlay = overlay_;
     const View view(timeline_, overlay);
-    if (nodes_[n].obligations.empty() && goal_reached(view, goal_.front().literals)) return path_to(nodes_, n);
+    if (nodes_[n].obligations.empty() && goal_reached(view, estimates_.goal().front().literals)) return path_to(nodes_, n);
     const State state = estimate(overlay, nodes_[n].start);
-    IdVector<MacroId, bool> helpful;
-    const std::optional<std::uint64_t> count =
-        heuristic_.relaxed_plan(state, goal_, &helpful, RelaxedHeuristic::Marks::kFirstLayer);
-    if (!count) return std::nullopt;
+    const std::optional<GroupEstimates::RelaxedPlan>& relaxed = estimates_.relaxed_plan(state);
+    if (!relaxed) return std::nullopt;
+    const std::uint64_t count = relaxed->size;
+    IdVector<MacroId, bool> helpful(macros_.macros().size(), false);
+    for (const MacroId m : relaxed->helpful) helpful[m] = true;
     // The second round also tries what the state at the node's own time allows, before its
     // path's later effects: an action that must run while another does (a fuse mended while
     // the match lit just before still burns).
@@ -617,7 +618,7 @@ class GroupSearch {
       for (const MacroId m : list) {
         const ActionId id = macros_.macro(m).action;
         for (Fit& fit : fits_by_interval(view, id, nodes_[n].start, nodes_[n].obligations, kIntervalsPerAction)) {
-          add_child(n, overlay, id, std::move(fit), *count);
+          add_child(n, overlay, id, std::move(fit), count);
         }
       }
     };
@@ -748,7 +749,7 @@ class GroupSearch {
     auto key = std::make_pair(std::move(changed), fit.obligations);
     const auto seen = best_.find(key);
     if (seen != best_.end() && seen->second <= fit.start) return;
-    const std::optional<std::int64_t> left = remaining_.time_to_goal(estimate(overlay, fit.start), goal_);
+    const std::optional<std::int64_t> left = estimates_.time_to_goal(estimate(overlay, fit.start));
     if (!left) return;
     best_[std::move(key)] = fit.start;
     // Ties go to fewer actions left (the parent's FF count) and less owed.
@@ -772,9 +773,7 @@ class GroupSearch {
 
   const Timeline& timeline_;
   const MacroTask& macros_;
-  RelaxedHeuristic& heuristic_;
-  RelaxedDuration& remaining_;
-  const std::vector<ground::Conjunction> goal_;
+  GroupEstimates& estimates_;
   IdVector<MacroId, bool> shared_;  // about no group's object (a turnout)
   const TrueLater true_later_;
   std::vector<Node> nodes_;
@@ -795,8 +794,7 @@ class GroupSearch {
 }  // namespace
 
 std::optional<std::vector<PlacedAction>> plan_group(const Timeline& timeline, const MacroTask& macros,
-                                                    RelaxedHeuristic& heuristic, RelaxedDuration& remaining,
-                                                    const std::vector<ground::Literal>& goals, std::int64_t not_before,
+                                                    GroupEstimates& estimates, std::int64_t not_before,
                                                     const std::function<bool(ground::ActionId)>& shared,
                                                     const TimedGroupLimits& limits) {
   // The timeline's debts this group can pay (it has an action writing the atom that way).
@@ -811,7 +809,7 @@ std::optional<std::vector<PlacedAction>> plan_group(const Timeline& timeline, co
     });
     if (payable) owed.push_back(d);
   }
-  return GroupSearch(timeline, macros, heuristic, remaining, goals, shared).run(not_before, owed, limits);
+  return GroupSearch(timeline, macros, estimates, shared).run(not_before, owed, limits);
 }
 
 }  // namespace dartplan::solve::search

@@ -16,9 +16,8 @@
 #include <optional>
 #include <vector>
 
+#include "group_estimates.hpp"
 #include "macro_task.hpp"
-#include "relaxed_duration.hpp"
-#include "relaxed_heuristic.hpp"
 #include "timeline.hpp"
 
 namespace dartplan::solve::search {
@@ -38,13 +37,13 @@ struct TimedGroupLimits {
 };
 
 // The group's actions with their start times, in order; nullopt if none found within the
-// limits. `macros` holds the actions the group may use; no action starts before `not_before`.
+// limits. `macros` holds the actions the group may use, `estimates` are over them and the
+// group's goal; no action starts before `not_before`.
 // Nodes go by the time their path ends plus the relaxed time still needed, then by FF's count.
 // The timeline's debts (what it needs and lacks, timeline.hpp) that the group can pay are its
 // obligations from the start: it must pay them, too.
 std::optional<std::vector<PlacedAction>> plan_group(const Timeline& timeline, const MacroTask& macros,
-                                                    RelaxedHeuristic& heuristic, RelaxedDuration& remaining,
-                                                    const std::vector<ground::Literal>& goals, std::int64_t not_before,
+                                                    GroupEstimates& estimates, std::int64_t not_before,
                                                     const std::function<bool(ground::ActionId)>& shared,
                                                     const TimedGroupLimits& limits);
 
