@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <optional>
 #include <queue>
 #include <tuple>
 #include <unordered_map>
@@ -36,11 +37,20 @@ class PathOverlay {
     journal_.push_back({Entry::kNeed, atom.index()});
   }
   void add_write(AtomId atom, AtomWrite write) {
-    last_writes_known_ = false;
     std::vector<AtomWrite>& writes = by_atom_[atom.index()].writes;
     if (writes.empty()) written_.push_back(atom);
     writes.push_back(write);
-    journal_.push_back({Entry::kWrite, atom.index()});
+    Entry entry{Entry::kWrite, atom.index()};
+    // The atom's last write (the first of the latest time) as it was, for the rollback.
+    const auto at = std::lower_bound(last_writes_.begin(), last_writes_.end(), atom,
+                                     [](const std::pair<AtomId, AtomWrite>& w, AtomId a) { return w.first < a; });
+    if (at == last_writes_.end() || at->first != atom) {
+      last_writes_.insert(at, {atom, write});
+    } else if (write.time > at->second.time) {
+      entry.replaced = at->second;
+      at->second = write;
+    }
+    journal_.push_back(entry);
   }
   void add_touch(AtomId atom, AtomTouchAt touch) {
     by_atom_[atom.index()].touches.push_back(touch);
@@ -56,7 +66,7 @@ class PathOverlay {
     for (auto& [action, list] : executions_) list.clear();
     journal_.clear();
     written_.clear();
-    last_writes_known_ = false;
+    last_writes_.clear();
   }
   // Everything added since `mark()` taken away again: a child's action tried on its parent's
   // path without building the path's overlay anew.
@@ -68,10 +78,17 @@ class PathOverlay {
         case Entry::kExecution: executions_[e.key].pop_back(); break;
         case Entry::kNeed: by_atom_[e.key].needs.pop_back(); break;
         case Entry::kWrite: {
-          last_writes_known_ = false;
           std::vector<AtomWrite>& writes = by_atom_[e.key].writes;
           writes.pop_back();
           if (writes.empty()) written_.pop_back();  // the last atom written first (journal order)
+          const AtomId atom{e.key};
+          const auto at = std::lower_bound(last_writes_.begin(), last_writes_.end(), atom,
+                                           [](const std::pair<AtomId, AtomWrite>& w, AtomId a) { return w.first < a; });
+          if (writes.empty()) {
+            last_writes_.erase(at);
+          } else if (e.replaced) {
+            at->second = *e.replaced;
+          }
           break;
         }
         case Entry::kTouch: by_atom_[e.key].touches.pop_back(); break;
@@ -87,20 +104,10 @@ class PathOverlay {
     const auto it = executions_.find(id.index());
     return it == executions_.end() ? nullptr : &it->second;
   }
-  // The atoms the path writes, with its last write of each (by time), by atom. Kept until the
-  // next write or rollback: a child's key and its heuristic's state both read it.
-  const std::vector<std::pair<AtomId, AtomWrite>>& last_writes() const {
-    if (last_writes_known_) return last_writes_;
-    last_writes_.clear();
-    for (const AtomId atom : written_) {
-      const std::vector<AtomWrite>& writes = by_atom_.at(atom.index()).writes;
-      const auto last = std::max_element(writes.begin(), writes.end(), [](const AtomWrite& a, const AtomWrite& b) { return a.time < b.time; });
-      last_writes_.emplace_back(atom, *last);
-    }
-    std::sort(last_writes_.begin(), last_writes_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    last_writes_known_ = true;
-    return last_writes_;
-  }
+  // The atoms the path writes, with its last write of each (the first of the latest time), by
+  // atom. Kept along the writes and rollbacks: every child's key and its heuristic's state read
+  // it, and building it from the writes was a seventh of the weave on paths of 400 actions.
+  const std::vector<std::pair<AtomId, AtomWrite>>& last_writes() const { return last_writes_; }
   // The atoms the path makes true at some time from x on (a match lit, to burn out later).
   std::vector<AtomId> true_from(std::int64_t x) const {
     std::vector<AtomId> out;
@@ -121,13 +128,13 @@ class PathOverlay {
   struct Entry {
     enum Kind : std::uint8_t { kExecution, kNeed, kWrite, kTouch } kind;
     std::size_t key;  // the action's or the atom's index
+    std::optional<AtomWrite> replaced = std::nullopt;  // a write's: the last write it took over from
   };
   std::unordered_map<std::size_t, Lists> by_atom_;
   std::unordered_map<std::size_t, std::vector<std::pair<std::int64_t, std::int64_t>>> executions_;
   std::vector<Entry> journal_;
   std::vector<AtomId> written_;  // the atoms with writes, in the order of their first
-  mutable std::vector<std::pair<AtomId, AtomWrite>> last_writes_;
-  mutable bool last_writes_known_ = false;
+  std::vector<std::pair<AtomId, AtomWrite>> last_writes_;  // by atom
 };
 
 // The timeline and the path together.
