@@ -51,7 +51,7 @@ const std::optional<GroupEstimates::RelaxedPlan>& GroupEstimates::relaxed_plan(c
     scratch_ = std::move(plan);
     return scratch_;
   }
-  remembered_words_ += key.size() + (plan ? plan->helpful.size() / 2 + 1 : 0);
+  remembered_words_ += key.size() + (plan ? plan->helpful.size() + 1 : 0);
   return plans_.emplace(std::move(key), std::move(plan)).first->second;
 }
 

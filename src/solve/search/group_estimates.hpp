@@ -27,7 +27,7 @@ class GroupEstimates {
     std::uint64_t size = 0;          // FF's heuristic
     std::vector<MacroId> helpful;    // its macros at the first layer, in id order
   };
-  // nullopt where the relaxation cannot reach the goal from `s`.
+  // nullopt where the relaxation cannot reach the goal from `s`. Valid until the next call.
   const std::optional<RelaxedPlan>& relaxed_plan(const State& s);
   std::optional<std::int64_t> time_to_goal(const State& s);
 
