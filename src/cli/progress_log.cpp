@@ -53,8 +53,9 @@ void ProgressLog::on_encoding_fallback(const std::string& encoding, const std::s
   log_.info(fmt::format("encoding {} ({})", encoding, why));
 }
 
-void ProgressLog::on_probe(const std::string& encoding, double seconds) {
-  log_.info(fmt::format("the whole task's first horizon in the {} encoding, for at most {:.1f} s", encoding, seconds));
+void ProgressLog::on_probe(const std::string& encoding, double seconds, std::optional<std::int64_t> floor) {
+  log_.info(fmt::format("the whole task's first horizon in the {} encoding{}, for at most {:.1f} s", encoding,
+                        floor ? ", again from the better plan (none below " + units_text(*floor) + ")" : "", seconds));
 }
 
 void ProgressLog::on_interchangeable(const std::vector<std::vector<std::string>>& classes) {

@@ -32,7 +32,7 @@ class ProgressLog : public solve::SolveObserver {
                 const encodings::EncodingSize& size, double seconds) override;
   void on_search_capped(double seconds) override;
   void on_encoding_fallback(const std::string& encoding, const std::string& why) override;
-  void on_probe(const std::string& encoding, double seconds) override;
+  void on_probe(const std::string& encoding, double seconds, std::optional<std::int64_t> floor) override;
   void on_interchangeable(const std::vector<std::vector<std::string>>& classes) override;
   void on_parts(std::size_t parts) override;
   void on_part(std::size_t index, std::size_t parts, const solve::SolveResult& result) override;

@@ -22,6 +22,11 @@ namespace dartplan::solve {
 
 namespace {
 
+// After large-neighbourhood search found better, the whole task's probe gets this share of the
+// time left, the horizon loop the rest (on routes of passing loops the loop's formula is too
+// large to decide anything; elsewhere it may be the one that finds a plan).
+constexpr double kProbeAgainShare = 0.5;
+
 // Whether the empty plan reaches the goal: in the state after every timed literal (the
 // validator applies them all), by its literals alone.
 bool goal_holds_initially(const ground::GroundTask& task) {
@@ -196,9 +201,8 @@ SolveResult Planner::solve() {
     encoding_options.earliest = bounds.earliest;
     LargeNeighbourhoodSearch lns(task_, options_, context, deadline, incumbent, observer_, encoding_options);
     const bool neighbourhoods = options_.lns_share > 0 && lns.applicable();
-    if (auto decided = probe_whole_task(task_, options_, neighbourhoods, context, deadline, incumbent, observer_, encoding_options)) {
-      return or_proof(*decided);
-    }
+    WholeTaskProbe probe(task_, options_, neighbourhoods, context, deadline, incumbent, observer_, encoding_options);
+    if (auto decided = probe.run(options_.proof_probe_share)) return or_proof(*decided);
     HorizonLoop loop(task_, options_, context, deadline, incumbent, observer_, encoding_options);
     if (neighbourhoods) {
       double until = deadline.elapsed() + options_.lns_share * deadline.remaining();
@@ -209,6 +213,10 @@ SolveResult Planner::solve() {
         until = deadline.limit();
       }
       if (auto rejected = lns.run(until)) return or_proof(*rejected);
+      // The neighbourhoods' better plan may leave the whole task's probe little to prove.
+      if (probe.worth_again()) {
+        if (auto decided = probe.run(kProbeAgainShare)) return or_proof(*decided);
+      }
     }
     if (auto proof = proven()) return finish(std::move(*proof));
     Stop stop = loop.run();

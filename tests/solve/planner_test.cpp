@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "dartplan/encodings/encoding.hpp"
 #include "dartplan/ground/decomposition.hpp"
@@ -153,7 +155,7 @@ TEST(Planner, LargeNeighbourhoodSearchImprovesOnTheSearchPlan) {
 // first: the plan is optimal for one copy of each action.
 class CountsProbes : public solve::SolveObserver {
  public:
-  void on_probe(const std::string& encoding, double) override { probed.push_back(encoding); }
+  void on_probe(const std::string& encoding, double, std::optional<std::int64_t>) override { probed.push_back(encoding); }
   void on_neighbourhood(const std::string&, std::int64_t, const std::string&, double) override { ++neighbourhoods; }
   std::vector<std::string> probed;
   std::size_t neighbourhoods = 0;
@@ -195,6 +197,48 @@ TEST(Planner, TheWholeTaskDecidesBeforeNeighbourhoodsWhereItCan) {
     // Two fuses to a match, one after the other, an ε apart: 2 x (3 + 3) + ε-separations.
     EXPECT_LT(result.plan.makespan, 16000) << result.plan.makespan;
   }
+}
+
+// Two trains head-on through three loops (route seed 3): a short first probe of the whole task
+// ends with its bisection undecided, large-neighbourhood search finds better, and the probe runs
+// again from the better plan, starting above what the first proved: it decides (optimal for
+// one copy of each action) long before the limit.
+class WatchesProbes : public solve::SolveObserver {
+ public:
+  void on_probe(const std::string&, double, std::optional<std::int64_t> floor) override { floors.push_back(floor); }
+  void on_check(std::size_t, std::optional<std::int64_t> bound, const std::string&, const encodings::EncodingSize&,
+                double) override {
+    if (floors.size() == 2 && bound && (!lowest_again || *bound < *lowest_again)) lowest_again = bound;
+  }
+  std::vector<std::optional<std::int64_t>> floors;
+  std::optional<std::int64_t> lowest_again;  // the smallest makespan the second probe asked for
+};
+
+TEST(Planner, TheWholeTaskIsProbedAgainFromTheNeighbourhoodsBetterPlan) {
+  railway::RouteParams params;
+  params.loops = 3;
+  params.trains = 2;
+  params.seed = 3;
+  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, railway::write_problem(railway::generate_route(params)));
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  solve::SolveOptions options;
+  options.time_limit_seconds = 60;
+  options.planner_picks_encoding = true;  // as `dartplan solve` without --encoding
+  options.proof_probe_share = 0.02;       // 1.2 s: the warm start, then too little to bisect to the end
+  WatchesProbes observer;
+  solve::Planner planner(task, options, observer, solve::validating_checker(domain, problem, task, options.epsilon));
+  const solve::SolveResult result = planner.solve();
+  ASSERT_EQ(result.outcome, solve::Outcome::kPlan) << result.reason;  // validated as printed
+  EXPECT_EQ(result.status, solve::MakespanStatus::kOptimalForHorizon) << result.reason;
+  EXPECT_NE(result.reason.find("the whole task in the causal encoding"), std::string::npos) << result.reason;
+  ASSERT_EQ(observer.floors.size(), 2U);
+  EXPECT_FALSE(observer.floors[0]);
+  ASSERT_TRUE(observer.floors[1]);
+  EXPECT_GT(*observer.floors[1], *result.lower_bound);  // at least the lower bound's check was proven
+  ASSERT_TRUE(observer.lowest_again);
+  EXPECT_GE(*observer.lowest_again, *observer.floors[1]);  // nothing below it asked again
+  EXPECT_LT(result.plan.makespan, 250'000) << result.plan.makespan;  // the probe's 338.771 start, LNS's 232.5
 }
 
 // No encoding expresses numeric fluents: the search's plan is the answer, and the reason says

@@ -35,8 +35,10 @@ class SolveObserver {
   // the task; no plan to start from).
   virtual void on_encoding_fallback(const std::string& /*encoding*/, const std::string& /*why*/) {}
   // Classes of interchangeable objects the encoding orders by first use (names, each class).
-  // The whole task's first horizon in `encoding` gets `seconds` before large-neighbourhood search.
-  virtual void on_probe(const std::string& /*encoding*/, double /*seconds*/) {}
+  // The whole task's first horizon in `encoding` gets `seconds` before large-neighbourhood search,
+  // and again after it where it found better; `floor`: what the tries before proved (no plan at
+  // that horizon below it).
+  virtual void on_probe(const std::string& /*encoding*/, double /*seconds*/, std::optional<std::int64_t> /*floor*/) {}
   virtual void on_interchangeable(const std::vector<std::vector<std::string>>& /*classes*/) {}
   virtual void on_parts(std::size_t /*parts*/) {}
   virtual void on_part(std::size_t /*index*/, std::size_t /*parts*/, const SolveResult& /*result*/) {}

@@ -114,9 +114,18 @@ std::optional<Stop> HorizonLoop::solve_horizon() {
   bool warm = false;
   if (std::optional<Stop> rejected = warm_start(horizon, warm)) return rejected;
   std::int64_t proven_below = *incumbent_.lower_bound();  // at this horizon, no plan has a smaller makespan
-  if (encoding_->steps() == first_ && !probed_) {
-    if (std::optional<Stop> stop = probe_lower_bound(horizon, proven_below)) return stop;
+  const bool at_first = encoding_->steps() == first_;
+  if (at_first && first_floor_) proven_below = std::max(proven_below, *first_floor_);
+  // What the first horizon's checks proved, kept for a later loop over the same formula.
+  auto proved = [&](std::optional<Stop> stop) {
+    if (at_first) first_floor_ = proven_below;
+    return stop;
+  };
+  // A floor above the lower bound already says the bound has no plan.
+  if (at_first && !probed_ && proven_below <= *incumbent_.lower_bound()) {
+    if (std::optional<Stop> stop = probe_lower_bound(horizon, proven_below)) return proved(std::move(stop));
   }
+  probed_ = true;
   z3::expr_vector assumptions(session_.context());
   const std::optional<TimedPlan>& best = incumbent_.solved();
   assumptions.push_back(best ? horizon : free_horizon);
@@ -126,16 +135,19 @@ std::optional<Stop> HorizonLoop::solve_horizon() {
   // After a warm start the model is the given plan: asking for just below it first costs more
   // than bisecting at once (measured on routes through passing loops).
   const z3::check_result r = warm ? z3::sat : bisection_->check(assumptions, below);
-  if (r == z3::unknown) return stopped();
+  if (r == z3::unknown) return proved(stopped());
   if (r == z3::sat) {
     if (!warm) {
       if (auto problem = bisection_->accept_model()) return Stop::rejected(*problem);
     }
-    if (std::optional<Stop> stop = bisection_->tighten(horizon, proven_below)) return stop;
-    return optimal_for_horizon();
+    if (std::optional<Stop> stop = bisection_->tighten(horizon, proven_below)) return proved(std::move(stop));
+    return proved(optimal_for_horizon());
   }
   // No shorter plan at this horizon than the one found at a smaller one or by the search.
-  if (best) return optimal_for_horizon();
+  if (best) {
+    proven_below = best->makespan;
+    return proved(optimal_for_horizon());
+  }
   // A bounded proof, never more: a longer horizon may have a plan.
   unsat_steps_ = encoding_->steps();
   if (options_.horizon) return Stop::no_plan(StopReason::kNoPlanAtHorizon, "no plan " + encoding_->no_plan_within(unsat_steps_));

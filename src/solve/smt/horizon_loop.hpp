@@ -34,6 +34,12 @@ class HorizonLoop {
   encodings::PredictedCost first_horizon_cost() const;
   // run() stopped at once: the first horizon would not have fitted in the time left.
   bool did_not_start() const { return too_large_.has_value(); }
+  // Before run(): no plan at the first horizon has a makespan below `units` (an earlier loop
+  // over the same formula proved it), so its checks start there.
+  void start_above(std::int64_t units) { first_floor_ = units; }
+  // After run(): what it proved of the first horizon, no plan below this makespan (at least
+  // what start_above() gave; nullopt where it did not reach that horizon's checks).
+  std::optional<std::int64_t> first_horizon_floor() const { return first_floor_; }
 
  private:
   // The relaxed layer of the goal: step encodings need at least that many steps.
@@ -72,6 +78,7 @@ class HorizonLoop {
   bool probed_ = false;
   bool horizon_limit_ = false;
   std::optional<encodings::PredictedCost> too_large_;  // the first horizon's, where it was not started
+  std::optional<std::int64_t> first_floor_;  // at the first horizon, no plan has a smaller makespan
   std::size_t unsat_steps_ = 0;  // the largest horizon proven to have no plan (none found before)
 };
 

@@ -22,7 +22,7 @@ z3::check_result MakespanBisection::check(const z3::expr_vector& assumptions, st
   return r;
 }
 
-std::optional<Stop> MakespanBisection::tighten(const z3::expr& horizon, std::int64_t proven_below) {
+std::optional<Stop> MakespanBisection::tighten(const z3::expr& horizon, std::int64_t& proven_below) {
   for (;;) {
     const std::int64_t best = incumbent_.solved()->makespan;
     if (best <= proven_below) {

@@ -37,9 +37,10 @@ class MakespanBisection {
                          double at_most_seconds = 1e9, const std::string& label = "");
 
   // Bisects below the solver's best plan at this horizon, knowing no plan is shorter than
-  // `proven_below`. nullopt: that plan is now optimal for the horizon. Otherwise why it ended:
-  // the plan meets the lower bound (optimal), a limit, or a plan failed validation.
-  std::optional<Stop> tighten(const z3::expr& horizon, std::int64_t proven_below);
+  // `proven_below`, which it raises as it proves more. nullopt: that plan is now optimal for the
+  // horizon. Otherwise why it ended: the plan meets the lower bound (optimal), a limit, or a
+  // plan failed validation.
+  std::optional<Stop> tighten(const z3::expr& horizon, std::int64_t& proven_below);
   // The solver does not care how many actions a plan has; a plan that repeats a ground action
   // (a turnout thrown and thrown back) usually carries useless ones. Asks for fewer actions at
   // the same makespan until none are left to drop. The validator's words if a plan fails.

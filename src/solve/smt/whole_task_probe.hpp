@@ -8,6 +8,7 @@
 
 #include <z3++.h>
 
+#include <cstdint>
 #include <optional>
 
 #include "../deadline.hpp"
@@ -25,11 +26,38 @@ namespace dartplan::solve {
 // given plan (causal); nullptr if none does.
 const encodings::EncodingInfo* whole_task_encoding(const ground::GroundTask& task);
 
-// The answer where the probe decides (a plan optimal for that horizon, or meeting the bound;
-// a rejected plan too), else nothing; `neighbourhoods_next` says whether large-neighbourhood
-// search follows (else the probe is skipped where the horizon loop uses the same encoding).
-std::optional<Stop> probe_whole_task(const ground::GroundTask& task, const SolveOptions& options, bool neighbourhoods_next,
-                                     z3::context& context, const Deadline& deadline, Incumbent& incumbent,
-                                     SolveObserver& observer, const encodings::EncodingOptions& encoding_options);
+// The whole task's first horizon, tried for a share of the time, and tried again after others
+// found a better plan: the first try's bisection often ends (its time spent) a little above
+// what it proved, and the plan large-neighbourhood search then finds may lie in between (3 x 2
+// routes: no plan below 213.7 proven, 226.6 found; the neighbourhoods' 215.0 then left one check
+// to prove it optimal for the horizon).
+class WholeTaskProbe {
+ public:
+  // `neighbourhoods_next` says whether large-neighbourhood search follows (else the probe is
+  // skipped where the horizon loop uses the same encoding).
+  WholeTaskProbe(const ground::GroundTask& task, const SolveOptions& options, bool neighbourhoods_next, z3::context& context,
+                 const Deadline& deadline, Incumbent& incumbent, SolveObserver& observer,
+                 const encodings::EncodingOptions& encoding_options);
+
+  // The answer where the probe decides (a plan optimal for that horizon, or meeting the bound;
+  // a rejected plan too), else nothing. With `share` of the time left.
+  std::optional<Stop> run(double share);
+  // Whether another try can start where the last left off: one ran without deciding, and the
+  // best plan is now shorter than when it ended.
+  bool worth_again() const;
+
+ private:
+  const ground::GroundTask& task_;
+  const SolveOptions& options_;
+  bool neighbourhoods_next_;
+  z3::context& context_;
+  const Deadline& deadline_;
+  Incumbent& incumbent_;
+  SolveObserver& observer_;
+  const encodings::EncodingOptions& encoding_options_;
+  const encodings::EncodingInfo* encoding_;
+  std::optional<std::int64_t> floor_;     // what the tries proved: no plan at the horizon below it
+  std::optional<std::int64_t> ended_at_;  // the best makespan when the last try ended undecided
+};
 
 }  // namespace dartplan::solve
