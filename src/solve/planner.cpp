@@ -165,7 +165,10 @@ SolveResult Planner::solve() {
         const bool meets = incumbent.meets_lower_bound(seed);
         if (auto problem = incumbent.offer_seed(std::move(seed), source)) {
           stop = Stop::rejected("the plan of the " + std::string(to_string(source)) + ": " + *problem);
-        } else if (meets) {
+          return false;
+        }
+        if (prover) prover->stop();  // a validated plan: no proof of no plan to look for
+        if (meets) {
           incumbent.adopt_seed();
           stop = Stop::plan(StopReason::kMeetsLowerBound, "the " + std::string(to_string(source)) + "'s plan meets the lower bound",
                             MakespanStatus::kOptimal);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <string>
 
@@ -138,6 +139,20 @@ TEST(ProjectionProof, WaitingForTheBackgroundProverEndsAtAnInterrupt) {
   const std::atomic<bool> interrupted{true};
   prover.wait(interrupted);
   EXPECT_FALSE(prover.proof());
+}
+
+// ...and once a plan exists (the planner has one: nothing is left to prove) it stops when told,
+// long before its share is over: on the passable twin it would look at projections for the
+// whole minute.
+TEST(ProjectionProof, TheBackgroundProverStopsOnceAPlanExists) {
+  const auto g = ground_problem(railway_domain(), head_on(12, 8, true, 12));
+  const auto started = std::chrono::steady_clock::now();
+  solve::proofs::BackgroundProver prover(g->task, 60, {}, [] {});
+  prover.stop();
+  const std::atomic<bool> interrupted{false};
+  prover.wait(interrupted);
+  EXPECT_FALSE(prover.proof());
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(30));  // not the 60 s share
 }
 
 // Soundness: the twins (one siding dual gauge), the random routes, the six-point example and
