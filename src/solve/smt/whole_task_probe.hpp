@@ -2,7 +2,7 @@
 
 // A short try of the whole task's first horizon in an encoding that orders interchangeable
 // objects (SolveOptions::proof_probe_share), before large-neighbourhood search or a horizon loop
-// in another encoding. Neighbourhoods hold executions fixed and so lose that ordering and the
+// in another encoding, and another after the neighbourhoods where they found better. Neighbourhoods hold executions fixed and so lose that ordering and the
 // unary-resource holders' (IPC match-cellar 1: 47 s of timed-out neighbourhoods against 0.4 s
 // for the whole task); the parallel encoding has neither (temporal machine shop).
 
@@ -29,8 +29,8 @@ const encodings::EncodingInfo* whole_task_encoding(const ground::GroundTask& tas
 // The whole task's first horizon, tried for a share of the time, and tried again after others
 // found a better plan: the first try's bisection often ends (its time spent) a little above
 // what it proved, and the plan large-neighbourhood search then finds may lie in between (3 x 2
-// routes: no plan below 213.7 proven, 226.6 found; the neighbourhoods' 215.0 then left one check
-// to prove it optimal for the horizon).
+// routes, seed 1: no plan below 213.7 proven, 226.6 found; the neighbourhoods' 215.0 was then
+// proven optimal for the horizon by a few short checks).
 class WholeTaskProbe {
  public:
   // `neighbourhoods_next` says whether large-neighbourhood search follows (else the probe is
