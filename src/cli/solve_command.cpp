@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
+#include <mutex>
 
 #include "arguments.hpp"
 #include "commands.hpp"
@@ -133,19 +134,27 @@ solve::SolveOptions read_options(const po::variables_map& vm) {
   return options;
 }
 
+// What the planner's thread reads from the command line to load the task.
+struct TaskFiles {
+  std::string domain;
+  std::string problem;
+  std::string epsilon;  // as given, checked by read_options
+};
+
 // Everything the planner's thread uses, on the heap and shared with that thread: if the thread
-// is abandoned at the hard deadline, it runs on with all of it until the process leaves.
+// is abandoned at the hard deadline, it runs on with all of it until the process leaves. The
+// thread also parses and grounds (load()), so that the time limit holds there too.
 struct SolveJob {
-  SolveJob(const po::variables_map& vm, io::Logger& log)
-      : domain(pddl::parse_domain_file(vm["domain"].as<std::string>())),
-        problem(pddl::parse_problem_file(domain, vm["problem"].as<std::string>())), progress(log),
-        proof_path(vm.count("proof") != 0U ? std::optional(vm["proof"].as<std::string>()) : std::nullopt) {
+  SolveJob(io::Logger& logger, std::optional<std::string> proof) : log(logger), progress(logger), proof_path(std::move(proof)) {}
+  void load(const TaskFiles& files) {
+    domain = pddl::parse_domain_file(files.domain);
+    problem = pddl::parse_problem_file(domain, files.problem);
     ground::GroundingStats grounding;
     const ground::GroundTask grounded = ground::ground(domain, problem, &grounding);
     log.info(fmt::format("grounded: {} atoms, {} actions, {} happenings", grounded.atoms.size(), grounded.actions.size(),
                          grounded.happenings.size()));
     ground::SimplifyStats simplified;
-    const Rational epsilon = *Rational::parse_decimal(vm["epsilon"].as<std::string>());  // checked by read_options
+    const Rational epsilon = *Rational::parse_decimal(files.epsilon);
     task = ground::simplify(grounded, &simplified, to_units(epsilon, Rounding::kUp).value_or(1));
     log.info(fmt::format("simplified: {} atoms, {} actions ({} impossible, {} irrelevant removed{}), {} happenings",
                          task.atoms.size(), task.actions.size(), simplified.actions_impossible,
@@ -159,14 +168,25 @@ struct SolveJob {
   void make_planner(solve::SolveOptions options, bool validate) {
     solve::PlanChecker checker = validate ? solve::validating_checker(domain, problem, task, options.epsilon)
                                           : solve::PlanChecker([](const solve::TimedPlan&) { return std::string(); });
+    const std::lock_guard<std::mutex> lock(interrupting);
     planner.emplace(task, std::move(options), progress, std::move(checker));
+    if (interrupted) planner->interrupt();  // a signal while the task was loading
   }
+  // From the watching thread: SIGINT or SIGTERM, before or after the planner exists.
+  void interrupt() {
+    const std::lock_guard<std::mutex> lock(interrupting);
+    interrupted = true;
+    if (planner) planner->interrupt();
+  }
+  io::Logger& log;
   pddl::Domain domain;
   pddl::Problem problem;
   ground::GroundTask task;
   ProgressLog progress;
   std::optional<std::string> proof_path;  // --proof
   std::optional<solve::DecomposedPlanner> planner;
+  std::mutex interrupting;  // guards `planner`'s creation against interrupt()
+  bool interrupted = false;
 };
 
 std::string status_text(const solve::SolveResult& result) {
@@ -273,25 +293,32 @@ ExitCode run_solve(const std::vector<std::string>& args) {
   // reach the watch below.
   SignalGuard signals;
   io::Logger log(std::cerr, vm.count("quiet") != 0U ? io::Logger::Level::kQuiet : io::Logger::Level::kInfo);
-  // The time limit is the whole process's: parsing and grounding count, and a margin is kept
-  // for printing. The planner stops a margin early; the watch gives up on it half a margin
-  // before the limit.
+  // The time limit is the whole process's: parsing and grounding count (on the planner's thread,
+  // watched: a 101 k-action task took 7.7 s to load under a 2 s limit before they were), and a
+  // margin is kept for printing. The planner stops a margin early; the watch gives up on it half
+  // a margin before the limit.
   const double limit = options.time_limit_seconds;
   const double margin = std::min(1.0, 0.05 * limit);
-  const auto job = std::make_shared<SolveJob>(vm, log);
-  const double remaining = limit - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  options.time_limit_seconds = std::max(0.001, remaining - margin);
+  const auto job = std::make_shared<SolveJob>(log, vm.count("proof") != 0U ? std::optional(vm["proof"].as<std::string>()) : std::nullopt);
+  const TaskFiles files{vm["domain"].as<std::string>(), vm["problem"].as<std::string>(), vm["epsilon"].as<std::string>()};
+  const bool validate = vm.count("no-validate") == 0U;
   if (options.anytime) {
     job->progress.on_improvement([shared_output, task = &job->task](const solve::TimedPlan& plan,
                                                                     const std::string& found_by, double seconds) {
       shared_output->write_improvement(*task, plan, found_by, seconds);
     });
   }
-  job->make_planner(options, vm.count("no-validate") == 0U);
   const auto hard_deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                            std::chrono::duration<double>(limit - margin / 2));
-  const Watched watched = run_watched([job] { return job->planner->solve(); }, [job] { job->planner->interrupt(); },
-                                      hard_deadline, signals);
+  const Watched watched = run_watched(
+      [job, files, options, validate, started, limit, margin]() mutable {
+        job->load(files);
+        const double remaining = limit - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        options.time_limit_seconds = std::max(0.001, remaining - margin);
+        job->make_planner(options, validate);
+        return job->planner->solve();
+      },
+      [job] { job->interrupt(); }, hard_deadline, signals);
   if (watched.abandoned) throw LeaveNow(print_best(*job, output, "time limit (the solver was still busy)"));
   if (watched.failure) return report_failure(*job, output, watched.failure, vm["problem"].as<std::string>());
   return report(*job, output, *watched.result, log);

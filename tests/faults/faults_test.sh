@@ -60,6 +60,15 @@ expect "--json, abandoned without a plan" 4
 python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["status"] == "no plan" and j["plan"] is None and j["reason"], j' "$dir/out" ||
   fail "--json, abandoned without a plan: $(head -c 300 "$dir/out")"
 
+# The limit holds while the task loads: 24 loops x 128 trains take seconds to parse and ground
+# (3.3 s under a 0.3 s limit before the loading was watched too); the answer comes at the limit.
+"$dartplan" generate --mode route --loops 24 --trains 128 --seed 1 --out "$dir/route-large.pddl" || exit 1
+started=$(date +%s%N)
+run "$dartplan" solve "$domain" "$dir/route-large.pddl" --time-limit 0.3
+elapsed_ms=$(( ($(date +%s%N) - started) / 1000000 ))
+expect "a limit shorter than loading" 4
+[ "$elapsed_ms" -lt 1500 ] || fail "a limit shorter than loading: the answer came after $elapsed_ms ms, the limit is 300 ms"
+
 # --out that cannot be written is refused before solving, with the system's reason.
 run "$dartplan" solve "$domain" "$example" --out /nonexistent/dir/x.plan
 expect "--out into a missing folder" 1
