@@ -125,7 +125,6 @@ std::optional<Stop> HorizonLoop::solve_horizon() {
   if (at_first && !probed_ && proven_below <= *incumbent_.lower_bound()) {
     if (std::optional<Stop> stop = probe_lower_bound(horizon, proven_below)) return proved(std::move(stop));
   }
-  probed_ = true;
   z3::expr_vector assumptions(session_.context());
   const std::optional<TimedPlan>& best = incumbent_.solved();
   assumptions.push_back(best ? horizon : free_horizon);
