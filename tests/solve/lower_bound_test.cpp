@@ -6,6 +6,8 @@
 
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/simplifier.hpp"
+#include "dartplan/railway/generator.hpp"
+#include "dartplan/railway/pddl_writer.hpp"
 #include "dartplan/solve/lower_bound.hpp"
 #include "dartplan/solve/plan_validation.hpp"
 #include "dartplan/solve/planner.hpp"
@@ -214,6 +216,27 @@ TEST(OneMachine, NeverExceedsAValidPlanOnRandomRoutes) {
   }
   EXPECT_GE(checked, 20U);
   EXPECT_GE(above_hmax, checked / 2) << above_hmax << " of " << checked;
+}
+
+// Eight trains through eight loops (`generate --mode route --loops 8 --trains 8`): each must
+// cross the line's single-track segments, so each has a job on one of them, and the bound is
+// the eight crossings in a row. Each train's positions are found in turn, with the lookup of the
+// one before cleared: left set, a train's moves were read as another's and no train had a job.
+TEST(OneMachine, EveryTrainOfARouteHasAJobOnTheLine) {
+  railway::RouteParams params;
+  params.loops = 8;
+  params.trains = 8;
+  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, railway::write_problem(railway::generate_route(params)));
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  const std::optional<ground::GroundTask> complemented = solve::complement_negations(task);
+  const ground::GroundTask& relaxed = complemented ? *complemented : task;
+  const solve::EarliestTimes earliest = solve::earliest_times(relaxed, 1);
+  const std::optional<solve::ResourceBound> bound = solve::resource_lower_bound(relaxed, earliest.happenings, 1);
+  ASSERT_TRUE(bound);
+  EXPECT_EQ(bound->jobs, 8U);
+  EXPECT_EQ(bound->makespan, 606762);
+  EXPECT_GT(bound->makespan, solve::makespan_lower_bound(relaxed, earliest).value_or(0));
 }
 
 }  // namespace
