@@ -1,3 +1,4 @@
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <boost/program_options.hpp>
@@ -70,6 +71,10 @@ po::options_description solve_options() {
 }
 
 void limit_memory(std::size_t mb) {
+  // The limit is on address space, where glibc's malloc reserves 64 MB for each thread's arena
+  // (an 8 x 8 route's run: 401 MB reserved, 20 MB used): one arena keeps what counts close to
+  // what is used, so that a search's second thread is not what runs out.
+  mallopt(M_ARENA_MAX, 1);
   // The process limit leaves room above Z3's own for the task and the address space overhead.
   const rlim_t bytes = static_cast<rlim_t>(mb + 256) * 1024 * 1024;
   const rlimit limit{bytes, bytes};
