@@ -106,6 +106,35 @@ TEST(InterleavedSearch, SharingAnAmpleClockChangesNoPlan) {
   }
 }
 
+// A second thread changes no plan: eight trains each way through eight loops (some weave in
+// only from a later start, tried beside their first try; others from the start, where the later
+// starts are abandoned) are planned step for step as on one thread, and so are the solo plans.
+TEST(InterleavedSearch, ASecondThreadChangesNoPlan) {
+  railway::RouteParams params;
+  params.loops = 8;
+  params.trains = 8;
+  const auto w = load(railway::write_problem(railway::generate_route(params)));
+  const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(w->task, w->task.goal.front());
+  solve::search::InterleaveLimits one{600, 3000};
+  solve::search::InterleaveLimits two = one;
+  two.two_threads = true;
+  const std::optional<solve::TimedPlan> alone = solve::search::interleaved_plan(w->task, groups, 1, one);
+  const std::optional<solve::TimedPlan> beside = solve::search::interleaved_plan(w->task, groups, 1, two);
+  ASSERT_TRUE(alone && beside);
+  EXPECT_EQ(alone->makespan, beside->makespan);
+  ASSERT_EQ(alone->steps.size(), beside->steps.size());
+  for (std::size_t i = 0; i < alone->steps.size(); ++i) {
+    EXPECT_EQ(alone->steps[i].action, beside->steps[i].action);
+    EXPECT_EQ(alone->steps[i].start, beside->steps[i].start);
+  }
+  const auto solo_alone = solve::search::solo_plans(w->task, groups, 1, one);
+  const auto solo_beside = solve::search::solo_plans(w->task, groups, 1, two);
+  ASSERT_TRUE(solo_alone && solo_beside);
+  ASSERT_EQ(solo_alone->size(), groups.size());
+  ASSERT_EQ(solo_beside->size(), groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) EXPECT_EQ((*solo_alone)[g].actions, (*solo_beside)[g].actions) << "group " << g;
+}
+
 // The searches stop by work, not by the clock: with ten minutes of cap, a tiny work budget ends
 // the search without the cap striking, the default budget gives the same plan twice, and only a
 // cap of zero reports that the clock decided.

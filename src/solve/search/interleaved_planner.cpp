@@ -1,9 +1,13 @@
 #include "interleaved_planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <exception>
 #include <iterator>
 #include <memory>
+#include <system_error>
+#include <thread>
 
 #include "dartplan/core/time_units.hpp"
 
@@ -203,6 +207,62 @@ std::optional<std::vector<PlacedAction>> from_earliest_start(GroupActions& actio
   return path;
 }
 
+// The group woven in from the start (`first`), else from the earliest of the later `starts`
+// that works (`later`). With `in_parallel` the later starts are tried on a thread of their own
+// (with the group's actions set up again: their caches are not shared) while the first try
+// runs, and abandoned once it succeeds: the same answer, in the time of the longer of the two
+// rather than their sum. On the paper suite's VL2 p81 two thirds of the 93 groups fail the
+// first try (about 300 ms each) and then take some 400 ms from a later start.
+std::optional<std::vector<PlacedAction>> from_start_or_later(const GroupActionIndex& index, const ObjectGroup& group,
+                                                             GroupActions& actions, const Timeline& timeline,
+                                                             const std::vector<std::int64_t>& starts,
+                                                             const TimedGroupLimits& first, TimedGroupLimits later,
+                                                             bool in_parallel) {
+  if (!in_parallel || starts.empty()) {
+    std::optional<std::vector<PlacedAction>> path = actions.plan(timeline, 0, first);
+    if (!path) path = from_earliest_start(actions, timeline, starts, later);
+    return path;
+  }
+  std::atomic<bool> abandon{false};
+  bool later_cut = false;
+  // The later starts' expansions count even where they were abandoned: the pacer's rate is
+  // then both threads', and the first try may take the time the later ones run beside it.
+  std::size_t later_expanded = 0;
+  later.abandoned = &abandon;
+  later.cut_short = &later_cut;
+  later.expanded = &later_expanded;
+  std::optional<std::vector<PlacedAction>> later_path;
+  std::exception_ptr later_error;
+  std::thread thread;
+  try {
+    thread = std::thread([&] {
+      try {
+        GroupActions own(index, group);
+        later_path = from_earliest_start(own, timeline, starts, later);
+      } catch (...) {
+        later_error = std::current_exception();
+      }
+    });
+  } catch (const std::system_error&) {  // no thread to be had (an address-space limit): one at a time
+    return from_start_or_later(index, group, actions, timeline, starts, first, later, false);
+  }
+  std::optional<std::vector<PlacedAction>> path;
+  try {
+    path = actions.plan(timeline, 0, first);
+  } catch (...) {
+    abandon = true;
+    thread.join();
+    throw;
+  }
+  if (path) abandon = true;
+  thread.join();
+  if (first.expanded != nullptr) *first.expanded += later_expanded;
+  if (path) return path;
+  if (later_error) std::rethrow_exception(later_error);
+  if (later_cut && first.cut_short != nullptr) *first.cut_short = true;
+  return later_path;
+}
+
 }  // namespace
 
 std::optional<std::vector<SequentialPlan>> solo_plans(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
@@ -211,13 +271,55 @@ std::optional<std::vector<SequentialPlan>> solo_plans(const ground::GroundTask& 
   TimedGroupLimits helpful = group_limits_of(limits);
   helpful.helpful_only = true;
   const Timeline empty(task, epsilon_units);
-  std::vector<SequentialPlan> out;
-  for (const ObjectGroup& group : groups) {
-    const std::optional<std::vector<PlacedAction>> path = GroupActions(index, group).plan(empty, 0, helpful);
-    if (!path) return std::nullopt;
-    SequentialPlan& plan = out.emplace_back();
-    for (const PlacedAction& p : *path) plan.actions.push_back(p.action);
+  // Each group's plan is its own: the threads take the next group not taken yet.
+  std::vector<std::optional<SequentialPlan>> plans(groups.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::array<bool, 2> cut_short{false, false};
+  std::exception_ptr helper_error;
+  auto work = [&](std::size_t worker) {
+    TimedGroupLimits own = helpful;
+    own.cut_short = &cut_short[worker];
+    own.abandoned = &failed;  // one group without a plan is no solo plans at all
+    for (std::size_t g = next++; g < groups.size() && !failed; g = next++) {
+      const std::optional<std::vector<PlacedAction>> path = GroupActions(index, groups[g]).plan(empty, 0, own);
+      if (!path) {
+        failed = true;
+        return;
+      }
+      SequentialPlan& plan = plans[g].emplace();
+      for (const PlacedAction& p : *path) plan.actions.push_back(p.action);
+    }
+  };
+  std::optional<std::thread> helper;
+  if (limits.two_threads) {
+    try {
+      helper.emplace([&] {
+        try {
+          work(1);
+        } catch (...) {
+          helper_error = std::current_exception();
+          failed = true;
+        }
+      });
+    } catch (const std::system_error&) {  // no thread to be had: this one takes every group
+      helper.reset();
+    }
   }
+  try {
+    work(0);
+  } catch (...) {
+    failed = true;
+    if (helper) helper->join();
+    throw;
+  }
+  if (helper) helper->join();
+  if (helper_error) std::rethrow_exception(helper_error);
+  if (limits.cut_short != nullptr && (cut_short[0] || cut_short[1])) *limits.cut_short = true;
+  if (failed) return std::nullopt;
+  std::vector<SequentialPlan> out;
+  out.reserve(plans.size());
+  for (std::optional<SequentialPlan>& plan : plans) out.push_back(std::move(*plan));
   return out;
 }
 
@@ -248,11 +350,12 @@ std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std
     first.max_expansions = pacer.first_try(helpful.max_expansions, replan.size() - placed);
     TimedGroupLimits every = group_limits;
     every.max_expansions = first.max_expansions;
-    // Woven in from the start with helpful actions, which fail fast where the group cannot.
-    std::optional<std::vector<PlacedAction>> path = actions.plan(timeline, 0, first);
-    // Else from the end of a group placed before (a train that cannot cross the opposing
-    // ones waits until they are through): the earliest such end that works.
-    if (!path) path = from_earliest_start(actions, timeline, later_starts(ends, timeline.end(), epsilon_units), later);
+    // Woven in from the start with helpful actions, which fail fast where the group cannot;
+    // else from the end of a group placed before (a train that cannot cross the opposing ones
+    // waits until they are through): the earliest such end that works.
+    std::optional<std::vector<PlacedAction>> path =
+        from_start_or_later(index, group, actions, timeline, later_starts(ends, timeline.end(), epsilon_units), first, later,
+                            limits.two_threads);
     // Else with every successor from the start (a fuse mended while a match burns), or after
     // everything.
     if (!path) path = actions.plan(timeline, 0, every);

@@ -31,6 +31,10 @@ struct InterleaveLimits {
   // Share the cap among the groups where their expansions would not fit in it (a first plan:
   // a plan whose last groups are cut short is worse than any plan); see GroupPacer.
   bool share_the_clock = false;
+  // Use a second thread: a group's later starts are tried beside its try from the start, and
+  // the solo plans are found two at a time (interleaved_planner.cpp). The same plans where the
+  // clock does not strike, sooner where a second core is free.
+  bool two_threads = false;
 };
 
 // The groups planned in this order; nullopt if one of them finds no plan within the limits

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <thread>
 
 #include "dartplan/core/time_units.hpp"
 
@@ -122,6 +123,7 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
   // answer does not depend on the clock unless the cap strikes.
   const auto started = std::chrono::steady_clock::now();
   const auto cap = cap_of(limits);
+  const bool two_threads = std::thread::hardware_concurrency() > 1;
   std::optional<TimedPlan> best;
   auto left = [&] {
     const double seconds = std::chrono::duration<double>(cap - std::chrono::steady_clock::now()).count();
@@ -129,7 +131,7 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
     return std::min(seconds, improve_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   };
   if (groups.size() >= 2) {
-    const search::InterleaveLimits solo_limits{left(), kExpansionsPerGroup, limits.interrupted, limits.cut_short};
+    const search::InterleaveLimits solo_limits{left(), kExpansionsPerGroup, limits.interrupted, limits.cut_short, false, two_threads};
     if (const auto solo = search::solo_plans(task, groups, epsilon_units, solo_limits)) {
       std::vector<search::ObjectGroup> ordered;
       for (const std::size_t g : search::least_interfering_order(task, *solo)) ordered.push_back(groups[g]);
@@ -144,8 +146,8 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
   const auto plan_order = [&](const std::vector<search::ObjectGroup>& order, std::size_t scale) {
     const bool whole = order.size() == 1 && !order.front().object;
     const std::size_t expansions = kExpansionsPerGroup * (whole ? scale * std::max<std::size_t>(1, order.front().goals.size()) : 1);
-    std::optional<TimedPlan> plan =
-        search::interleaved_plan(task, order, epsilon_units, {left(), expansions, limits.interrupted, limits.cut_short, true});
+    std::optional<TimedPlan> plan = search::interleaved_plan(
+        task, order, epsilon_units, {left(), expansions, limits.interrupted, limits.cut_short, true, two_threads});
     if (plan && (!best || plan->makespan < best->makespan)) {
       best = std::move(plan);
       return !better || better(*best);

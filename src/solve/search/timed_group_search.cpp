@@ -548,6 +548,7 @@ bool goal_reached(const View& view, const std::vector<ground::Literal>& goals) {
 
 bool out_of_limits(const TimedGroupLimits& limits) {
   if (limits.interrupted != nullptr && limits.interrupted->load()) return true;
+  if (limits.abandoned != nullptr && limits.abandoned->load()) return true;
   if (std::chrono::steady_clock::now() <= limits.deadline) return false;
   if (limits.cut_short != nullptr) *limits.cut_short = true;
   return true;

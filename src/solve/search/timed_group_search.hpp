@@ -34,6 +34,8 @@ struct TimedGroupLimits {
   bool* cut_short = nullptr;
   bool helpful_only = false;  // no second round with every successor
   std::size_t* expanded = nullptr;  // if given, counts the expansions made
+  // Set when another try's answer made this one's unneeded: it stops as at an interrupt.
+  const std::atomic<bool>* abandoned = nullptr;
 };
 
 // The group's actions with their start times, in order; nullopt if none found within the
