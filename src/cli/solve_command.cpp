@@ -72,11 +72,16 @@ po::options_description solve_options() {
 
 void limit_memory(std::size_t mb) {
   // The limit is on address space, where glibc's malloc reserves 64 MB for each thread's arena
-  // (an 8 x 8 route's run: 401 MB reserved, 20 MB used): one arena keeps what counts close to
-  // what is used, so that a search's second thread is not what runs out.
-  mallopt(M_ARENA_MAX, 1);
+  // beyond the main one (an 8 x 8 route's run: 401 MB reserved, 20 MB used), so that a
+  // search's second thread, not the task, ran out. An arena for each of the planner's threads
+  // (at most six at once), their reservations added to the limit: one for all made the weave
+  // 54% slower (the paper suite's p83: 35 s for its first 77 trains, 23 s with glibc's default
+  // of 16, 27 s with 4, 25 s with 8; its threads waiting on malloc's lock).
+  constexpr int kArenas = 8;
+  constexpr std::size_t kArenaReservationMb = 64;
+  mallopt(M_ARENA_MAX, kArenas);
   // The process limit leaves room above Z3's own for the task and the address space overhead.
-  const rlim_t bytes = static_cast<rlim_t>(mb + 256) * 1024 * 1024;
+  const rlim_t bytes = static_cast<rlim_t>(mb + 256 + (kArenas - 1) * kArenaReservationMb) * 1024 * 1024;
   const rlimit limit{bytes, bytes};
   setrlimit(RLIMIT_AS, &limit);
 }
