@@ -34,6 +34,16 @@ std::unique_ptr<Woven> load(const std::string& problem_text) {
   return w;
 }
 
+// The same plan, step for step.
+void expect_same_steps(const solve::TimedPlan& a, const solve::TimedPlan& b) {
+  EXPECT_EQ(a.makespan, b.makespan);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (std::size_t i = 0; i < a.steps.size(); ++i) {
+    EXPECT_EQ(a.steps[i].action, b.steps[i].action) << "step " << i;
+    EXPECT_EQ(a.steps[i].start, b.steps[i].start) << "step " << i;
+  }
+}
+
 // No time limit in effect (10 minutes): what the search finds does not depend on the machine.
 const solve::SequentialSearchLimits kGenerous{600, 2'000'000, nullptr};
 
@@ -98,12 +108,7 @@ TEST(InterleavedSearch, SharingAnAmpleClockChangesNoPlan) {
   const std::optional<solve::TimedPlan> own = solve::search::interleaved_plan(w->task, groups, 1, alone);
   const std::optional<solve::TimedPlan> paced = solve::search::interleaved_plan(w->task, groups, 1, shared);
   ASSERT_TRUE(own && paced);
-  EXPECT_EQ(own->makespan, paced->makespan);
-  ASSERT_EQ(own->steps.size(), paced->steps.size());
-  for (std::size_t i = 0; i < own->steps.size(); ++i) {
-    EXPECT_EQ(own->steps[i].action, paced->steps[i].action);
-    EXPECT_EQ(own->steps[i].start, paced->steps[i].start);
-  }
+  expect_same_steps(*own, *paced);
 }
 
 // A second thread changes no plan: eight trains each way through eight loops (some weave in
@@ -121,12 +126,7 @@ TEST(InterleavedSearch, ASecondThreadChangesNoPlan) {
   const std::optional<solve::TimedPlan> alone = solve::search::interleaved_plan(w->task, groups, 1, one);
   const std::optional<solve::TimedPlan> beside = solve::search::interleaved_plan(w->task, groups, 1, two);
   ASSERT_TRUE(alone && beside);
-  EXPECT_EQ(alone->makespan, beside->makespan);
-  ASSERT_EQ(alone->steps.size(), beside->steps.size());
-  for (std::size_t i = 0; i < alone->steps.size(); ++i) {
-    EXPECT_EQ(alone->steps[i].action, beside->steps[i].action);
-    EXPECT_EQ(alone->steps[i].start, beside->steps[i].start);
-  }
+  expect_same_steps(*alone, *beside);
   const auto solo_alone = solve::search::solo_plans(w->task, groups, 1, one);
   const auto solo_beside = solve::search::solo_plans(w->task, groups, 1, two);
   ASSERT_TRUE(solo_alone && solo_beside);

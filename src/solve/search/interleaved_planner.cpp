@@ -216,7 +216,7 @@ std::optional<std::vector<PlacedAction>> from_earliest_start(GroupActions& actio
 std::optional<std::vector<PlacedAction>> from_start_or_later(const GroupActionIndex& index, const ObjectGroup& group,
                                                              GroupActions& actions, const Timeline& timeline,
                                                              const std::vector<std::int64_t>& starts,
-                                                             const TimedGroupLimits& first, TimedGroupLimits later,
+                                                             const TimedGroupLimits& first, const TimedGroupLimits& later,
                                                              bool in_parallel) {
   if (!in_parallel || starts.empty()) {
     std::optional<std::vector<PlacedAction>> path = actions.plan(timeline, 0, first);
@@ -228,9 +228,10 @@ std::optional<std::vector<PlacedAction>> from_start_or_later(const GroupActionIn
   // The later starts' expansions count even where they were abandoned: the pacer's rate is
   // then both threads', and the first try may take the time the later ones run beside it.
   std::size_t later_expanded = 0;
-  later.abandoned = &abandon;
-  later.cut_short = &later_cut;
-  later.expanded = &later_expanded;
+  TimedGroupLimits beside = later;
+  beside.abandoned = &abandon;
+  beside.cut_short = &later_cut;
+  beside.expanded = &later_expanded;
   std::optional<std::vector<PlacedAction>> later_path;
   std::exception_ptr later_error;
   std::thread thread;
@@ -238,7 +239,7 @@ std::optional<std::vector<PlacedAction>> from_start_or_later(const GroupActionIn
     thread = std::thread([&] {
       try {
         GroupActions own(index, group);
-        later_path = from_earliest_start(own, timeline, starts, later);
+        later_path = from_earliest_start(own, timeline, starts, beside);
       } catch (...) {
         later_error = std::current_exception();
       }
