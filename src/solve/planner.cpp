@@ -161,7 +161,7 @@ SolveResult Planner::solve() {
     }
     if (options_.search_first && !options_.horizon) {
       std::optional<Stop> stop;
-      const bool capped = search_seeds(task_, options_, epsilon, interrupted_, [&](SeedSource source, TimedPlan seed) {
+      const bool capped = search_seeds(task_, options_, epsilon, deadline.remaining(), interrupted_, [&](SeedSource source, TimedPlan seed) {
         const bool meets = incumbent.meets_lower_bound(seed);
         if (auto problem = incumbent.offer_seed(std::move(seed), source)) {
           stop = Stop::rejected("the plan of the " + std::string(to_string(source)) + ": " + *problem);

@@ -61,7 +61,8 @@ class SearchThread {
 }  // namespace
 
 bool search_seeds(const ground::GroundTask& task, const SolveOptions& options, std::int64_t epsilon_units,
-                  const std::atomic<bool>& interrupted, const std::function<bool(SeedSource, TimedPlan)>& take) {
+                  double seconds_left, const std::atomic<bool>& interrupted,
+                  const std::function<bool(SeedSource, TimedPlan)>& take) {
   // The work the searches' share of the limit buys on the reference machine; the clock caps
   // them at twice that share, so a machine up to twice as slow gets the same plans.
   constexpr double kWorkPerSecond = 40e6;
@@ -80,18 +81,23 @@ bool search_seeds(const ground::GroundTask& task, const SolveOptions& options, s
     return !stop;
   };
   bool sequential_cut = false;
-  const SequentialSearchLimits sequential{std::min(options.time_limit_seconds, 2 * seconds), options.search_max_states, &stop,
+  const SequentialSearchLimits sequential{std::min(seconds_left, 2 * seconds), options.search_max_states, &stop,
                                           static_cast<std::uint64_t>(seconds * kWorkPerSecond), &sequential_cut, epsilon_units};
   // The weave may take most of the limit for a first plan (on the paper suite's largest
   // instances its first order takes longer than half of it, and no formula gets a plan there
   // in the time left), then tries further orders up to half the limit; each better order's
-  // plan is offered at once.
+  // plan is offered at once. Its first plan must leave a tenth of the limit (and no less than
+  // 2 s) for validating it and ending: on the paper suite's VL3 (107 trains, 27 k actions)
+  // the plan's two validations take 3.3 s, and the step after the search 2 s more.
   constexpr double kWeaveFirstPlanShare = 0.85;
   constexpr double kWeaveShare = 0.5;
+  constexpr double kEndingShare = 0.1;
+  constexpr double kEndingSeconds = 2;
   bool weave_cut = false;
   SequentialSearchLimits weave = sequential;
-  const double improve_seconds = std::min(options.time_limit_seconds, std::max(weave.seconds, kWeaveShare * options.time_limit_seconds));
-  weave.seconds = std::max(improve_seconds, kWeaveFirstPlanShare * options.time_limit_seconds);
+  const double improve_seconds = std::min(seconds_left, std::max(weave.seconds, kWeaveShare * options.time_limit_seconds));
+  const double ending = std::min(std::max(kEndingShare * options.time_limit_seconds, kEndingSeconds), 0.5 * seconds_left);
+  weave.seconds = std::max(improve_seconds, std::min(kWeaveFirstPlanShare * options.time_limit_seconds, seconds_left - ending));
   weave.cut_short = &weave_cut;
   // The planner's interrupt (a signal, the limit, a proof) reaches the searches through `stop`,
   // looked at while waiting for them to finish (a task of many independent parts runs this for

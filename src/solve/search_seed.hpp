@@ -24,12 +24,13 @@ double search_seconds(const SolveOptions& options);
 enum class SeedSource { kSequential, kInterleaved, kNeighbourhoodRepair, kNeighbourhoodSolver };
 const char* to_string(SeedSource source);
 
-// Runs the searches, handing each plan found to `take` (which may validate and keep it; one call
-// at a time) as soon as it exists; both stop when `take` returns false (the plan is good enough)
-// or `interrupted` is set. Their
+// Runs the searches within `seconds_left` (the planner's time left), handing each plan found to
+// `take` (which may validate and keep it; one call at a time) as soon as it exists; both stop
+// when `take` returns false (the plan is good enough) or `interrupted` is set. Their
 // budget is work (sequential_search.hpp), the time only a cap: true if the cap struck, so that
 // the plans may differ on a slower machine.
 bool search_seeds(const ground::GroundTask& task, const SolveOptions& options, std::int64_t epsilon_units,
-                  const std::atomic<bool>& interrupted, const std::function<bool(SeedSource, TimedPlan)>& take);
+                  double seconds_left, const std::atomic<bool>& interrupted,
+                  const std::function<bool(SeedSource, TimedPlan)>& take);
 
 }  // namespace dartplan::solve

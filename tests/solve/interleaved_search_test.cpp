@@ -173,6 +173,49 @@ TEST(SearchBudget, WorkDecidesAndTheClockOnlyCaps) {
 namespace dartplan::testing {
 namespace {
 
+// The weave hurries (places the groups left after everything) only where they would not fit in
+// the time left at the pace measured so far, with a half to spare; the first groups placed
+// after everything, on a line still empty, do not make it trust their pace at once.
+TEST(GroupPace, HurriesOnlyWhereTheGroupsLeftWouldNotFit) {
+  solve::search::GroupPace pace;
+  EXPECT_FALSE(pace.must_hurry(0.001, 100)) << "nothing measured yet";
+  for (int i = 0; i < 10; ++i) pace.record(0.4, false);
+  // After everything, reckoned at half a woven group's 0.4 s: 10 groups need 3 s with the margin.
+  EXPECT_FALSE(pace.must_hurry(3.1, 10));
+  EXPECT_TRUE(pace.must_hurry(2.9, 10));
+  // One quick group after everything moves the reckoning a fifth of the way: (0.01 + 4 x 0.2) / 5.
+  pace.record(0.01, true);
+  EXPECT_TRUE(pace.must_hurry(2.4, 10));
+  EXPECT_FALSE(pace.must_hurry(2.5, 10));
+  // Many at 0.05 s: (40 x 0.05 + 0.01 + 0.8) / 45, about 0.062 s each.
+  for (int i = 0; i < 40; ++i) pace.record(0.05, true);
+  EXPECT_FALSE(pace.must_hurry(1.0, 10));
+  EXPECT_TRUE(pace.must_hurry(0.9, 10));
+}
+
+// A group whose way is shut by one not planned yet (which stays where it is until its turn)
+// goes after it: car a, behind car b on a one-lane road, is planned first; it cannot pass b,
+// so it waits in the queue while b drives off, and then follows.
+TEST(InterleavedSearch, AGroupBlockedByOneNotPlannedYetGoesAfterIt) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain lane) (:requirements :typing :durative-actions)
+  (:types car place)
+  (:predicates (at ?c - car ?p - place) (free ?p - place) (next ?p ?q - place))
+  (:durative-action drive :parameters (?c - car ?p ?q - place) :duration (= ?duration 3)
+    :condition (and (at start (at ?c ?p)) (at start (free ?q)) (over all (next ?p ?q)))
+    :effect (and (at start (not (at ?c ?p))) (at start (not (free ?q))) (at end (at ?c ?q)) (at end (free ?p))))))");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, R"((define (problem p) (:domain lane)
+  (:objects a b - car p0 p1 p2 p3 p4 - place)
+  (:init (at a p0) (at b p1) (free p2) (free p3) (free p4) (next p0 p1) (next p1 p2) (next p2 p3) (next p3 p4))
+  (:goal (and (at a p3) (at b p4)))))");
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(task, task.goal.front());
+  ASSERT_EQ(groups.size(), 2U);
+  ASSERT_EQ(task.problem->objects[groups.front().object->index()].name, "a");
+  const std::optional<solve::TimedPlan> plan = solve::search::interleaved_plan(task, groups, 1, {600, 3000});
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << solve::plan_text(task, *plan);
+}
+
 // Required concurrency, as in IPC 2011 match-cellar: a fuse is mended only while a match burns
 // (over all), one at a time (the hand), and a match burns 5 for two mends of 2. The sequential
 // search cannot do it (a match has burnt out when its action ends); the interleaving search

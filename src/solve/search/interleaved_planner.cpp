@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <deque>
 #include <exception>
 #include <iterator>
 #include <memory>
@@ -27,6 +28,26 @@ bool interleavable(const ground::GroundTask& task) {
   const bool on_grid = std::all_of(task.timed_literals.begin(), task.timed_literals.end(),
                                    [](const ground::TimedInitialLiteral& til) { return on_unit_grid(til.time); });
   return MacroTask::searchable(task) && !numeric && task.goal.size() == 1 && on_grid;
+}
+
+void GroupPace::record(double seconds, bool after_everything) {
+  (after_everything ? after_everything_ : woven_).add(seconds);
+}
+
+bool GroupPace::must_hurry(double seconds_left, std::size_t groups_left) const {
+  if (woven_.groups == 0 && after_everything_.groups == 0) return false;
+  // A group after everything takes from 0.01 to 0.25 s on p91, and the first ones, on an empty
+  // line, the least: their mean is taken as if four more had taken half a woven group's time
+  // (0.17 s against 0.4 s there), until they are many.
+  constexpr double kAfterShareOfWoven = 0.5;
+  constexpr double kPriorGroups = 4;
+  constexpr double kMargin = 1.5;
+  double seconds_each = after_everything_.mean();
+  if (woven_.groups > 0) {
+    seconds_each = (after_everything_.seconds + kPriorGroups * kAfterShareOfWoven * woven_.mean()) /
+                   (static_cast<double>(after_everything_.groups) + kPriorGroups);
+  }
+  return seconds_left < kMargin * seconds_each * static_cast<double>(groups_left);
 }
 
 std::optional<TimedPlan> interleaved_plan(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
@@ -148,8 +169,9 @@ constexpr std::size_t kLaterExpansions = 500;
 // failing to weave in, and the cap struck with 8 groups left): a group's tries from the start
 // get at most half of its share of the time left, counted in expansions at the rate of this
 // plan's so far; the tries from later starts keep theirs (bisecting them finds where the group
-// fits at all). Where the time is ample nothing changes, and the plans do not depend on the
-// clock.
+// fits at all). Where even so the groups left would not all be placed in time, a group goes
+// after everything instead (GroupPace). Where the time is ample nothing changes, and the plans
+// do not depend on the clock.
 class GroupPacer {
  public:
   // From now on, with `expanded` counting every try's expansions and the time the limits
@@ -160,7 +182,7 @@ class GroupPacer {
 
   // The expansions of a first try of one of `groups_left`, at most `cap`.
   std::size_t first_try(std::size_t cap, std::size_t groups_left) const {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    const double elapsed = seconds_since(started_);
     if (!enabled_ || expanded_ == 0 || elapsed <= 0 || groups_left == 0) return cap;
     constexpr double kFirstTryShare = 0.5;
     const double affordable = kFirstTryShare * std::max(0.0, seconds_ - elapsed) / static_cast<double>(groups_left) *
@@ -169,11 +191,23 @@ class GroupPacer {
     return std::min(cap, std::max(kLaterExpansions, static_cast<std::size_t>(affordable)));
   }
 
+  // Whether the next of `groups_left` goes after everything, not woven in.
+  bool must_hurry(std::size_t groups_left) const {
+    return enabled_ && pace_.must_hurry(seconds_ - seconds_since(started_), groups_left);
+  }
+  // A group placed in `seconds`, after everything or woven in.
+  void placed(double seconds, bool after_everything) { pace_.record(seconds, after_everything); }
+
+  static double seconds_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  }
+
  private:
   bool enabled_;
   std::chrono::steady_clock::time_point started_;
   double seconds_;
   const std::size_t& expanded_;
+  GroupPace pace_;
 };
 
 // The starts after the ends of the groups placed before that lie inside the timeline, in order.
@@ -343,25 +377,47 @@ std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std
     for (const ground::Literal& l : groups[g].goals) timeline.require_forever(l);
   }
   std::vector<std::int64_t> ends;  // when each group placed here finishes, in order
-  const GroupPacer pacer(limits, started, expanded);  // after setting up the timeline
-  for (std::size_t placed = 0; placed < replan.size(); ++placed) {
-    const ObjectGroup& group = groups[replan[placed]];
+  GroupPacer pacer(limits, started, expanded);  // after setting up the timeline
+  // A group that finds no plan goes to the back of the queue: the groups after it may be what
+  // stands in its way (a train not planned yet stays where it is, on the only way through).
+  // The order fails when every group left has failed since the last one was placed, or when the
+  // limits stop it.
+  std::deque<std::size_t> queue(replan.begin(), replan.end());
+  std::size_t failed_in_a_row = 0;
+  while (!queue.empty()) {
+    const auto group_started = std::chrono::steady_clock::now();
+    const ObjectGroup& group = groups[queue.front()];
+    const std::size_t groups_left = queue.size();
     GroupActions actions(index, group);
-    TimedGroupLimits first = helpful;
-    first.max_expansions = pacer.first_try(helpful.max_expansions, replan.size() - placed);
-    TimedGroupLimits every = group_limits;
-    every.max_expansions = first.max_expansions;
-    // Woven in from the start with helpful actions, which fail fast where the group cannot;
-    // else from the end of a group placed before (a train that cannot cross the opposing ones
-    // waits until they are through): the earliest such end that works.
-    std::optional<std::vector<PlacedAction>> path =
-        from_start_or_later(index, group, actions, timeline, later_starts(ends, timeline.end(), epsilon_units), first, later,
-                            limits.two_threads);
-    // Else with every successor from the start (a fuse mended while a match burns), or after
-    // everything.
-    if (!path) path = actions.plan(timeline, 0, every);
-    if (!path) path = actions.plan(timeline, timeline.end() + epsilon_units, group_limits);
-    if (!path) return std::nullopt;
+    // In a hurry, after everything; where that fails (the way is shut for good by a group that
+    // stays at its goal), or with time to spare, woven in.
+    std::optional<std::vector<PlacedAction>> path;
+    const bool hurried = pacer.must_hurry(groups_left);
+    if (hurried) path = actions.plan(timeline, timeline.end() + epsilon_units, group_limits);
+    if (!path) {
+      TimedGroupLimits first = helpful;
+      first.max_expansions = pacer.first_try(helpful.max_expansions, groups_left);
+      TimedGroupLimits every = group_limits;
+      every.max_expansions = first.max_expansions;
+      // Woven in from the start with helpful actions, which fail fast where the group cannot;
+      // else from the end of a group placed before (a train that cannot cross the opposing ones
+      // waits until they are through): the earliest such end that works.
+      path = from_start_or_later(index, group, actions, timeline, later_starts(ends, timeline.end(), epsilon_units), first,
+                                 later, limits.two_threads);
+      // Else with every successor from the start (a fuse mended while a match burns), or after
+      // everything.
+      if (!path) path = actions.plan(timeline, 0, every);
+      if (!path) path = actions.plan(timeline, timeline.end() + epsilon_units, group_limits);
+    }
+    const std::size_t g = queue.front();
+    queue.pop_front();
+    if (!path) {
+      if (out_of_limits(group_limits) || ++failed_in_a_row > queue.size()) return std::nullopt;
+      queue.push_back(g);
+      continue;
+    }
+    failed_in_a_row = 0;
+    pacer.placed(GroupPacer::seconds_since(group_started), hurried);
     std::int64_t end = 0;
     for (const PlacedAction& p : *path) {
       timeline.place(p.action, p.start);

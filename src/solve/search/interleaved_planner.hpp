@@ -28,13 +28,41 @@ struct InterleaveLimits {
   std::size_t max_expansions_per_group = 20'000;
   const std::atomic<bool>* interrupted = nullptr;
   bool* cut_short = nullptr;  // set when the cap struck
-  // Share the cap among the groups where their expansions would not fit in it (a first plan:
-  // a plan whose last groups are cut short is worse than any plan); see GroupPacer.
+  // Share the cap among the groups where their expansions would not fit in it, and place the
+  // groups after everything where even so they would not all be placed (a first plan: a plan
+  // whose last groups are cut short is worse than any plan); see GroupPacer and GroupPace.
   bool share_the_clock = false;
   // Use a second thread: a group's later starts are tried beside its try from the start, and
   // the solo plans are found two at a time (interleaved_planner.cpp). The same plans where the
   // clock does not strike, sooner where a second core is free.
   bool two_threads = false;
+};
+
+// How long the groups of one plan took to place so far, woven in or after everything; and
+// whether the groups left must go after everything to be placed before the clock strikes. A
+// group placed after everything meets no other (trains on a line left to themselves) and is
+// found much faster: on the paper suite's VL3 p91, of 107 trains, the weave placed 90 in the 47 s
+// its cap gave, at 0.4 s each, with many failed tries; after everything, 0.17 s each. It hurries
+// where the groups left, at the pace of those placed after everything (else of the woven ones,
+// slower), would not fit in the time left with a half to spare; with time to spare again it
+// weaves again.
+class GroupPace {
+ public:
+  void record(double seconds, bool after_everything);
+  bool must_hurry(double seconds_left, std::size_t groups_left) const;
+
+ private:
+  struct Tally {
+    double seconds = 0;
+    std::size_t groups = 0;
+    void add(double s) {
+      seconds += s;
+      ++groups;
+    }
+    double mean() const { return seconds / static_cast<double>(groups); }
+  };
+  Tally woven_;
+  Tally after_everything_;
 };
 
 // The groups planned in this order; nullopt if one of them finds no plan within the limits

@@ -546,6 +546,8 @@ bool goal_reached(const View& view, const std::vector<ground::Literal>& goals) {
   return std::all_of(goals.begin(), goals.end(), [&](const ground::Literal& l) { return view.value(l.atom, kForever) == l.positive; });
 }
 
+}  // namespace
+
 bool out_of_limits(const TimedGroupLimits& limits) {
   if (limits.interrupted != nullptr && limits.interrupted->load()) return true;
   if (limits.abandoned != nullptr && limits.abandoned->load()) return true;
@@ -553,8 +555,6 @@ bool out_of_limits(const TimedGroupLimits& limits) {
   if (limits.cut_short != nullptr) *limits.cut_short = true;
   return true;
 }
-
-}  // namespace
 
 namespace {
 

@@ -38,6 +38,10 @@ struct TimedGroupLimits {
   const std::atomic<bool>* abandoned = nullptr;
 };
 
+// Whether the limits' clock struck or their flags stop the search (setting *cut_short when the
+// clock did).
+bool out_of_limits(const TimedGroupLimits& limits);
+
 // The group's actions with their start times, in order; nullopt if none found within the
 // limits. `macros` holds the actions the group may use, `estimates` are over them and the
 // group's goal; no action starts before `not_before`.
