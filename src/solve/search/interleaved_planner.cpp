@@ -195,6 +195,18 @@ class GroupPacer {
   bool must_hurry(std::size_t groups_left) const {
     return enabled_ && pace_.must_hurry(seconds_ - seconds_since(started_), groups_left);
   }
+  // When the next of `groups_left` stops trying to weave in and goes after everything: no
+  // group weaves for longer than four times its share of the time left. On the paper suite's
+  // disrupted VL1 p172 a broken-down train's group (22 k actions with the rescue engine's
+  // drives, against 2-3 k for the others) spent 11 s failing to weave in, of the 20 s left
+  // for 45 groups; after everything it took 2.8 s.
+  std::chrono::steady_clock::time_point weaving_deadline(std::size_t groups_left) const {
+    if (!enabled_ || groups_left == 0) return std::chrono::steady_clock::time_point::max();
+    constexpr double kShares = 4;
+    const double seconds = kShares * std::max(0.0, seconds_ - seconds_since(started_)) / static_cast<double>(groups_left);
+    return std::chrono::steady_clock::now() +
+           std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+  }
   // A group placed in `seconds`, after everything or woven in.
   void placed(double seconds, bool after_everything) { pace_.record(seconds, after_everything); }
 
@@ -395,15 +407,20 @@ std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std
     const bool hurried = pacer.must_hurry(groups_left);
     if (hurried) path = actions.plan(timeline, timeline.end() + epsilon_units, group_limits);
     if (!path) {
+      const auto weaving_deadline = std::min(group_limits.deadline, pacer.weaving_deadline(groups_left));
       TimedGroupLimits first = helpful;
       first.max_expansions = pacer.first_try(helpful.max_expansions, groups_left);
+      first.deadline = weaving_deadline;
+      TimedGroupLimits later_here = later;
+      later_here.deadline = weaving_deadline;
       TimedGroupLimits every = group_limits;
       every.max_expansions = first.max_expansions;
+      every.deadline = weaving_deadline;
       // Woven in from the start with helpful actions, which fail fast where the group cannot;
       // else from the end of a group placed before (a train that cannot cross the opposing ones
       // waits until they are through): the earliest such end that works.
       path = from_start_or_later(index, group, actions, timeline, later_starts(ends, timeline.end(), epsilon_units), first,
-                                 later, limits.two_threads);
+                                 later_here, limits.two_threads);
       // Else with every successor from the start (a fuse mended while a match burns), or after
       // everything.
       if (!path) path = actions.plan(timeline, 0, every);
