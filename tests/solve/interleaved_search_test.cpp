@@ -173,6 +173,34 @@ TEST(SearchBudget, WorkDecidesAndTheClockOnlyCaps) {
 namespace dartplan::testing {
 namespace {
 
+// The set-up shared by a weave's orders and solo plans and by the repairs is only read: eight
+// trains each way through eight loops are planned step for step as with a set-up of their own,
+// in two orders one after the other on one set-up, and so are the solo plans.
+TEST(InterleavedSearch, ASharedSetUpChangesNoPlan) {
+  railway::RouteParams params;
+  params.loops = 8;
+  params.trains = 8;
+  const auto w = load(railway::write_problem(railway::generate_route(params)));
+  const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(w->task, w->task.goal.front());
+  std::vector<solve::search::ObjectGroup> reversed(groups.rbegin(), groups.rend());
+  const solve::search::InterleaveLimits limits{600, 3000};
+  const solve::search::WeaveBasis shared(w->task, groups, 1);
+  const auto solo_shared = solve::search::solo_plans(shared, groups, limits);
+  const std::optional<solve::TimedPlan> forward = solve::search::interleaved_plan(shared, groups, limits);
+  const std::optional<solve::TimedPlan> backward = solve::search::interleaved_plan(shared, reversed, limits);
+  const std::optional<solve::TimedPlan> forward_again = solve::search::interleaved_plan(shared, groups, limits);
+  const std::optional<solve::TimedPlan> forward_own = solve::search::interleaved_plan(w->task, groups, 1, limits);
+  const std::optional<solve::TimedPlan> backward_own = solve::search::interleaved_plan(w->task, reversed, 1, limits);
+  ASSERT_TRUE(forward && backward && forward_again && forward_own && backward_own);
+  expect_same_steps(*forward, *forward_own);
+  expect_same_steps(*backward, *backward_own);
+  expect_same_steps(*forward, *forward_again);
+  const auto solo_own = solve::search::solo_plans(w->task, groups, 1, limits);
+  ASSERT_TRUE(solo_shared && solo_own);
+  ASSERT_EQ(solo_shared->size(), solo_own->size());
+  for (std::size_t g = 0; g < groups.size(); ++g) EXPECT_EQ((*solo_shared)[g].actions, (*solo_own)[g].actions) << "group " << g;
+}
+
 // The weave hurries (places the groups left after everything) only where they would not fit in
 // the time left at the pace measured so far, with a half to spare; the first groups placed
 // after everything, on a line still empty, do not make it trust their pace at once.

@@ -72,6 +72,7 @@ void LargeNeighbourhoodSearch::set_current(TimedPlan plan) {
 
 LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::repair(const std::set<std::size_t>& neighbourhood,
                                                                   std::optional<Stop>& rejected) {
+  if (!weave_basis_) weave_basis_.emplace(task_, neighbourhoods_.goal_groups(), base_.epsilon_units);
   const std::vector<std::optional<std::size_t>> owner = neighbourhoods_.owners(current_);
   std::vector<TimedStep> kept;
   for (std::size_t i = 0; i < current_.steps.size(); ++i) {
@@ -83,8 +84,7 @@ LargeNeighbourhoodSearch::Result LargeNeighbourhoodSearch::repair(const std::set
   const search::InterleaveLimits limits{std::min(kRepairSeconds, std::max(0.0, deadline_.remaining())), 5000,
                                         &deadline_.interrupt_flag()};
   // Every goal group, so that the goals of those kept (and of atoms without arguments) stay required.
-  std::optional<TimedPlan> repaired =
-      search::repaired_plan(task_, neighbourhoods_.goal_groups(), kept, order, base_.epsilon_units, limits);
+  std::optional<TimedPlan> repaired = search::repaired_plan(*weave_basis_, neighbourhoods_.goal_groups(), kept, order, limits);
   if (!repaired || score(*repaired) >= current_score_) return Result::kNoBetter;
   rejected = adopt(std::move(*repaired), "repair of " + describe(order), SeedSource::kNeighbourhoodRepair);
   return Result::kImproved;

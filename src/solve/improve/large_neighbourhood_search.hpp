@@ -13,6 +13,7 @@
 #include <z3++.h>
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
@@ -25,6 +26,7 @@
 #include "dartplan/solve/solve_options.hpp"
 #include "../smt/solver_session.hpp"
 #include "../search/goal_groups.hpp"
+#include "../search/interleaved_planner.hpp"
 #include "neighbourhoods.hpp"
 
 namespace dartplan::solve {
@@ -70,6 +72,7 @@ class LargeNeighbourhoodSearch {
   SolveObserver& observer_;
   encodings::EncodingOptions base_;
   Neighbourhoods neighbourhoods_;
+  std::optional<search::WeaveBasis> weave_basis_;  // the repairs', set up at the first
   TimedPlan current_;
   std::pair<std::int64_t, std::int64_t> current_score_;  // score(current_)
   const encodings::EncodingInfo* encoding_ = nullptr;  // the first registered that fixes executions

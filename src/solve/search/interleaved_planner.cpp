@@ -50,53 +50,38 @@ bool GroupPace::must_hurry(double seconds_left, std::size_t groups_left) const {
   return seconds_left < kMargin * seconds_each * static_cast<double>(groups_left);
 }
 
-std::optional<TimedPlan> interleaved_plan(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
-                                          std::int64_t epsilon_units, const InterleaveLimits& limits) {
+WeaveBasis::WeaveBasis(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups, std::int64_t epsilon_units)
+    : task_(task), epsilon_(epsilon_units), shapes_(std::make_shared<const ActionShapes>(task)),
+      basis_(std::make_shared<const MacroTaskBasis>(task)), by_object_(task.problem->objects.size()),
+      is_group_object_(task.problem->objects.size(), false) {
+  for (const ObjectGroup& g : groups) {
+    if (g.object) is_group_object_[g.object->index()] = true;
+  }
+  for (const ground::ActionId a : task.actions.ids()) {
+    bool about_a_group = false;
+    for (const pddl::ObjectId o : task.action(a).args) {
+      if (!is_group_object_[o.index()]) continue;
+      about_a_group = true;
+      std::vector<ground::ActionId>& list = by_object_[o.index()];
+      if (list.empty() || list.back() != a) list.push_back(a);  // an object twice in one action
+    }
+    if (!about_a_group) shared_.push_back(a);
+  }
+}
+
+std::optional<TimedPlan> interleaved_plan(const WeaveBasis& basis, const std::vector<ObjectGroup>& groups,
+                                          const InterleaveLimits& limits) {
   std::vector<std::size_t> order(groups.size());
   for (std::size_t g = 0; g < groups.size(); ++g) order[g] = g;
-  return repaired_plan(task, groups, {}, order, epsilon_units, limits);
+  return repaired_plan(basis, groups, {}, order, limits);
+}
+
+std::optional<TimedPlan> interleaved_plan(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
+                                          std::int64_t epsilon_units, const InterleaveLimits& limits) {
+  return interleaved_plan(WeaveBasis(task, groups, epsilon_units), groups, limits);
 }
 
 namespace {
-
-// The actions each group may use, found once for all groups (a filter over every action per
-// group was, with the macro task's set-up, a sixth of the weave on the paper suite's 101 k
-// actions): by group object, the actions with it as an argument; and the shared ones, about no
-// group's object.
-class GroupActionIndex {
- public:
-  GroupActionIndex(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups)
-      : task_(task), basis_(std::make_shared<const MacroTaskBasis>(task)), by_object_(task.problem->objects.size()),
-        is_group_object_(task.problem->objects.size(), false) {
-    for (const ObjectGroup& g : groups) {
-      if (g.object) is_group_object_[g.object->index()] = true;
-    }
-    for (const ground::ActionId a : task.actions.ids()) {
-      bool about_a_group = false;
-      for (const pddl::ObjectId o : task.action(a).args) {
-        if (!is_group_object_[o.index()]) continue;
-        about_a_group = true;
-        std::vector<ground::ActionId>& list = by_object_[o.index()];
-        if (list.empty() || list.back() != a) list.push_back(a);  // an object twice in one action
-      }
-      if (!about_a_group) shared_.push_back(a);
-    }
-  }
-
-  const ground::GroundTask& task() const { return task_; }
-  const std::shared_ptr<const MacroTaskBasis>& basis() const { return basis_; }
-  // The actions with the object as an argument, in id order.
-  const std::vector<ground::ActionId>& about(pddl::ObjectId object) const { return by_object_[object.index()]; }
-  // The actions about no group's object, in id order.
-  const std::vector<ground::ActionId>& shared() const { return shared_; }
-
- private:
-  const ground::GroundTask& task_;
-  std::shared_ptr<const MacroTaskBasis> basis_;
-  std::vector<std::vector<ground::ActionId>> by_object_;  // by object index; group objects only
-  std::vector<bool> is_group_object_;
-  std::vector<ground::ActionId> shared_;
-};
 
 // What one group plans with: its own actions (about its object) and the shared ones (about no
 // group's object) whose objects all appear in its own actions (turnouts at the points a train
@@ -107,8 +92,8 @@ class GroupActionIndex {
 // call exploring them. A group without an object (the whole goal) uses every action.
 class GroupActions {
  public:
-  GroupActions(const GroupActionIndex& index, const ObjectGroup& group)
-      : task_(index.task()), group_(group), macros_(index.task(), index.basis(), actions_of(index, group)),
+  GroupActions(const WeaveBasis& weave, const ObjectGroup& group)
+      : task_(weave.task()), group_(group), macros_(weave.task(), weave.macro_basis(), actions_of(weave, group)),
         estimates_(macros_, group.goals) {}
 
   std::optional<std::vector<PlacedAction>> plan(const Timeline& timeline, std::int64_t not_before,
@@ -122,14 +107,14 @@ class GroupActions {
     const std::vector<pddl::ObjectId>& args = task_.action(a).args;
     return !group_.object || std::find(args.begin(), args.end(), *group_.object) != args.end();
   }
-  static std::vector<ground::ActionId> actions_of(const GroupActionIndex& index, const ObjectGroup& group) {
-    const ground::GroundTask& task = index.task();
+  static std::vector<ground::ActionId> actions_of(const WeaveBasis& weave, const ObjectGroup& group) {
+    const ground::GroundTask& task = weave.task();
     if (!group.object) {
       std::vector<ground::ActionId> all;
       for (const ground::ActionId a : task.actions.ids()) all.push_back(a);
       return all;
     }
-    const std::vector<ground::ActionId>& own = index.about(*group.object);
+    const std::vector<ground::ActionId>& own = weave.about(*group.object);
     // By object index: whether one of the group's own actions has it as an argument. Every
     // object, where the group has no action of its own (its goals reached by shared actions
     // alone).
@@ -138,7 +123,7 @@ class GroupActions {
       for (const pddl::ObjectId o : task.action(a).args) mentioned[o.index()] = true;
     }
     std::vector<ground::ActionId> shared;
-    for (const ground::ActionId a : index.shared()) {
+    for (const ground::ActionId a : weave.shared()) {
       const std::vector<pddl::ObjectId>& args = task.action(a).args;
       if (std::all_of(args.begin(), args.end(), [&](pddl::ObjectId o) { return mentioned[o.index()]; })) shared.push_back(a);
     }
@@ -259,7 +244,7 @@ std::optional<std::vector<PlacedAction>> from_earliest_start(GroupActions& actio
 // runs, and abandoned once it succeeds: the same answer, in the time of the longer of the two
 // rather than their sum. On the paper suite's VL2 p81 two thirds of the 93 groups fail the
 // first try (about 300 ms each) and then take some 400 ms from a later start.
-std::optional<std::vector<PlacedAction>> from_start_or_later(const GroupActionIndex& index, const ObjectGroup& group,
+std::optional<std::vector<PlacedAction>> from_start_or_later(const WeaveBasis& weave, const ObjectGroup& group,
                                                              GroupActions& actions, const Timeline& timeline,
                                                              const std::vector<std::int64_t>& starts,
                                                              const TimedGroupLimits& first, const TimedGroupLimits& later,
@@ -284,14 +269,14 @@ std::optional<std::vector<PlacedAction>> from_start_or_later(const GroupActionIn
   try {
     thread = std::thread([&] {
       try {
-        GroupActions own(index, group);
+        GroupActions own(weave, group);
         later_path = from_earliest_start(own, timeline, starts, beside);
       } catch (...) {
         later_error = std::current_exception();
       }
     });
   } catch (const std::system_error&) {  // no thread to be had (an address-space limit): one at a time
-    return from_start_or_later(index, group, actions, timeline, starts, first, later, false);
+    return from_start_or_later(weave, group, actions, timeline, starts, first, later, false);
   }
   std::optional<std::vector<PlacedAction>> path;
   try {
@@ -314,10 +299,14 @@ std::optional<std::vector<PlacedAction>> from_start_or_later(const GroupActionIn
 
 std::optional<std::vector<SequentialPlan>> solo_plans(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
                                                      std::int64_t epsilon_units, const InterleaveLimits& limits) {
-  const GroupActionIndex index(task, groups);
+  return solo_plans(WeaveBasis(task, groups, epsilon_units), groups, limits);
+}
+
+std::optional<std::vector<SequentialPlan>> solo_plans(const WeaveBasis& weave, const std::vector<ObjectGroup>& groups,
+                                                     const InterleaveLimits& limits) {
   TimedGroupLimits helpful = group_limits_of(limits);
   helpful.helpful_only = true;
-  const Timeline empty(task, epsilon_units);
+  const Timeline empty = weave.timeline();
   // Each group's plan is its own: the threads take the next group not taken yet.
   std::vector<std::optional<SequentialPlan>> plans(groups.size());
   std::atomic<std::size_t> next{0};
@@ -329,7 +318,7 @@ std::optional<std::vector<SequentialPlan>> solo_plans(const ground::GroundTask& 
     own.cut_short = &cut_short[worker];
     own.abandoned = &failed;  // one group without a plan is no solo plans at all
     for (std::size_t g = next++; g < groups.size() && !failed; g = next++) {
-      const std::optional<std::vector<PlacedAction>> path = GroupActions(index, groups[g]).plan(empty, 0, own);
+      const std::optional<std::vector<PlacedAction>> path = GroupActions(weave, groups[g]).plan(empty, 0, own);
       if (!path) {
         failed = true;
         return;
@@ -373,8 +362,14 @@ std::optional<std::vector<SequentialPlan>> solo_plans(const ground::GroundTask& 
 std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
                                        const std::vector<TimedStep>& kept, const std::vector<std::size_t>& replan,
                                        std::int64_t epsilon_units, const InterleaveLimits& limits) {
+  return repaired_plan(WeaveBasis(task, groups, epsilon_units), groups, kept, replan, limits);
+}
+
+std::optional<TimedPlan> repaired_plan(const WeaveBasis& weave, const std::vector<ObjectGroup>& groups,
+                                       const std::vector<TimedStep>& kept, const std::vector<std::size_t>& replan,
+                                       const InterleaveLimits& limits) {
   const auto started = std::chrono::steady_clock::now();
-  const GroupActionIndex index(task, groups);
+  const std::int64_t epsilon_units = weave.epsilon();
   std::size_t expanded = 0;
   TimedGroupLimits group_limits = group_limits_of(limits);
   group_limits.expanded = &expanded;
@@ -382,7 +377,7 @@ std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std
   helpful.helpful_only = true;
   TimedGroupLimits later = helpful;
   later.max_expansions = std::min(later.max_expansions, kLaterExpansions);
-  Timeline timeline(task, epsilon_units);
+  Timeline timeline = weave.timeline();
   for (const TimedStep& step : kept) timeline.place(step.action, step.start);
   for (std::size_t g = 0; g < groups.size(); ++g) {
     if (std::find(replan.begin(), replan.end(), g) != replan.end()) continue;
@@ -400,7 +395,7 @@ std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std
     const auto group_started = std::chrono::steady_clock::now();
     const ObjectGroup& group = groups[queue.front()];
     const std::size_t groups_left = queue.size();
-    GroupActions actions(index, group);
+    GroupActions actions(weave, group);
     // In a hurry, after everything; where that fails (the way is shut for good by a group that
     // stays at its goal), or with time to spare, woven in.
     std::optional<std::vector<PlacedAction>> path;
@@ -419,7 +414,7 @@ std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std
       // Woven in from the start with helpful actions, which fail fast where the group cannot;
       // else from the end of a group placed before (a train that cannot cross the opposing ones
       // waits until they are through): the earliest such end that works.
-      path = from_start_or_later(index, group, actions, timeline, later_starts(ends, timeline.end(), epsilon_units), first,
+      path = from_start_or_later(weave, group, actions, timeline, later_starts(ends, timeline.end(), epsilon_units), first,
                                  later_here, limits.two_threads);
       // Else with every successor from the start (a fuse mended while a match burns), or after
       // everything.

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -15,6 +16,8 @@
 #include "dartplan/solve/sequential_search.hpp"
 #include "dartplan/solve/timed_plan.hpp"
 #include "goal_groups.hpp"
+#include "macro_task.hpp"
+#include "timeline.hpp"
 
 namespace dartplan::solve::search {
 
@@ -65,13 +68,46 @@ class GroupPace {
   Tally after_everything_;
 };
 
+// What every plan of one task's goal groups is woven from, set up once for a weave's solo plans
+// and orders and for large-neighbourhood search's repairs (on the paper suite's VL3, 175 k
+// actions, it took 1.4 s, done again for each order and each repair, whose limit is 0.25 s):
+// the actions' shapes for the timelines, the macro tasks' basis, and the actions by group
+// object: those with it as an argument, and the shared ones, about no group's object.
+class WeaveBasis {
+ public:
+  WeaveBasis(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups, std::int64_t epsilon_units);
+
+  const ground::GroundTask& task() const { return task_; }
+  std::int64_t epsilon() const { return epsilon_; }
+  const std::shared_ptr<const MacroTaskBasis>& macro_basis() const { return basis_; }
+  // An empty timeline of the task.
+  Timeline timeline() const { return Timeline(task_, shapes_, epsilon_); }
+  // The actions with the object (a group's) as an argument, in id order.
+  const std::vector<ground::ActionId>& about(pddl::ObjectId object) const { return by_object_[object.index()]; }
+  // The actions about no group's object, in id order.
+  const std::vector<ground::ActionId>& shared() const { return shared_; }
+
+ private:
+  const ground::GroundTask& task_;
+  std::int64_t epsilon_;
+  std::shared_ptr<const ActionShapes> shapes_;
+  std::shared_ptr<const MacroTaskBasis> basis_;
+  std::vector<std::vector<ground::ActionId>> by_object_;  // by object index; group objects only
+  std::vector<bool> is_group_object_;
+  std::vector<ground::ActionId> shared_;
+};
+
 // The groups planned in this order; nullopt if one of them finds no plan within the limits
 // (even after everything planned before it).
+std::optional<TimedPlan> interleaved_plan(const WeaveBasis& basis, const std::vector<ObjectGroup>& groups,
+                                          const InterleaveLimits& limits);
 std::optional<TimedPlan> interleaved_plan(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
                                           std::int64_t epsilon_units, const InterleaveLimits& limits);
 
 // Each group's own plan as if it were alone (the other groups' objects staying where they
 // are), found by helpful actions alone, in order; nullopt if one has none within the limits.
+std::optional<std::vector<SequentialPlan>> solo_plans(const WeaveBasis& basis, const std::vector<ObjectGroup>& groups,
+                                                     const InterleaveLimits& limits);
 std::optional<std::vector<SequentialPlan>> solo_plans(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
                                                      std::int64_t epsilon_units, const InterleaveLimits& limits);
 
@@ -80,6 +116,9 @@ std::optional<std::vector<SequentialPlan>> solo_plans(const ground::GroundTask& 
 // `replan` (indices into `groups`, in that order) are planned again around them; nullopt if one
 // finds no plan within the limits. What a kept step needs and no kept step gives (a point a
 // replanned train held) the replanned groups must give in time.
+std::optional<TimedPlan> repaired_plan(const WeaveBasis& basis, const std::vector<ObjectGroup>& groups,
+                                       const std::vector<TimedStep>& kept, const std::vector<std::size_t>& replan,
+                                       const InterleaveLimits& limits);
 std::optional<TimedPlan> repaired_plan(const ground::GroundTask& task, const std::vector<ObjectGroup>& groups,
                                        const std::vector<TimedStep>& kept, const std::vector<std::size_t>& replan,
                                        std::int64_t epsilon_units, const InterleaveLimits& limits);

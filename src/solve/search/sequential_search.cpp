@@ -130,9 +130,18 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
     if (!best) return seconds;
     return std::min(seconds, improve_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   };
+  // Set up once for the solo plans and every order of the same groups (on the paper suite's VL3
+  // it took 1.4 s each), and once for the whole goal as one group.
+  std::optional<search::WeaveBasis> by_groups;
+  std::optional<search::WeaveBasis> whole_goal;
+  auto basis_of = [&](const std::vector<search::ObjectGroup>& order) -> const search::WeaveBasis& {
+    std::optional<search::WeaveBasis>& basis = order.size() == 1 && !order.front().object ? whole_goal : by_groups;
+    if (!basis) basis.emplace(task, order, epsilon_units);
+    return *basis;
+  };
   if (groups.size() >= 2) {
     const search::InterleaveLimits solo_limits{left(), kExpansionsPerGroup, limits.interrupted, limits.cut_short, false, two_threads};
-    if (const auto solo = search::solo_plans(task, groups, epsilon_units, solo_limits)) {
+    if (const auto solo = search::solo_plans(basis_of(groups), groups, solo_limits)) {
       std::vector<search::ObjectGroup> ordered;
       for (const std::size_t g : search::least_interfering_order(task, *solo)) ordered.push_back(groups[g]);
       orders.emplace_back(ordered.rbegin(), ordered.rend());
@@ -147,7 +156,7 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
     const bool whole = order.size() == 1 && !order.front().object;
     const std::size_t expansions = kExpansionsPerGroup * (whole ? scale * std::max<std::size_t>(1, order.front().goals.size()) : 1);
     std::optional<TimedPlan> plan = search::interleaved_plan(
-        task, order, epsilon_units, {left(), expansions, limits.interrupted, limits.cut_short, true, two_threads});
+        basis_of(order), order, {left(), expansions, limits.interrupted, limits.cut_short, true, two_threads});
     if (plan && (!best || plan->makespan < best->makespan)) {
       best = std::move(plan);
       return !better || better(*best);

@@ -31,11 +31,31 @@ void insert_sorted(std::vector<std::int64_t>& list, std::int64_t time) {
 
 }  // namespace
 
+ActionShapes::ActionShapes(const ground::GroundTask& task)
+    : shapes(task.actions.size()), usable(task.actions.size(), false), touches_by_happening(ground::atom_touches(task)) {
+  const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
+  for (const ground::ActionId id : task.actions.ids()) {
+    const ground::GroundAction& action = task.action(id);
+    ActionShape& shape = shapes[id];
+    usable[id] = durations[id].usable;
+    shape.durative = action.durative;
+    shape.duration = action.durative ? durations[id].lower : 0;
+    shape.start_writes = writes_of(task.happening(action.start).effects);
+    shape.start_needs = task.happening(action.start).condition.literals;
+    if (!action.durative) continue;
+    shape.end_writes = writes_of(task.happening(action.end).effects);
+    shape.invariant = action.invariant.literals;
+    shape.end_needs = task.happening(action.end).condition.literals;
+  }
+}
+
 Timeline::Timeline(const ground::GroundTask& task, std::int64_t epsilon_units)
-    : task_(task), epsilon_(epsilon_units), shapes_(task.actions.size()), usable_(task.actions.size(), false),
-      touches_by_happening_(ground::atom_touches(task)), initial_(task.atoms.size(), false), writes_(task.atoms.size()),
-      needs_(task.atoms.size()), touched_(task.atoms.size()), event_times_(task.atoms.size()), timed_writes_(task.atoms.size()), last_true_(task.atoms.size(), -1),
-      executions_(task.actions.size()) {
+    : Timeline(task, std::make_shared<const ActionShapes>(task), epsilon_units) {}
+
+Timeline::Timeline(const ground::GroundTask& task, std::shared_ptr<const ActionShapes> shapes, std::int64_t epsilon_units)
+    : task_(task), epsilon_(epsilon_units), shapes_(std::move(shapes)), initial_(task.atoms.size(), false),
+      writes_(task.atoms.size()), needs_(task.atoms.size()), touched_(task.atoms.size()), event_times_(task.atoms.size()),
+      timed_writes_(task.atoms.size()), last_true_(task.atoms.size(), -1), executions_(task.actions.size()) {
   for (const AtomId a : task.initial_atoms) {
     initial_[a] = true;
     last_true_[a] = kForever;
@@ -48,24 +68,10 @@ Timeline::Timeline(const ground::GroundTask& task, std::int64_t epsilon_units)
     insert_sorted(timed_writes_[til.literal.atom], AtomWrite{at, til.literal.positive});
     add_touch(til.literal.atom, {at, til.literal.positive ? ground::kAdd : ground::kDelete});
   }
-  const IdVector<ground::ActionId, ground::UnitDuration> durations = ground::unit_durations(task);
-  for (const ground::ActionId id : task.actions.ids()) {
-    const ground::GroundAction& action = task.action(id);
-    ActionShape& shape = shapes_[id];
-    usable_[id] = durations[id].usable;
-    shape.durative = action.durative;
-    shape.duration = action.durative ? durations[id].lower : 0;
-    shape.start_writes = writes_of(task.happening(action.start).effects);
-    shape.start_needs = task.happening(action.start).condition.literals;
-    if (!action.durative) continue;
-    shape.end_writes = writes_of(task.happening(action.end).effects);
-    shape.invariant = action.invariant.literals;
-    shape.end_needs = task.happening(action.end).condition.literals;
-  }
 }
 
 void Timeline::place(ground::ActionId id, std::int64_t start) {
-  emit_execution(task_, shapes_[id], touches_by_happening_, id, start, *this);
+  emit_execution(task_, shapes_->shapes[id], shapes_->touches_by_happening, id, start, *this);
 }
 
 void Timeline::add_execution(ground::ActionId id, std::int64_t start, std::int64_t end) {

@@ -8,6 +8,7 @@
 // goal reached for good the state at kForever.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -76,15 +77,28 @@ struct Debt {
   auto operator<=>(const Debt&) const = default;
 };
 
+// What a timeline knows of the task before anything is placed: every action's shape, whether
+// its duration is usable, every happening's atom touches. Computed once for the timelines of one
+// task (a weave's orders and solo plans, large-neighbourhood search's repairs): it is a pass over
+// every action with its durations in exact arithmetic.
+struct ActionShapes {
+  explicit ActionShapes(const ground::GroundTask& task);
+  IdVector<ground::ActionId, ActionShape> shapes;
+  IdVector<ground::ActionId, bool> usable;
+  IdVector<ground::HappeningId, std::vector<ground::AtomTouch>> touches_by_happening;
+};
+
 class Timeline {
  public:
   Timeline(const ground::GroundTask& task, std::int64_t epsilon_units);
+  // With the task's shapes computed before (of this task).
+  Timeline(const ground::GroundTask& task, std::shared_ptr<const ActionShapes> shapes, std::int64_t epsilon_units);
 
   const ground::GroundTask& task() const { return task_; }
   std::int64_t epsilon() const { return epsilon_; }
-  const ActionShape& shape(ground::ActionId a) const { return shapes_[a]; }
-  const std::vector<ground::AtomTouch>& touches_of(ground::HappeningId h) const { return touches_by_happening_[h]; }
-  bool usable(ground::ActionId a) const { return usable_[a]; }
+  const ActionShape& shape(ground::ActionId a) const { return shapes_->shapes[a]; }
+  const std::vector<ground::AtomTouch>& touches_of(ground::HappeningId h) const { return shapes_->touches_by_happening[h]; }
+  bool usable(ground::ActionId a) const { return shapes_->usable[a]; }
 
   // Places an execution of `action` from `start` (its end a duration later).
   void place(ground::ActionId action, std::int64_t start);
@@ -113,7 +127,9 @@ class Timeline {
 
   // The placed executions as a plan, sorted by start time.
   TimedPlan plan() const;
-  const IdVector<ground::HappeningId, std::vector<ground::AtomTouch>>& all_touches() const { return touches_by_happening_; }
+  const IdVector<ground::HappeningId, std::vector<ground::AtomTouch>>& all_touches() const {
+    return shapes_->touches_by_happening;
+  }
 
   // The sink interface of emit_execution.
   void add_execution(ground::ActionId id, std::int64_t start, std::int64_t end);
@@ -124,9 +140,7 @@ class Timeline {
  private:
   const ground::GroundTask& task_;
   std::int64_t epsilon_;
-  IdVector<ground::ActionId, ActionShape> shapes_;
-  IdVector<ground::ActionId, bool> usable_;
-  IdVector<ground::HappeningId, std::vector<ground::AtomTouch>> touches_by_happening_;
+  std::shared_ptr<const ActionShapes> shapes_;
   IdVector<ground::AtomId, bool> initial_;
   IdVector<ground::AtomId, std::vector<AtomWrite>> writes_;
   IdVector<ground::AtomId, std::vector<AtomNeed>> needs_;
