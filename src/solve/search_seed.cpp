@@ -98,6 +98,9 @@ bool search_seeds(const ground::GroundTask& task, const SolveOptions& options, s
   const double improve_seconds = std::min(seconds_left, std::max(weave.seconds, kWeaveShare * options.time_limit_seconds));
   const double ending = std::min(std::max(kEndingShare * options.time_limit_seconds, kEndingSeconds), 0.5 * seconds_left);
   weave.seconds = std::max(improve_seconds, std::min(kWeaveFirstPlanShare * options.time_limit_seconds, seconds_left - ending));
+  // The last trains of a first plan, placed after everything, may take half of that (p91: the
+  // pace misjudged the last 2 of 107, and the order had no plan).
+  weave.grace_seconds = ending / 2;
   weave.cut_short = &weave_cut;
   // The planner's interrupt (a signal, the limit, a proof) reaches the searches through `stop`,
   // looked at while waiting for them to finish (a task of many independent parts runs this for

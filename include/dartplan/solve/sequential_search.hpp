@@ -34,6 +34,9 @@ struct SequentialSearchLimits {
   std::uint64_t work = kDefaultSearchWork;
   bool* cut_short = nullptr;
   std::int64_t epsilon_units = 1;  // how far apart the scheduler puts interfering happenings
+  // The interleaving search's first plan: how long past `seconds` the groups it places after
+  // everything to finish in time may still take (the last few, where the pace misjudged).
+  double grace_seconds = 0;
 
   // About 4 s of the greedy search on this project's reference machine (2 cores) when it was
   // calibrated: 8 loops x 8 trains, 2343 units a state, 17 k states a second (40 M units a

@@ -377,6 +377,11 @@ std::optional<TimedPlan> repaired_plan(const WeaveBasis& weave, const std::vecto
   helpful.helpful_only = true;
   TimedGroupLimits later = helpful;
   later.max_expansions = std::min(later.max_expansions, kLaterExpansions);
+  TimedGroupLimits hurried_limits = group_limits;
+  if (limits.share_the_clock) {
+    hurried_limits.deadline += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(std::max(0.0, limits.grace_seconds)));
+  }
   Timeline timeline = weave.timeline();
   for (const TimedStep& step : kept) timeline.place(step.action, step.start);
   for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -400,7 +405,7 @@ std::optional<TimedPlan> repaired_plan(const WeaveBasis& weave, const std::vecto
     // stays at its goal), or with time to spare, woven in.
     std::optional<std::vector<PlacedAction>> path;
     const bool hurried = pacer.must_hurry(groups_left);
-    if (hurried) path = actions.plan(timeline, timeline.end() + epsilon_units, group_limits);
+    if (hurried) path = actions.plan(timeline, timeline.end() + epsilon_units, hurried_limits);
     if (!path) {
       const auto weaving_deadline = std::min(group_limits.deadline, pacer.weaving_deadline(groups_left));
       TimedGroupLimits first = helpful;
@@ -424,7 +429,7 @@ std::optional<TimedPlan> repaired_plan(const WeaveBasis& weave, const std::vecto
     const std::size_t g = queue.front();
     queue.pop_front();
     if (!path) {
-      if (out_of_limits(group_limits) || ++failed_in_a_row > queue.size()) return std::nullopt;
+      if (out_of_limits(hurried ? hurried_limits : group_limits) || ++failed_in_a_row > queue.size()) return std::nullopt;
       queue.push_back(g);
       continue;
     }

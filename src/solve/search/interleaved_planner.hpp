@@ -39,6 +39,9 @@ struct InterleaveLimits {
   // the solo plans are found two at a time (interleaved_planner.cpp). The same plans where the
   // clock does not strike, sooner where a second core is free.
   bool two_threads = false;
+  // With share_the_clock: how long past `seconds` a group placed after everything, to finish in
+  // time, may still search (where the pace misjudged the last few, the plan is kept).
+  double grace_seconds = 0;
 };
 
 // How long the groups of one plan took to place so far, woven in or after everything; and

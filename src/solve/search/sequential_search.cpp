@@ -156,7 +156,8 @@ std::optional<TimedPlan> find_interleaved_plan(const ground::GroundTask& task, s
     const bool whole = order.size() == 1 && !order.front().object;
     const std::size_t expansions = kExpansionsPerGroup * (whole ? scale * std::max<std::size_t>(1, order.front().goals.size()) : 1);
     std::optional<TimedPlan> plan = search::interleaved_plan(
-        basis_of(order), order, {left(), expansions, limits.interrupted, limits.cut_short, true, two_threads});
+        basis_of(order), order,
+        {left(), expansions, limits.interrupted, limits.cut_short, true, two_threads, limits.grace_seconds});
     if (plan && (!best || plan->makespan < best->makespan)) {
       best = std::move(plan);
       return !better || better(*best);
