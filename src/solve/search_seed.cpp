@@ -86,9 +86,9 @@ bool search_seeds(const ground::GroundTask& task, const SolveOptions& options, s
   // The weave may take most of the limit for a first plan (on the paper suite's largest
   // instances its first order takes longer than half of it, and no formula gets a plan there
   // in the time left), then tries further orders up to half the limit; each better order's
-  // plan is offered at once. Its first plan must leave a tenth of the limit (and no less than
-  // 2 s) for validating it and ending: on the paper suite's VL3 (107 trains, 27 k actions)
-  // the plan's two validations take 3.3 s, and the step after the search 2 s more.
+  // plan is offered at once. Its first plan must leave a tenth of the limit (at least 2 s, at
+  // most half the time left) for validating it and ending: on the paper suite's VL3 (107
+  // trains, 27 k actions) validating the plan takes 1.9 s, the step after the search 2 s more.
   constexpr double kWeaveFirstPlanShare = 0.85;
   constexpr double kWeaveShare = 0.5;
   constexpr double kEndingShare = 0.1;
@@ -97,7 +97,7 @@ bool search_seeds(const ground::GroundTask& task, const SolveOptions& options, s
   SequentialSearchLimits weave = sequential;
   const double improve_seconds = std::min(seconds_left, std::max(weave.seconds, kWeaveShare * options.time_limit_seconds));
   const double ending = std::min(std::max(kEndingShare * options.time_limit_seconds, kEndingSeconds), 0.5 * seconds_left);
-  weave.seconds = std::max(improve_seconds, std::min(kWeaveFirstPlanShare * options.time_limit_seconds, seconds_left - ending));
+  weave.seconds = std::min(std::max(improve_seconds, kWeaveFirstPlanShare * options.time_limit_seconds), seconds_left - ending);
   // The last trains of a first plan, placed after everything, may take half of that (p91: the
   // pace misjudged the last 2 of 107, and the order had no plan).
   weave.grace_seconds = ending / 2;
