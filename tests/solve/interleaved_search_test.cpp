@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "dartplan/ground/grounder.hpp"
 #include "dartplan/ground/simplifier.hpp"
@@ -32,6 +35,23 @@ std::unique_ptr<Woven> load(const std::string& problem_text) {
   w->problem = pddl::parse_problem_text(w->domain, problem_text);
   w->task = ground::simplify(ground::ground(w->domain, w->problem));
   return w;
+}
+
+// The generated route of eight loops and eight trains each way, loaded.
+std::unique_ptr<Woven> eight_trains_each_way_through_eight_loops() {
+  railway::RouteParams params;
+  params.loops = 8;
+  params.trains = 8;
+  return load(railway::write_problem(railway::generate_route(params)));
+}
+
+// The same solo plans, one for each of `groups` groups, action for action.
+void expect_same_solo_plans(const std::optional<std::vector<solve::SequentialPlan>>& a,
+                            const std::optional<std::vector<solve::SequentialPlan>>& b, std::size_t groups) {
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(a->size(), groups);
+  ASSERT_EQ(b->size(), groups);
+  for (std::size_t g = 0; g < groups; ++g) EXPECT_EQ((*a)[g].actions, (*b)[g].actions) << "group " << g;
 }
 
 // The same plan, step for step.
@@ -83,10 +103,7 @@ TEST(InterleavedSearch, TrainsMeetingHeadOnPassAtALoop) {
 // train that could not weave in from the start went after everything, 1156.6 now (lower bound
 // 606.8).
 TEST(InterleavedSearch, ATrainThatCannotCrossWaitsForTheOpposingOnesInsteadOfGoingLast) {
-  railway::RouteParams params;
-  params.loops = 8;
-  params.trains = 8;
-  const auto w = load(railway::write_problem(railway::generate_route(params)));
+  const auto w = eight_trains_each_way_through_eight_loops();
   const std::optional<solve::TimedPlan> woven = solve::find_interleaved_plan(w->task, 1, kGenerous);
   ASSERT_TRUE(woven);
   EXPECT_EQ(solve::validating_checker(w->domain, w->problem, w->task, Rational(1, 1000))(*woven), "");
@@ -97,10 +114,7 @@ TEST(InterleavedSearch, ATrainThatCannotCrossWaitsForTheOpposingOnesInsteadOfGoi
 // way through eight loops, some of which cannot weave in from the start and spend their first
 // try's expansions failing, are planned step for step as without it when ten minutes are left.
 TEST(InterleavedSearch, SharingAnAmpleClockChangesNoPlan) {
-  railway::RouteParams params;
-  params.loops = 8;
-  params.trains = 8;
-  const auto w = load(railway::write_problem(railway::generate_route(params)));
+  const auto w = eight_trains_each_way_through_eight_loops();
   const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(w->task, w->task.goal.front());
   solve::search::InterleaveLimits alone{600, 3000};
   solve::search::InterleaveLimits shared = alone;
@@ -115,10 +129,7 @@ TEST(InterleavedSearch, SharingAnAmpleClockChangesNoPlan) {
 // only from a later start, tried beside their first try; others from the start, where the later
 // starts are abandoned) are planned step for step as on one thread, and so are the solo plans.
 TEST(InterleavedSearch, ASecondThreadChangesNoPlan) {
-  railway::RouteParams params;
-  params.loops = 8;
-  params.trains = 8;
-  const auto w = load(railway::write_problem(railway::generate_route(params)));
+  const auto w = eight_trains_each_way_through_eight_loops();
   const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(w->task, w->task.goal.front());
   solve::search::InterleaveLimits one{600, 3000};
   solve::search::InterleaveLimits two = one;
@@ -127,12 +138,8 @@ TEST(InterleavedSearch, ASecondThreadChangesNoPlan) {
   const std::optional<solve::TimedPlan> beside = solve::search::interleaved_plan(w->task, groups, 1, two);
   ASSERT_TRUE(alone && beside);
   expect_same_steps(*alone, *beside);
-  const auto solo_alone = solve::search::solo_plans(w->task, groups, 1, one);
-  const auto solo_beside = solve::search::solo_plans(w->task, groups, 1, two);
-  ASSERT_TRUE(solo_alone && solo_beside);
-  ASSERT_EQ(solo_alone->size(), groups.size());
-  ASSERT_EQ(solo_beside->size(), groups.size());
-  for (std::size_t g = 0; g < groups.size(); ++g) EXPECT_EQ((*solo_alone)[g].actions, (*solo_beside)[g].actions) << "group " << g;
+  expect_same_solo_plans(solve::search::solo_plans(w->task, groups, 1, one), solve::search::solo_plans(w->task, groups, 1, two),
+                         groups.size());
 }
 
 // The searches stop by work, not by the clock: with ten minutes of cap, a tiny work budget ends
@@ -177,10 +184,7 @@ namespace {
 // trains each way through eight loops are planned step for step as with a set-up of their own,
 // in two orders one after the other on one set-up, and so are the solo plans.
 TEST(InterleavedSearch, ASharedSetUpChangesNoPlan) {
-  railway::RouteParams params;
-  params.loops = 8;
-  params.trains = 8;
-  const auto w = load(railway::write_problem(railway::generate_route(params)));
+  const auto w = eight_trains_each_way_through_eight_loops();
   const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(w->task, w->task.goal.front());
   std::vector<solve::search::ObjectGroup> reversed(groups.rbegin(), groups.rend());
   const solve::search::InterleaveLimits limits{600, 3000};
@@ -195,10 +199,7 @@ TEST(InterleavedSearch, ASharedSetUpChangesNoPlan) {
   expect_same_steps(*forward, *forward_own);
   expect_same_steps(*backward, *backward_own);
   expect_same_steps(*forward, *forward_again);
-  const auto solo_own = solve::search::solo_plans(w->task, groups, 1, limits);
-  ASSERT_TRUE(solo_shared && solo_own);
-  ASSERT_EQ(solo_shared->size(), solo_own->size());
-  for (std::size_t g = 0; g < groups.size(); ++g) EXPECT_EQ((*solo_shared)[g].actions, (*solo_own)[g].actions) << "group " << g;
+  expect_same_solo_plans(solo_shared, solve::search::solo_plans(w->task, groups, 1, limits), groups.size());
 }
 
 // The weave hurries (places the groups left after everything) only where they would not fit in
