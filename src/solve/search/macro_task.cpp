@@ -184,7 +184,9 @@ bool MacroTask::searchable(const ground::GroundTask& task) {
 }
 
 MacroTaskBasis::MacroTaskBasis(const ground::GroundTask& task)
-    : durations(ground::unit_durations(task)), tracked(tracked_fluents(task)) {}
+    : durations(ground::unit_durations(task)), tracked(tracked_fluents(task)), initially_true((task.atoms.size() + 63) / 64, 0) {
+  for (const AtomId a : task.initial_atoms) set(initially_true, a, true);
+}
 
 MacroTask::MacroTask(const ground::GroundTask& task) : MacroTask(task, [](ground::ActionId) { return true; }) {}
 
@@ -230,8 +232,23 @@ void MacroTask::index_macros() {
   unkeyed_.clear();
   for (const MacroId m : macros_.ids()) {
     for (const AtomId a : macros_[m].relaxed_needs) needed_by_[a].push_back(m);
+  }
+  // The key is a condition false in the initial state where there is one (a position: a train
+  // is at one point of hundreds), else the one the fewest macros need. The first condition
+  // was often one that holds almost everywhere (a segment's track-accessible): on the paper
+  // suite's disrupted VL3 each call tested every rescue engine's drive on every segment, an
+  // eighth of the weave.
+  auto likelier_false = [&](const Literal& a, const Literal& b) {
+    const bool a_true = test(basis_->initially_true, a.atom), b_true = test(basis_->initially_true, b.atom);
+    if (a_true != b_true) return !a_true;
+    return needed_by_[a.atom].size() < needed_by_[b.atom].size();
+  };
+  for (const MacroId m : macros_.ids()) {
     const std::vector<Literal>& before = macros_[m].before;
-    const auto key = std::find_if(before.begin(), before.end(), [](const Literal& l) { return l.positive; });
+    auto key = before.end();
+    for (auto l = before.begin(); l != before.end(); ++l) {
+      if (l->positive && (key == before.end() || likelier_false(*l, *key))) key = l;
+    }
     if (key == before.end()) {
       unkeyed_.push_back(m);
     } else {
@@ -320,8 +337,7 @@ void MacroTask::add_envelopes(std::int64_t epsilon_units) {
 }
 
 State MacroTask::initial_state() const {
-  State initial(atom_words_, 0);
-  for (const AtomId a : task_.initial_atoms) set(initial, a, true);
+  State initial = basis_->initially_true;
   if (tracks_fluents()) initial.push_back(intern(ground::initial_fluent_values(task_)));
   return initial;
 }

@@ -76,6 +76,7 @@ struct MacroTaskBasis {
   explicit MacroTaskBasis(const ground::GroundTask& task);
   IdVector<ground::ActionId, ground::UnitDuration> durations;
   std::vector<ground::FluentId> tracked;
+  State initially_true;  // the initial state's atoms, as state bits
 };
 
 class MacroTask {
@@ -157,7 +158,9 @@ class MacroTask {
   IdVector<MacroId, MacroAction> macros_;
   std::vector<ground::NumericCondition> numeric_facts_;
   IdVector<ground::AtomId, std::vector<MacroId>> needed_by_;
-  IdVector<ground::AtomId, std::vector<MacroId>> keyed_by_;  // by one positive start condition
+  // By one positive start condition, the one least likely to hold (applicable() tests the
+  // macros keyed by the atoms that do).
+  IdVector<ground::AtomId, std::vector<MacroId>> keyed_by_;
   std::vector<MacroId> unkeyed_;                             // no positive start condition
   State keys_;  // the atoms keying some macro, as state bits (most true atoms key none)
 };
