@@ -100,6 +100,7 @@ add_library(dartplan_solve
   solve/search/earliest_schedule.cpp
   solve/search/goal_groups.cpp
   solve/search/group_estimates.cpp
+  solve/search/group_focus.cpp
   solve/search/greedy_search.cpp
   solve/search/interleaved_planner.cpp
   solve/search/macro_task.cpp

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 #include "dartplan/solve/plan_validation.hpp"
 #include "dartplan/solve/sequential_search.hpp"
 #include "solve/search/goal_groups.hpp"
+#include "solve/search/group_focus.hpp"
 #include "solve/search/interleaved_planner.hpp"
 #include "support/pddl_fixtures.hpp"
 #include "support/random_routes.hpp"
@@ -289,6 +291,86 @@ TEST(InterleavedSearch, AGroupWithoutActionsOfItsOwnUsesTheSharedOnes) {
   const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(task, 1, kGenerous);
   ASSERT_TRUE(plan);
   EXPECT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << solve::plan_text(task, *plan);
+}
+
+// Tugs tow a car along a line of places. The electric tug is nearest but has one charge, too
+// little for the two drives to the car; the diesel ones are farther and can. The relaxation
+// ignores the spent charge, so the car's relaxed plan uses the electric tug. 350 places: the
+// group has 4188 actions, enough for the focus (group_focus.hpp).
+struct TowingLine {
+  pddl::Domain domain;
+  pddl::Problem problem;
+  ground::GroundTask task;
+};
+
+std::unique_ptr<TowingLine> towing_line() {
+  constexpr int kPlaces = 350;
+  auto w = std::make_unique<TowingLine>();
+  w->domain = pddl::parse_domain_text(R"((define (domain tugs) (:requirements :typing :durative-actions)
+  (:types tug car place)
+  (:predicates (tug-at ?t - tug ?p - place) (car-at ?c - car ?p - place) (road ?p ?q - place) (diesel ?t - tug)
+               (charged ?t - tug))
+  (:durative-action drive :parameters (?t - tug ?p ?q - place) :duration (= ?duration 1)
+    :condition (and (at start (tug-at ?t ?p)) (at start (diesel ?t)) (over all (road ?p ?q)))
+    :effect (and (at start (not (tug-at ?t ?p))) (at end (tug-at ?t ?q))))
+  (:durative-action drive-electric :parameters (?t - tug ?p ?q - place) :duration (= ?duration 1)
+    :condition (and (at start (tug-at ?t ?p)) (at start (charged ?t)) (over all (road ?p ?q)))
+    :effect (and (at start (not (tug-at ?t ?p))) (at start (not (charged ?t))) (at end (tug-at ?t ?q))))
+  (:durative-action tow :parameters (?t - tug ?c - car ?p ?q - place) :duration (= ?duration 2)
+    :condition (and (at start (tug-at ?t ?p)) (at start (car-at ?c ?p)) (over all (road ?p ?q)))
+    :effect (and (at start (not (tug-at ?t ?p))) (at start (not (car-at ?c ?p))) (at end (tug-at ?t ?q))
+                 (at end (car-at ?c ?q))))))");
+  std::string objects;
+  std::string roads;
+  for (int p = 0; p < kPlaces; ++p) {
+    objects += " p" + std::to_string(p);
+    if (p + 1 < kPlaces) {
+      const std::string a = "p" + std::to_string(p), b = "p" + std::to_string(p + 1);
+      roads += " (road " + a + " " + b + ") (road " + b + " " + a + ")";
+    }
+  }
+  w->problem = pddl::parse_problem_text(w->domain, "(define (problem p) (:domain tugs) (:objects electric diesel1 diesel2 - tug c - car" +
+                                                       objects + " - place) (:init (tug-at electric p1) (charged electric)" +
+                                                       " (tug-at diesel1 p0) (diesel diesel1) (tug-at diesel2 p0) (diesel diesel2) (car-at c p3)" +
+                                                       roads + ") (:goal (car-at c p6)))");
+  w->task = ground::simplify(ground::ground(w->domain, w->problem));
+  return w;
+}
+
+bool mentions(const ground::GroundTask& task, ground::ActionId a, const std::string& object) {
+  const std::vector<pddl::ObjectId>& args = task.action(a).args;
+  return std::any_of(args.begin(), args.end(), [&](pddl::ObjectId o) { return task.problem->objects[o.index()].name == object; });
+}
+
+// The car's group without the tugs its relaxed plan does not use: the diesel ones.
+TEST(GroupFocus, LeavesOutTheHeavyObjectsTheRelaxedPlanDoesNotUse) {
+  const auto w = towing_line();
+  const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(w->task, w->task.goal.front());
+  ASSERT_EQ(groups.size(), 1U);
+  const solve::search::MacroTask macros(w->task);
+  ASSERT_GE(macros.macros().size(), 4096U);
+  const std::vector<ground::ActionId> focus =
+      solve::search::focused_actions(macros, *groups.front().object, groups.front().goals, macros.initial_state());
+  ASSERT_FALSE(focus.empty());
+  EXPECT_EQ(focus.size(), macros.macros().size() / 3);  // one tug of three, every place
+  for (const ground::ActionId a : focus) {
+    EXPECT_TRUE(mentions(w->task, a, "electric")) << ground::action_name(w->task, w->task.action(a));
+  }
+}
+
+// Where the focused actions cannot reach the goal (the electric tug runs flat on the way), the
+// group still gets a plan with every action: a diesel tug's.
+TEST(InterleavedSearch, AFocusThatFailsWidensToEveryAction) {
+  const auto w = towing_line();
+  const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(w->task, w->task.goal.front());
+  const std::optional<solve::TimedPlan> plan = solve::search::interleaved_plan(w->task, groups, 1, {600, 3000});
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(solve::validating_checker(w->domain, w->problem, w->task, Rational(1, 1000))(*plan), "")
+      << solve::plan_text(w->task, *plan);
+  EXPECT_TRUE(std::any_of(plan->steps.begin(), plan->steps.end(),
+                          [&](const solve::TimedStep& s) { return mentions(w->task, s.action, "diesel1") || mentions(w->task, s.action, "diesel2"); }));
+  const auto solo = solve::search::solo_plans(w->task, groups, 1, {600, 3000});
+  ASSERT_TRUE(solo);
 }
 
 // IPC 2004 satellite with time windows: images are sent only while an antenna sees the

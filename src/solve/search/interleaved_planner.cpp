@@ -7,6 +7,7 @@
 #include <exception>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <system_error>
 #include <thread>
 
@@ -14,6 +15,7 @@
 
 #include "macro_task.hpp"
 #include "group_estimates.hpp"
+#include "group_focus.hpp"
 #include "timed_group_search.hpp"
 #include "timeline.hpp"
 
@@ -90,23 +92,55 @@ namespace {
 // train's rescue engine) is left to the groups it serves: on the paper suite's disrupted
 // networks such engines' drives were 2000-6000 of a train's 3000-7000 actions, each heuristic
 // call exploring them. A group without an object (the whole goal) uses every action.
+//
+// A large group plans focused (group_focus.hpp: without the rescue engines its relaxed plan in
+// the state the timeline ends in does not use), and with every action only in a last resort
+// (plan_widely), where the focused ones find nothing.
 class GroupActions {
  public:
-  GroupActions(const WeaveBasis& weave, const ObjectGroup& group)
-      : task_(weave.task()), group_(group), macros_(weave.task(), weave.macro_basis(), actions_of(weave, group)),
-        estimates_(macros_, group.goals) {}
+  // Focused by the group's relaxed plan in the state the timeline ends in.
+  GroupActions(const WeaveBasis& weave, const ObjectGroup& group, const Timeline& timeline)
+      : task_(weave.task()), group_(group), all_(weave, actions_of(weave, group), group.goals) {
+    if (!group.object || all_.macros.macros().size() < kFocusFrom) return;
+    const std::vector<ground::ActionId> focus =
+        focused_actions(all_.macros, *group.object, group.goals, state_at_end(timeline));
+    if (!focus.empty()) focused_.emplace(weave, focus, group.goals);
+  }
 
   std::optional<std::vector<PlacedAction>> plan(const Timeline& timeline, std::int64_t not_before,
                                                 const TimedGroupLimits& limits) {
-    return plan_group(timeline, macros_, estimates_, not_before,
-                      [&](ground::ActionId a) { return !own(a); }, limits);
+    return plan_with(focused_ ? *focused_ : all_, timeline, not_before, limits);
+  }
+  // Focused, and where that finds nothing within the limits, with every action.
+  std::optional<std::vector<PlacedAction>> plan_widely(const Timeline& timeline, std::int64_t not_before,
+                                                       const TimedGroupLimits& limits) {
+    if (focused_) {
+      if (auto path = plan_with(*focused_, timeline, not_before, limits)) return path;
+      if (out_of_limits(limits)) return std::nullopt;
+    }
+    return plan_with(all_, timeline, not_before, limits);
   }
 
  private:
+  // Below this many macros a heuristic call is cheap (a train's group on VL3: 1800), and the
+  // focus, a first try that may fail, does not pay.
+  static constexpr std::size_t kFocusFrom = 4096;
+
+  struct Macros {
+    Macros(const WeaveBasis& weave, const std::vector<ground::ActionId>& actions, const std::vector<ground::Literal>& goals)
+        : macros(weave.task(), weave.macro_basis(), actions), estimates(macros, goals) {}
+    const MacroTask macros;
+    GroupEstimates estimates;
+  };
+  std::optional<std::vector<PlacedAction>> plan_with(Macros& m, const Timeline& timeline, std::int64_t not_before,
+                                                     const TimedGroupLimits& limits) const {
+    return plan_group(timeline, m.macros, m.estimates, not_before, [&](ground::ActionId a) { return !own(a); }, limits);
+  }
   bool own(ground::ActionId a) const {
     const std::vector<pddl::ObjectId>& args = task_.action(a).args;
     return !group_.object || std::find(args.begin(), args.end(), *group_.object) != args.end();
   }
+
   static std::vector<ground::ActionId> actions_of(const WeaveBasis& weave, const ObjectGroup& group) {
     const ground::GroundTask& task = weave.task();
     if (!group.object) {
@@ -133,10 +167,19 @@ class GroupActions {
     return out;
   }
 
+  static State state_at_end(const Timeline& timeline) {
+    const std::size_t atoms = timeline.task().atoms.size();
+    State s((atoms + 63) / 64, 0);
+    for (std::size_t a = 0; a < atoms; ++a) {
+      if (timeline.value(ground::AtomId{a}, timeline.end())) set(s, ground::AtomId{a}, true);
+    }
+    return s;
+  }
+
   const ground::GroundTask& task_;
   const ObjectGroup& group_;
-  const MacroTask macros_;
-  GroupEstimates estimates_;
+  Macros all_;
+  std::optional<Macros> focused_;
 };
 
 TimedGroupLimits group_limits_of(const InterleaveLimits& limits) {
@@ -269,7 +312,7 @@ std::optional<std::vector<PlacedAction>> from_start_or_later(const WeaveBasis& w
   try {
     thread = std::thread([&] {
       try {
-        GroupActions own(weave, group);
+        GroupActions own(weave, group, timeline);
         later_path = from_earliest_start(own, timeline, starts, beside);
       } catch (...) {
         later_error = std::current_exception();
@@ -318,7 +361,7 @@ std::optional<std::vector<SequentialPlan>> solo_plans(const WeaveBasis& weave, c
     own.cut_short = &cut_short[worker];
     own.abandoned = &failed;  // one group without a plan is no solo plans at all
     for (std::size_t g = next++; g < groups.size() && !failed; g = next++) {
-      const std::optional<std::vector<PlacedAction>> path = GroupActions(weave, groups[g]).plan(empty, 0, own);
+      const std::optional<std::vector<PlacedAction>> path = GroupActions(weave, groups[g], empty).plan_widely(empty, 0, own);
       if (!path) {
         failed = true;
         return;
@@ -400,7 +443,7 @@ std::optional<TimedPlan> repaired_plan(const WeaveBasis& weave, const std::vecto
     const auto group_started = std::chrono::steady_clock::now();
     const ObjectGroup& group = groups[queue.front()];
     const std::size_t groups_left = queue.size();
-    GroupActions actions(weave, group);
+    GroupActions actions(weave, group, timeline);
     // In a hurry, after everything; where that fails (the way is shut for good by a group that
     // stays at its goal), or with time to spare, woven in.
     std::optional<std::vector<PlacedAction>> path;
@@ -424,7 +467,7 @@ std::optional<TimedPlan> repaired_plan(const WeaveBasis& weave, const std::vecto
       // Else with every successor from the start (a fuse mended while a match burns), or after
       // everything.
       if (!path) path = actions.plan(timeline, 0, every);
-      if (!path) path = actions.plan(timeline, timeline.end() + epsilon_units, group_limits);
+      if (!path) path = actions.plan_widely(timeline, timeline.end() + epsilon_units, group_limits);
     }
     const std::size_t g = queue.front();
     queue.pop_front();
