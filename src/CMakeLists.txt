@@ -3,6 +3,7 @@
 add_library(dartplan_core
   core/rational.cpp
   core/resource_usage.cpp
+  core/thread_priority.cpp
   core/time_units.cpp
 )
 target_link_libraries(dartplan_core PUBLIC dartplan_options Boost::headers)

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "dartplan/core/thread_priority.hpp"
 #include "dartplan/solve/sequential_search.hpp"
 
 namespace dartplan::solve {
@@ -120,6 +121,10 @@ bool search_seeds(const ground::GroundTask& task, const SolveOptions& options, s
   };
   SearchThread sequential_search(
       [&] {
+        // Where the interleaving search needs both cores (its solo plans, its later starts),
+        // the sequential search, which on large networks finds no plan within its cap, yields
+        // them: it runs where a core would idle.
+        lower_this_thread_priority();
         if (const std::optional<SequentialPlan> sequence = find_sequential_plan(task, sequential)) {
           offer(SeedSource::kSequential, earliest_schedule(task, *sequence, epsilon_units));
         }

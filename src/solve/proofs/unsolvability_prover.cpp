@@ -5,6 +5,8 @@
 #include <new>
 #include <thread>
 
+#include "dartplan/core/thread_priority.hpp"
+
 #include "../search/goal_groups.hpp"
 #include "certificate_writer.hpp"
 #include "repair_search.hpp"
@@ -137,6 +139,11 @@ BackgroundProver::BackgroundProver(const ground::GroundTask& task, double second
           std::atomic<bool>& done;
           ~MarkDone() { done = true; }
         } mark{done_};
+        // The proof of no plan is for the rare task that has none; where there is a plan the
+        // searches find it, and on two cores their threads need both (the paper suite's
+        // disrupted VL1 p179: the solo plans took 13 s with this thread and the sequential
+        // search beside them).
+        lower_this_thread_priority();
         limits.stop = &stop_;
         limits.until = std::chrono::steady_clock::now() +
                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
