@@ -30,8 +30,8 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
     cost_[a] = 0;
     reached_.push_back(a);
   }
-  using Item = std::pair<std::uint64_t, std::size_t>;  // cost, atom index
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  CostQueue& queue = queue_;
+  queue.clear();
   auto fire = [&](MacroId m) {
     const std::uint64_t c = 1 + accumulated_[m];
     for (const AtomId a : macros[m].relaxed_adds) {
@@ -39,7 +39,7 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
         if (cost_[a] == kInfinite) reached_.push_back(a);
         cost_[a] = c;
         supporter_[a] = m;
-        queue.emplace(c, a.index());
+        queue.push(c, a.index());
       }
     }
   };
@@ -52,9 +52,10 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
   std::size_t unsettled = wanted.size();
   // Each atom enters the queue at most once per cost (strictly cheaper each time): the entry
   // with its final cost settles it.
-  while (!queue.empty() && unsettled > 0) {
-    const auto [c, index] = queue.top();
-    queue.pop();
+  while (unsettled > 0) {
+    const std::optional<std::pair<std::uint64_t, std::size_t>> next = queue.pop();
+    if (!next) break;
+    const auto [c, index] = *next;
     const AtomId a{index};
     if (c != cost_[a]) continue;
     if (std::binary_search(wanted.begin(), wanted.end(), a)) --unsettled;
@@ -78,6 +79,43 @@ std::optional<std::pair<const ground::Conjunction*, std::uint64_t>> RelaxedHeuri
   }
   if (best == nullptr) return std::nullopt;
   return std::make_pair(best, best_sum);
+}
+
+void RelaxedHeuristic::CostQueue::clear() {
+  for (std::size_t c = current_; c < buckets_.size(); ++c) buckets_[c].clear();
+  current_ = 0;
+  at_ = 0;
+  pending_ = 0;
+  beyond_ = {};
+}
+
+void RelaxedHeuristic::CostQueue::push(std::uint64_t cost, std::size_t atom) {
+  ++pending_;
+  if (cost >= kBuckets) {
+    beyond_.emplace(cost, atom);
+    return;
+  }
+  if (buckets_.size() <= cost) buckets_.resize(cost + 1);
+  buckets_[cost].push_back(atom);
+}
+
+std::optional<std::pair<std::uint64_t, std::size_t>> RelaxedHeuristic::CostQueue::pop() {
+  if (pending_ == 0) return std::nullopt;
+  --pending_;
+  // A bucket is complete when reached: every push is at a higher cost than the item popped
+  // (a macro's cost is one more than the sum of its needs'), so it is sorted once, and the
+  // order within a cost is the atom's, as a heap of (cost, atom) pops them.
+  while (current_ < buckets_.size() && current_ < kBuckets) {
+    std::vector<std::size_t>& bucket = buckets_[current_];
+    if (at_ == 0) std::sort(bucket.begin(), bucket.end());
+    if (at_ < bucket.size()) return std::make_pair(std::uint64_t{current_}, bucket[at_++]);
+    bucket.clear();
+    at_ = 0;
+    ++current_;
+  }
+  const auto top = beyond_.top();
+  beyond_.pop();
+  return top;
 }
 
 std::optional<std::uint64_t> RelaxedHeuristic::h_add(const State& s, const std::vector<ground::Conjunction>& goals) {

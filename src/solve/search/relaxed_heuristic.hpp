@@ -6,7 +6,10 @@
 // those of them that apply). Each call computes its own estimate from scratch.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <queue>
+#include <utility>
 #include <vector>
 
 #include "macro_task.hpp"
@@ -37,8 +40,29 @@ class RelaxedHeuristic {
   std::uint64_t cost(ground::AtomId a) const { return holds(a) ? 0 : cost_[a]; }
   bool holds(ground::AtomId a) const { return a.index() < atoms_ ? test(*state_, a) : cost_[a] == 0; }
 
+  // The atoms reached, by cost, popped cheapest first and by atom within a cost, as a heap of
+  // (cost, atom) pops them: buckets for the small costs (the unit costs of a group's relaxation
+  // stay far below kBuckets), a heap beyond. On the paper suite's disrupted VL3 p191 h_add's
+  // share of the run went from 21 % to 18 % with it (perf).
+  class CostQueue {
+   public:
+    void clear();
+    void push(std::uint64_t cost, std::size_t atom);
+    std::optional<std::pair<std::uint64_t, std::size_t>> pop();
+
+   private:
+    static constexpr std::size_t kBuckets = 1 << 14;
+    std::vector<std::vector<std::size_t>> buckets_;
+    std::size_t current_ = 0;  // the bucket popped from
+    std::size_t at_ = 0;       // the next of its atoms
+    std::size_t pending_ = 0;
+    using Item = std::pair<std::uint64_t, std::size_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> beyond_;
+  };
+
   const MacroTask& task_;
   NeedCounts counts_;
+  CostQueue queue_;
   const State* state_ = nullptr;  // the state last evaluated
   std::size_t atoms_ = 0;
   // Of the atoms not holding in the state, except the numeric facts holding there (cost 0);
