@@ -98,6 +98,32 @@ TEST(RelaxedHeuristics, GiveWhatAFreshEvaluationGivesAfterOtherStates) {
   }
 }
 
+// Each step needs two atoms of the level before, each costing what the last step's did: h_add
+// doubles the cost per level (2^k - 1 at level k), past the buckets of its queue (16384) into
+// the heap beyond, and the relaxed plan is the 16 steps.
+TEST(RelaxedHeuristics, AddCostsPastTheQueuesBuckets) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain doubling) (:requirements :typing :durative-actions)
+  (:types level)
+  (:predicates (p ?l - level) (q ?l - level) (next ?l ?m - level))
+  (:durative-action step :parameters (?l ?m - level) :duration (= ?duration 1)
+    :condition (and (at start (p ?l)) (at start (q ?l)) (over all (next ?l ?m)))
+    :effect (and (at end (p ?m)) (at end (q ?m))))))");
+  std::string objects;
+  std::string chain;
+  for (int k = 0; k <= 16; ++k) {
+    objects += " l" + std::to_string(k);
+    if (k < 16) chain += " (next l" + std::to_string(k) + " l" + std::to_string(k + 1) + ")";
+  }
+  const pddl::Problem problem = pddl::parse_problem_text(
+      domain, "(define (problem p) (:domain doubling) (:objects" + objects + " - level) (:init (p l0) (q l0)" + chain +
+                  ") (:goal (p l16)))");
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  const solve::search::MacroTask macros(task);
+  solve::search::RelaxedHeuristic heuristic(macros);
+  EXPECT_EQ(heuristic.h_add(macros.initial_state(), task.goal), std::optional<std::uint64_t>((1U << 16) - 1));
+  EXPECT_EQ(heuristic.relaxed_plan(macros.initial_state(), task.goal, nullptr), std::optional<std::uint64_t>(16));
+}
+
 // The remembered estimates are the heuristics' own, asked again for the state or for one that
 // differs only in atoms no macro needs and the goal does not name (which they do not read).
 TEST(GroupEstimates, GiveWhatTheHeuristicsGiveForEveryStateTheyRemember) {
