@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "dartplan/ground/grounder.hpp"
@@ -371,6 +372,51 @@ TEST(InterleavedSearch, AFocusThatFailsWidensToEveryAction) {
                           [&](const solve::TimedStep& s) { return mentions(w->task, s.action, "diesel1") || mentions(w->task, s.action, "diesel2"); }));
   const auto solo = solve::search::solo_plans(w->task, groups, 1, {600, 3000});
   ASSERT_TRUE(solo);
+}
+
+// A shuttle must clear the exit before a blocker takes it at 13. Straight from home it reaches
+// the junction (free from 11) 1.8 after entering it, too late; through the side track, where it
+// can go at once, 1.4 after: in time. Both ways enter the junction at the same time and leave
+// the same state, so a search that keeps, per state, only the earliest start of the last
+// action drops whichever it meets second, the side way here (the straight one is met first,
+// when the node at home is expanded): then it finds no plan.
+TEST(InterleavedSearch, KeepsTheWayThatArrivesEarlierThoughItsLastStepStartsAsLate) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain shuttle)
+  (:requirements :typing :durative-actions :numeric-fluents)
+  (:types vehicle place)
+  (:predicates (at ?v - vehicle ?p - place) (free ?p - place) (link ?p ?q - place))
+  (:functions (length ?p ?q - place))
+  (:durative-action move :parameters (?v - vehicle ?p ?q - place) :duration (= ?duration (length ?p ?q))
+    :condition (and (at start (at ?v ?p)) (at start (free ?q)) (over all (link ?p ?q)))
+    :effect (and (at start (not (at ?v ?p))) (at start (not (free ?q))) (at end (at ?v ?q)) (at end (free ?p))))))");
+  std::string init = "(at shuttle depot) (at blocker junction) (free home) (free side) (free park) (free exit) (free far)";
+  for (const auto& [from, to, length] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"depot", "home", "0.2"}, {"home", "junction", "1.8"}, {"home", "side", "0.5"}, {"side", "junction", "1.4"}, {"junction", "exit", "0.1"},
+           {"exit", "far", "0.1"}, {"junction", "park", "1"}, {"park", "exit", "0.5"}}) {
+    init += " (link " + from + " " + to + ") (= (length " + from + " " + to + ") " + length + ")";
+  }
+  const pddl::Problem problem = pddl::parse_problem_text(
+      domain, "(define (problem p) (:domain shuttle) (:objects shuttle blocker - vehicle depot home side junction park exit far - place)"
+              " (:init " + init + ") (:goal (and (at shuttle far) (at blocker exit))))");
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  auto action = [&](const std::string& name) {
+    for (const ground::ActionId a : task.actions.ids()) {
+      if (ground::action_name(task, task.action(a)) == name) return a;
+    }
+    ADD_FAILURE() << "no action " << name;
+    return ground::ActionId{};
+  };
+  const std::vector<solve::TimedStep> blocker = {{action("(move blocker junction park)"), 10'000, 1'000},
+                                                 {action("(move blocker park exit)"), 13'000, 500}};
+  const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(task, task.goal.front());
+  ASSERT_EQ(groups.size(), 2U);
+  const std::size_t shuttle = task.problem->objects[groups[0].object->index()].name == "shuttle" ? 0 : 1;
+  const std::optional<solve::TimedPlan> plan = solve::search::repaired_plan(task, groups, blocker, {shuttle}, 1, {600, 3000});
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << solve::plan_text(task, *plan);
+  EXPECT_TRUE(std::any_of(plan->steps.begin(), plan->steps.end(),
+                          [&](const solve::TimedStep& s) { return s.action == action("(move shuttle side junction)"); }))
+      << solve::plan_text(task, *plan);
 }
 
 // IPC 2004 satellite with time windows: images are sent only while an antenna sees the

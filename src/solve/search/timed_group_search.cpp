@@ -755,11 +755,13 @@ class GroupSearch {
       if (overridden || timeline_.value(atom, fit.start) != write.value) changed.push_back({atom, write.value, overridden});
     }
     auto key = std::make_pair(std::move(changed), fit.obligations);
-    const auto seen = best_.find(key);
-    if (seen != best_.end() && seen->second <= fit.start) return;
+    std::vector<Reached>& reached = best_[std::move(key)];
+    const Reached now{fit.start, finish};
+    if (std::any_of(reached.begin(), reached.end(), [&](const Reached& r) { return r.dominates(now); })) return;
     const std::optional<std::int64_t> left = estimates_.time_to_goal(estimate(overlay, fit.start));
     if (!left) return;
-    best_[std::move(key)] = fit.start;
+    std::erase_if(reached, [&](const Reached& r) { return now.dominates(r); });
+    reached.push_back(now);
     // Ties go to fewer actions left (the parent's FF count) and less owed.
     const std::uint64_t count = parent_count + fit.obligations.size();
     nodes_.push_back({n, id, fit.start, finish, std::move(fit.obligations)});
@@ -792,9 +794,18 @@ class GroupSearch {
   };
   std::vector<OnOverlay> on_overlay_;  // the nodes whose actions overlay_ holds, in path order
   bool every_successor_ = false;
-  // By own state and obligations: the earliest start a node had them with (a later one is
-  // dominated: it could have waited).
-  std::map<std::pair<std::vector<ChangedAtom>, std::vector<Obligation>>, std::int64_t> best_;
+  // When a node had its own state and obligations: the start of its last action (the next one
+  // starts no earlier) and the latest end on its path (when what it wrote holds).
+  struct Reached {
+    std::int64_t start;
+    std::int64_t finish;
+    bool dominates(const Reached& other) const { return start <= other.start && finish <= other.finish; }
+  };
+  // By own state and obligations: the times the nodes had them at that no other node beat on
+  // both counts (a node later on both is dominated: it could have waited). By the start alone,
+  // a train's way round through a shorter track was lost: entering the line at the same time
+  // from its own track, it arrived 0.37 later and missed its crossing (6 x 6 route, seed 1).
+  std::map<std::pair<std::vector<ChangedAtom>, std::vector<Obligation>>, std::vector<Reached>> best_;
   using Entry = std::tuple<std::int64_t, std::uint64_t, std::size_t>;  // time + remaining, count, node
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
 };
