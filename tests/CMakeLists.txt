@@ -56,7 +56,7 @@ target_link_libraries(encoding_tests PRIVATE dartplan_test_support dartplan_solv
 gtest_discover_tests(encoding_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(solve_tests solve/planner_test.cpp solve/lower_bound_test.cpp solve/sequential_search_test.cpp
-  solve/interleaved_search_test.cpp solve/projection_proof_test.cpp solve/relaxed_heuristics_test.cpp
+  solve/interleaved_search_test.cpp solve/neighbourhoods_test.cpp solve/projection_proof_test.cpp solve/relaxed_heuristics_test.cpp
   solve/symmetry_test.cpp solve/thread_priority_test.cpp)
 target_link_libraries(solve_tests PRIVATE dartplan_test_support dartplan_solve dartplan_railway dartplan_options)
 # The search's internal pieces (src/solve/search) are tested where a plan cannot show their bugs.

@@ -43,24 +43,37 @@ bool Neighbourhoods::usable(ground::ActionId action, const std::set<std::size_t>
 std::vector<std::optional<std::size_t>> Neighbourhoods::owners(const TimedPlan& plan) const {
   std::vector<std::optional<std::size_t>> owner(plan.steps.size());
   for (std::size_t i = 0; i < plan.steps.size(); ++i) owner[i] = group_of(plan.steps[i].action);
-  // A shared step belongs to the group whose step is the first after it to read an atom it adds.
-  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+  auto reads_any = [&](const ground::GroundAction& reader, const std::set<ground::AtomId>& atoms) {
+    auto reads = [&](const ground::Conjunction& c) {
+      return std::any_of(c.literals.begin(), c.literals.end(), [&](const ground::Literal& l) { return atoms.count(l.atom) != 0; });
+    };
+    return reads(task_.happening(reader.start).condition) || reads(reader.invariant) || reads(task_.happening(reader.end).condition);
+  };
+  // A shared step belongs to the group whose step is the first after it to read what it adds,
+  // while that still holds: a value another step overwrites before any group reads it served
+  // only the step that read it there, a shared one (a turnout thrown back), whose owner it then
+  // shares. Read past the overwrite, a point thrown one way, back and again went to the train
+  // that read the third throw, and replanning that train alone left the second throw without
+  // what it needed (6 x 6 route, seed 1: a train that could not be repaired at all). Later
+  // shared steps first, so that the owner of a shared reader is known.
+  for (std::size_t i = plan.steps.size(); i-- > 0;) {
     if (owner[i]) continue;
     const ground::GroundAction& action = task_.action(plan.steps[i].action);
-    std::set<ground::AtomId> adds;
+    std::set<ground::AtomId> live;
     for (const ground::HappeningId h : {action.start, action.end}) {
-      for (const ground::AtomId a : task_.happening(h).effects.adds) adds.insert(a);
+      for (const ground::AtomId a : task_.happening(h).effects.adds) live.insert(a);
     }
-    for (std::size_t j = i + 1; j < plan.steps.size() && !owner[i]; ++j) {
-      const std::optional<std::size_t> g = group_of(plan.steps[j].action);
-      if (!g) continue;
+    for (std::size_t j = i + 1; j < plan.steps.size() && !owner[i] && !live.empty(); ++j) {
       const ground::GroundAction& reader = task_.action(plan.steps[j].action);
-      auto reads = [&](const ground::Conjunction& c) {
-        return std::any_of(c.literals.begin(), c.literals.end(), [&](const ground::Literal& l) { return adds.count(l.atom) != 0; });
-      };
-      if (reads(task_.happening(reader.start).condition) || reads(reader.invariant) ||
-          reads(task_.happening(reader.end).condition)) {
-        owner[i] = g;
+      if (reads_any(reader, live)) {
+        if (const std::optional<std::size_t> g = group_of(plan.steps[j].action)) {
+          owner[i] = g;
+        } else if (owner[j]) {
+          owner[i] = owner[j];
+        }
+      }
+      for (const ground::HappeningId h : {reader.start, reader.end}) {
+        for (const ground::AtomId a : task_.happening(h).effects.deletes) live.erase(a);
       }
     }
   }

@@ -2,7 +2,7 @@
 
 // Where large-neighbourhood search looks: a plan's steps grouped by the objects of the goal's
 // groups (a train's drives and boardings; a shared step — a turnout — to the group whose step
-// first reads what it writes), and neighbourhoods of a few such groups around the one that
+// first reads what it writes, before anything overwrites it), and neighbourhoods of a few such groups around the one that
 // finishes last, chosen among those that touch what it touches. By objects in action
 // arguments only, never by railway names.
 
@@ -30,8 +30,9 @@ class Neighbourhoods {
   // of the goal atoms without arguments, if any (no neighbourhood frees it).
   const std::vector<search::ObjectGroup>& goal_groups() const { return goal_groups_; }
 
-  // The group (index into objects()) of each step of the plan; nullopt for a shared step read
-  // by none.
+  // The group (index into objects()) of each step of the plan; nullopt for a shared step whose
+  // adds no group reads before they are overwritten, directly or through the shared steps that
+  // read them.
   std::vector<std::optional<std::size_t>> owners(const TimedPlan& plan) const;
   // `size` groups: one that finishes last, and others drawn among those whose steps touch
   // atoms its steps touch (any group if too few do).
