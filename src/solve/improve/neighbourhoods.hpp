@@ -2,9 +2,9 @@
 
 // Where large-neighbourhood search looks: a plan's steps grouped by the objects of the goal's
 // groups (a train's drives and boardings; a shared step — a turnout — to the group whose step
-// first reads what it writes, before anything overwrites it), and neighbourhoods of a few such groups around the one that
-// finishes last, chosen among those that touch what it touches. By objects in action
-// arguments only, never by railway names.
+// first reads what it writes, before anything overwrites it), and neighbourhoods of a few such
+// groups around the one that finishes last, chosen among those that touch what it touches. By
+// objects in action arguments only, never by railway names.
 
 #include <cstdint>
 #include <optional>
