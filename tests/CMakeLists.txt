@@ -9,6 +9,10 @@ target_compile_definitions(dartplan_test_support INTERFACE
   DARTPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 target_link_libraries(dartplan_test_support INTERFACE dartplan_io dartplan_pddl GTest::gtest GTest::gtest_main)
 
+add_executable(core_tests core/rational_test.cpp)
+target_link_libraries(core_tests PRIVATE dartplan_test_support)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(pddl_tests
   pddl/benchmark_files_test.cpp
   pddl/domain_parser_test.cpp

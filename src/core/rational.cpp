@@ -10,7 +10,9 @@ using boost::multiprecision::cpp_rational;
 
 Rational::Rational(long long numerator, long long denominator) {
   if (denominator == 0) throw std::domain_error("rational with denominator zero");
-  value_ = cpp_rational(numerator, denominator);
+  // A quotient, not boost's (numerator, denominator) constructor: that one throws on a negative
+  // denominator ("non-zero singular denominator").
+  value_ = cpp_rational(numerator) / cpp_rational(denominator);
 }
 
 std::optional<Rational> Rational::parse_decimal(std::string_view text) {
@@ -43,8 +45,12 @@ Rational Rational::operator/(const Rational& o) const {
 }
 
 std::strong_ordering Rational::operator<=>(const Rational& o) const {
-  if (value_ < o.value_) return std::strong_ordering::less;
-  if (value_ > o.value_) return std::strong_ordering::greater;
+  // Cross-multiplied (denominators are positive): boost's own comparison runs a loop of
+  // divisions, and comparing durations was a tenth of grounding a VL3 railway instance.
+  namespace mp = boost::multiprecision;
+  const int c = (mp::numerator(value_) * mp::denominator(o.value_)).compare(mp::numerator(o.value_) * mp::denominator(value_));
+  if (c < 0) return std::strong_ordering::less;
+  if (c > 0) return std::strong_ordering::greater;
   return std::strong_ordering::equal;
 }
 
