@@ -160,12 +160,12 @@ struct SolveJob {
     domain = pddl::parse_domain_file(files.domain);
     problem = pddl::parse_problem_file(domain, files.problem);
     ground::GroundingStats grounding;
-    const ground::GroundTask grounded = ground::ground(domain, problem, &grounding);
+    ground::GroundTask grounded = ground::ground(domain, problem, &grounding);
     log.info(fmt::format("grounded: {} atoms, {} actions, {} happenings", grounded.atoms.size(), grounded.actions.size(),
                          grounded.happenings.size()));
     ground::SimplifyStats simplified;
     const Rational epsilon = *Rational::parse_decimal(files.epsilon);
-    task = ground::simplify(grounded, &simplified, to_units(epsilon, Rounding::kUp).value_or(1));
+    task = ground::simplify(std::move(grounded), &simplified, to_units(epsilon, Rounding::kUp).value_or(1));
     log.info(fmt::format("simplified: {} atoms, {} actions ({} impossible, {} irrelevant removed{}), {} happenings",
                          task.atoms.size(), task.actions.size(), simplified.actions_impossible,
                          simplified.actions_irrelevant,

@@ -25,16 +25,9 @@ class UnionFind {
 }  // namespace
 
 std::vector<TaskPart> split_independent(const GroundTask& task) {
-  auto whole = [&] {
-    TaskPart part{task, {}};
-    for (const ActionId a : task.actions.ids()) part.actions.push_back(a);
-    return std::vector<TaskPart>{std::move(part)};
-  };
   if (task.goal.size() != 1 || !task.timed_literals.empty() || !task.fluents.empty() || task.actions.empty()) {
-    return whole();
+    return {};
   }
-  // Atoms and actions in one union-find: an action joins every atom it touches (the task's
-  // indexes list every read, add and delete).
   // Atoms and actions in one union-find (atoms first, then actions): an action joins every atom
   // it touches (the task's indexes list every read, add and delete).
   const auto atoms = static_cast<std::uint32_t>(task.atoms.size());
@@ -53,12 +46,12 @@ std::vector<TaskPart> split_independent(const GroundTask& task) {
     if (!part) part = parts++;
     action_part[a] = *part;
   }
-  if (parts < 2) return whole();
+  if (parts < 2) return {};
   // Every goal literal must belong to one part: its atom is touched by that part's actions.
   std::vector<std::vector<Literal>> goals(parts);
   for (const Literal& l : task.goal.front().literals) {
     const std::optional<std::size_t> part = part_of_root[groups.find(packed(l.atom))];
-    if (!part) return whole();  // an atom no action touches: the relaxation would have said
+    if (!part) return {};  // an atom no action touches: the relaxation would have said
     goals[*part].push_back(l);
   }
 

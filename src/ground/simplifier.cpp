@@ -219,9 +219,8 @@ std::size_t kill_too_short(const GroundTask& task, ActionFlags& alive, std::int6
 
 }  // namespace
 
-GroundTask simplify(const GroundTask& input, SimplifyStats* stats_out, std::int64_t epsilon_units) {
+GroundTask simplify(GroundTask task, SimplifyStats* stats_out, std::int64_t epsilon_units) {
   SimplifyStats stats;
-  GroundTask task = input;
   AtomFlags initial(task.atoms.size(), false);
   for (const AtomId a : task.initial_atoms) initial[a] = true;
   ActionFlags alive(task.actions.size(), true);

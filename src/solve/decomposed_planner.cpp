@@ -35,7 +35,7 @@ SolveResult DecomposedPlanner::solve() {
   const double started = now_seconds();
   const std::vector<ground::TaskPart> parts =
       options_.horizon ? std::vector<ground::TaskPart>{} : ground::split_independent(task_);
-  if (parts.size() <= 1) return solve_whole();
+  if (parts.empty()) return solve_whole();
   observer_.on_parts(parts.size());
   SolveResult whole = merge(parts, solve_parts(parts, started));
   whole.stats.seconds = now_seconds() - started;

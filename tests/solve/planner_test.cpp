@@ -289,6 +289,13 @@ TEST(Decomposition, SplitsActionsThatShareNoAtomIntoParts) {
   EXPECT_EQ(names.size(), 3U);
 }
 
+TEST(Decomposition, ATaskOfOneGroupHasNoParts) {
+  const pddl::Domain domain = pddl::parse_domain_text(temporal_fixture("agents").domain);
+  const pddl::Problem problem = pddl::parse_problem_text(
+      domain, "(define (problem p) (:domain agents) (:objects r1 - robot) (:init (idle r1)) (:goal (done r1)))");
+  EXPECT_TRUE(ground::split_independent(ground::simplify(ground::ground(domain, problem))).empty());
+}
+
 TEST(Decomposition, ThePlannerOverPartsFindsWhatTheWholePlannerFinds) {
   const std::string shared = shared_dir();
   if (shared.empty()) GTEST_SKIP() << "../shared is absent";

@@ -23,6 +23,7 @@ struct SimplifyStats {
 // Repeats until nothing changes; renumbers atoms and happenings and rebuilds the indexes.
 // With the plan's ε (in time units; 0: not known), a durative action whose start and end
 // interfere (so must be ε apart) but whose longest duration is shorter than ε is removed too.
-GroundTask simplify(const GroundTask& task, SimplifyStats* stats = nullptr, std::int64_t epsilon_units = 0);
+// Takes the task by value: a caller done with the grounder's task moves it in, saving a copy.
+GroundTask simplify(GroundTask task, SimplifyStats* stats = nullptr, std::int64_t epsilon_units = 0);
 
 }  // namespace dartplan::ground
