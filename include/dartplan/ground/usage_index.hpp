@@ -18,16 +18,25 @@ class UsageIndex {
 
   // `entries` are (key, value) pairs, in any order, duplicates allowed.
   static UsageIndex build(std::size_t num_keys, std::vector<std::pair<Key, Value>> entries) {
-    std::sort(entries.begin(), entries.end());
-    entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
+    // A counting sort by key (keys are dense), then each key's few values sorted and made
+    // unique: linear, where sorting the pairs was a twentieth of grounding a VL railway task.
+    std::vector<std::uint32_t> start(num_keys + 1, 0);
+    for (const auto& entry : entries) ++start[entry.first.index() + 1];
+    for (std::size_t k = 0; k < num_keys; ++k) start[k + 1] += start[k];
+    std::vector<Value> placed(entries.size());
+    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    for (const auto& [key, value] : entries) placed[next[key.index()]++] = value;
     UsageIndex index;
     index.offsets_.assign(num_keys + 1, 0);
     index.values_.reserve(entries.size());
-    for (const auto& [key, value] : entries) {
-      ++index.offsets_[key.index() + 1];
-      index.values_.push_back(value);
+    for (std::size_t k = 0; k < num_keys; ++k) {
+      const auto first = placed.begin() + start[k];
+      auto last = placed.begin() + start[k + 1];
+      std::sort(first, last);
+      last = std::unique(first, last);
+      index.values_.insert(index.values_.end(), first, last);
+      index.offsets_[k + 1] = static_cast<std::uint32_t>(index.values_.size());
     }
-    for (std::size_t k = 0; k < num_keys; ++k) index.offsets_[k + 1] += index.offsets_[k];
     return index;
   }
 
