@@ -1,7 +1,7 @@
 # Sourced by the railway benchmarks (tools/bench-*.sh): where things are, the paper's scale
 # groups, and a median. Expects `name` (the benchmark's name, for messages) to be set.
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-railway="$root/../shared/benchmarks/railway"
+railway="${SUITE:-$root/../shared/benchmarks/railway}"  # SUITE: another suite of that layout
 domain="${DOMAIN:-$root/domains/railway/domain.pddl}"
 [ -d "$railway" ] || { echo "$name: $railway is absent; nothing to measure" >&2; exit 0; }
 [ -x "$root/build/dartplan" ] || "$root/tools/setup.sh" >/dev/null

@@ -2,7 +2,9 @@
 # Grounding benchmark on the 200 published railway instances (../shared): runs
 # `dartplan ground --stats` RUNS times per instance (default 3) and keeps the median wall time.
 # Writes CSV to bench-results/ground.csv (or $1), then prints medians per scale group.
-# DOMAIN=path overrides the domain (default: the project's domains/railway/domain.pddl).
+# DOMAIN=path overrides the domain (default: the project's domains/railway/domain.pddl);
+# SUITE=dir another suite of the same layout (`dartplan generate --suite paper --out dir`, whose
+# VL instances are the large ones), ONLY="91 191" some instances, DARTPLAN=binary a baseline.
 set -euo pipefail
 name=bench-ground
 source "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
@@ -12,14 +14,14 @@ field() { awk -v label="$1" -v col="$2" 'index($0, label) == 1 { gsub(/[()]/, " 
 
 mkdir -p "$(dirname "$out")"
 echo "instance,kind,group,atoms,reachable_atoms,ground_actions,happenings,reachability_s,grounding_s,peak_mb,wall_s" > "$out"
-for n in $(seq 1 200); do
+for n in ${ONLY:-$(seq 1 200)}; do
   kind=$(kind_of "$n")
   group=$(group_of "$n")
   problem="$railway/$kind/p$n.pddl"
   walls=()
   for _ in $(seq 1 "$runs"); do
     start=$(date +%s%N)
-    stats=$("$root/build/dartplan" ground "$domain" "$problem" --stats)
+    stats=$("${DARTPLAN:-$root/build/dartplan}" ground "$domain" "$problem" --stats)
     walls+=("$(( $(date +%s%N) - start ))")
   done
   wall=$(printf '%s\n' "${walls[@]}" | median | awk '{printf "%.4f", $1 / 1e9}')
