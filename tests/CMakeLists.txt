@@ -38,8 +38,10 @@ add_executable(ground_tests
   ground/normalizer_test.cpp
   ground/reference_comparison_test.cpp
   ground/reference_grounder.cpp
+  ground/tuple_table_test.cpp
 )
 target_link_libraries(ground_tests PRIVATE dartplan_test_support dartplan_ground dartplan_options)
+target_include_directories(ground_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the grounder's own tuple table
 gtest_discover_tests(ground_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(cli_tests cli/cli_test.cpp)
