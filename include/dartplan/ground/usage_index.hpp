@@ -19,7 +19,8 @@ class UsageIndex {
   // `entries` are (key, value) pairs, in any order, duplicates allowed.
   static UsageIndex build(std::size_t num_keys, std::vector<std::pair<Key, Value>> entries) {
     // A counting sort by key (keys are dense), then each key's few values sorted and made
-    // unique: linear, where sorting the pairs was a twentieth of grounding a VL railway task.
+    // unique: linear, where sorting the pairs took half of grounding a VL railway task
+    // (`dartplan ground` on the paper suite's disrupted p191: 10.2 s, 5.1-5.6 s without).
     std::vector<std::uint32_t> start(num_keys + 1, 0);
     for (const auto& entry : entries) ++start[entry.first.index() + 1];
     for (std::size_t k = 0; k < num_keys; ++k) start[k + 1] += start[k];
