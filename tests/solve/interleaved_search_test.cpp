@@ -128,6 +128,25 @@ TEST(InterleavedSearch, SharingAnAmpleClockChangesNoPlan) {
   expect_same_steps(*own, *paced);
 }
 
+// Where the clock strikes while a group tries to weave in, the order still gets its plan: that
+// group and every one after it go after everything, in the grace. With no time at all but the
+// grace, eight trains each way through eight loops are planned one after another, validly.
+// (The last resort after everything had the clock without the grace: disrupted VL3 p191 of the
+// paper suite lost its whole first order in 2 of 3 runs, with 2-4 trains left to place.)
+TEST(InterleavedSearch, AClockThatStrikesWhileWeavingLeavesTheGroupsAfterEverythingInTheGrace) {
+  const auto w = eight_trains_each_way_through_eight_loops();
+  const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(w->task, w->task.goal.front());
+  bool cut_short = false;
+  solve::search::InterleaveLimits limits{0, 3000};
+  limits.share_the_clock = true;
+  limits.grace_seconds = 600;
+  limits.cut_short = &cut_short;
+  const std::optional<solve::TimedPlan> plan = solve::search::interleaved_plan(w->task, groups, 1, limits);
+  ASSERT_TRUE(plan);
+  EXPECT_TRUE(cut_short);
+  EXPECT_EQ(solve::validating_checker(w->domain, w->problem, w->task, Rational(1, 1000))(*plan), "");
+}
+
 // A second thread changes no plan: eight trains each way through eight loops (some weave in
 // only from a later start, tried beside their first try; others from the start, where the later
 // starts are abandoned) are planned step for step as on one thread, and so are the solo plans.

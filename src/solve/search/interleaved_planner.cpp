@@ -420,9 +420,12 @@ std::optional<TimedPlan> repaired_plan(const WeaveBasis& weave, const std::vecto
   helpful.helpful_only = true;
   TimedGroupLimits later = helpful;
   later.max_expansions = std::min(later.max_expansions, kLaterExpansions);
-  TimedGroupLimits hurried_limits = group_limits;
+  // A group placed after everything, in a hurry or as the last resort, may search into the
+  // grace: where the clock strikes while a group tries to weave in (disrupted VL3 p191: the pace
+  // saw time for the last 2 groups, the first spent it weaving), the order still gets its plan.
+  TimedGroupLimits after_everything = group_limits;
   if (limits.share_the_clock) {
-    hurried_limits.deadline += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+    after_everything.deadline += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(std::max(0.0, limits.grace_seconds)));
   }
   Timeline timeline = weave.timeline();
@@ -448,7 +451,7 @@ std::optional<TimedPlan> repaired_plan(const WeaveBasis& weave, const std::vecto
     // stays at its goal), or with time to spare, woven in.
     std::optional<std::vector<PlacedAction>> path;
     const bool hurried = pacer.must_hurry(groups_left);
-    if (hurried) path = actions.plan(timeline, timeline.end() + epsilon_units, hurried_limits);
+    if (hurried) path = actions.plan(timeline, timeline.end() + epsilon_units, after_everything);
     if (!path) {
       const auto weaving_deadline = std::min(group_limits.deadline, pacer.weaving_deadline(groups_left));
       TimedGroupLimits first = helpful;
@@ -467,12 +470,12 @@ std::optional<TimedPlan> repaired_plan(const WeaveBasis& weave, const std::vecto
       // Else with every successor from the start (a fuse mended while a match burns), or after
       // everything.
       if (!path) path = actions.plan(timeline, 0, every);
-      if (!path) path = actions.plan_widely(timeline, timeline.end() + epsilon_units, group_limits);
+      if (!path) path = actions.plan_widely(timeline, timeline.end() + epsilon_units, after_everything);
     }
     const std::size_t g = queue.front();
     queue.pop_front();
     if (!path) {
-      if (out_of_limits(hurried ? hurried_limits : group_limits) || ++failed_in_a_row > queue.size()) return std::nullopt;
+      if (out_of_limits(after_everything) || ++failed_in_a_row > queue.size()) return std::nullopt;
       queue.push_back(g);
       continue;
     }

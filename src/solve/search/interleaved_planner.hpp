@@ -39,8 +39,9 @@ struct InterleaveLimits {
   // the solo plans are found two at a time (interleaved_planner.cpp). The same plans where the
   // clock does not strike, sooner where a second core is free.
   bool two_threads = false;
-  // With share_the_clock: how long past `seconds` a group placed after everything, to finish in
-  // time, may still search (where the pace misjudged the last few, the plan is kept).
+  // With share_the_clock: how long past `seconds` a group placed after everything (in a hurry,
+  // or as the last resort where weaving in failed) may still search: where the pace misjudged
+  // the last few, or the clock struck while one tried to weave in, the plan is kept.
   double grace_seconds = 0;
 };
 
