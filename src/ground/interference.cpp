@@ -10,39 +10,61 @@ namespace {
 // them: an action's invariant at both its start and its end, the conditions of conditional
 // effects (an end's at-start conditions are read by the start too).
 template <class Reads, class Changes>
-void for_each_touch(const GroundTask& task, Reads reads, Changes changes) {
-  for (const GroundAction& action : task.actions) {
-    for (const HappeningId h : {action.start, action.end}) {
-      const Happening& happening = task.happening(h);
-      reads(h, happening.condition);
-      reads(h, action.invariant);
-      changes(h, happening.effects);
-      for (const ConditionalEffect& c : happening.conditional) {
-        reads(h, c.at_start);
-        reads(h, c.at_end);
-        if (happening.kind == Happening::Kind::kEnd) reads(action.start, c.at_start);
-        changes(h, c.effects);
-      }
-      if (!action.durative) break;
+void for_each_touch_of(const GroundTask& task, const GroundAction& action, Reads reads, Changes changes) {
+  for (const HappeningId h : {action.start, action.end}) {
+    const Happening& happening = task.happening(h);
+    reads(h, happening.condition);
+    reads(h, action.invariant);
+    changes(h, happening.effects);
+    for (const ConditionalEffect& c : happening.conditional) {
+      reads(h, c.at_start);
+      reads(h, c.at_end);
+      if (happening.kind == Happening::Kind::kEnd) reads(action.start, c.at_start);
+      changes(h, c.effects);
     }
+    if (!action.durative) break;
   }
 }
 
-// Each list sorted by what it touches, one entry per atom or fluent with the union of roles.
+template <class Reads, class Changes>
+void for_each_touch(const GroundTask& task, Reads reads, Changes changes) {
+  for (const GroundAction& action : task.actions) for_each_touch_of(task, action, reads, changes);
+}
+
+// The list sorted by what it touches, one entry per atom or fluent with the union of roles.
+template <class Touch, class Key>
+void merge_roles(std::vector<Touch>& list, Key key) {
+  std::sort(list.begin(), list.end(), [&](const Touch& a, const Touch& b) { return key(a) < key(b); });
+  std::vector<Touch> merged;
+  for (const Touch& t : list) {
+    if (!merged.empty() && key(merged.back()) == key(t)) {
+      merged.back().roles |= t.roles;
+    } else {
+      merged.push_back(t);
+    }
+  }
+  list = std::move(merged);
+}
+
 template <class Touch, class Key>
 void merge_roles(IdVector<HappeningId, std::vector<Touch>>& touches, Key key) {
-  for (std::vector<Touch>& list : touches) {
-    std::sort(list.begin(), list.end(), [&](const Touch& a, const Touch& b) { return key(a) < key(b); });
-    std::vector<Touch> merged;
-    for (const Touch& t : list) {
-      if (!merged.empty() && key(merged.back()) == key(t)) {
-        merged.back().roles |= t.roles;
-      } else {
-        merged.push_back(t);
-      }
-    }
-    list = std::move(merged);
-  }
+  for (std::vector<Touch>& list : touches) merge_roles(list, key);
+}
+
+// Reads and changes of atoms, as `touch(happening, atom, role)`.
+template <class Touch>
+auto atom_reads(Touch& touch) {
+  return [&touch](HappeningId h, const Conjunction& c) {
+    for (const Literal& l : c.literals) touch(h, l.atom, kRead);
+    for (const AtomId a : c.also_read) touch(h, a, kRead);
+  };
+}
+template <class Touch>
+auto atom_changes(Touch& touch) {
+  return [&touch](HappeningId h, const EffectList& e) {
+    for (const AtomId a : e.adds) touch(h, a, kAdd);
+    for (const AtomId a : e.deletes) touch(h, a, kDelete);
+  };
 }
 
 }  // namespace
@@ -50,16 +72,20 @@ void merge_roles(IdVector<HappeningId, std::vector<Touch>>& touches, Key key) {
 IdVector<HappeningId, std::vector<AtomTouch>> atom_touches(const GroundTask& task) {
   IdVector<HappeningId, std::vector<AtomTouch>> touches(task.happenings.size());
   auto touch = [&](HappeningId h, AtomId a, std::uint8_t role) { touches[h].push_back({a, role}); };
-  auto reads = [&](HappeningId h, const Conjunction& c) {
-    for (const Literal& l : c.literals) touch(h, l.atom, kRead);
-    for (const AtomId a : c.also_read) touch(h, a, kRead);
-  };
-  auto changes = [&](HappeningId h, const EffectList& e) {
-    for (const AtomId a : e.adds) touch(h, a, kAdd);
-    for (const AtomId a : e.deletes) touch(h, a, kDelete);
-  };
-  for_each_touch(task, reads, changes);
+  for_each_touch(task, atom_reads(touch), atom_changes(touch));
   merge_roles(touches, [](const AtomTouch& t) { return t.atom; });
+  return touches;
+}
+
+ActionTouches atom_touches_of(const GroundTask& task, ActionId action) {
+  const GroundAction& a = task.action(action);
+  ActionTouches touches;
+  auto touch = [&](HappeningId h, AtomId atom, std::uint8_t role) {
+    (h == a.end && a.durative ? touches.end : touches.start).push_back({atom, role});
+  };
+  for_each_touch_of(task, a, atom_reads(touch), atom_changes(touch));
+  merge_roles(touches.start, [](const AtomTouch& t) { return t.atom; });
+  merge_roles(touches.end, [](const AtomTouch& t) { return t.atom; });
   return touches;
 }
 

@@ -30,6 +30,13 @@ constexpr bool touches_interfere(std::uint8_t roles, std::uint8_t other_roles) {
 // its start and its end and the conditions of conditional effects (an end's at-start conditions
 // are read by the start too).
 IdVector<HappeningId, std::vector<AtomTouch>> atom_touches(const GroundTask& task);
+// The same for one action's start and end (an instantaneous action's all at its start), where
+// only a few actions are looked at (a plan's steps) and the whole table would be large.
+struct ActionTouches {
+  std::vector<AtomTouch> start;
+  std::vector<AtomTouch> end;
+};
+ActionTouches atom_touches_of(const GroundTask& task, ActionId action);
 
 // The fluents touched by each happening, read where atom_touches reads atoms (and the amounts of
 // updates, and a duration read from the state at the start), updated additively (increase,
