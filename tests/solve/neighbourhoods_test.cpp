@@ -53,5 +53,47 @@ TEST(Neighbourhoods, AThrowOverwrittenBeforeAnyTrainReadsItServesTheStepThatRead
   EXPECT_EQ(neighbourhoods.owners(plan), expected);
 }
 
+// Trains a, b and c each drive onto the place the one before leaves (b waits for a to leave x,
+// c for b to leave w), d drives on its own: c was held up by b, nearest, then a; b by a; a and
+// d by nobody.
+TEST(Neighbourhoods, TheGroupsHoldingOneUpAreThoseItsStartsWaitedFor) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain line) (:requirements :typing :durative-actions)
+  (:types train place)
+  (:predicates (at ?t - train ?p - place) (clear ?p - place))
+  (:durative-action drive :parameters (?t - train ?from ?to - place) :duration (= ?duration 1)
+    :condition (and (at start (at ?t ?from)) (at start (clear ?to)))
+    :effect (and (at start (not (at ?t ?from))) (at start (not (clear ?to))) (at end (at ?t ?to)) (at end (clear ?from))))))");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, R"((define (problem p) (:domain line)
+  (:objects a b c d - train u v w x y z - place)
+  (:init (at a x) (at b w) (at c v) (at d u) (clear y) (clear z))
+  (:goal (and (at a y) (at b x) (at c w) (at d z)))))");
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  auto step = [&](const std::string& name, std::int64_t start) {
+    for (const ground::ActionId a : task.actions.ids()) {
+      if (ground::action_name(task, task.action(a)) == name) return solve::TimedStep{a, start, 1'000};
+    }
+    ADD_FAILURE() << "no action " << name;
+    return solve::TimedStep{};
+  };
+  solve::TimedPlan plan;
+  plan.steps = {step("(drive a x y)", 0), step("(drive d u z)", 0), step("(drive b w x)", 1'001),
+                step("(drive c v w)", 2'002)};
+  plan.makespan = 3'002;
+  const solve::Neighbourhoods neighbourhoods(task);
+  ASSERT_EQ(neighbourhoods.groups(), 4U);
+  auto group = [&](const std::string& train) {
+    for (std::size_t g = 0; g < neighbourhoods.groups(); ++g) {
+      if (task.problem->objects[neighbourhoods.objects()[g].index()].name == train) return g;
+    }
+    ADD_FAILURE() << "no group " << train;
+    return std::size_t{0};
+  };
+  const std::vector<std::optional<std::size_t>> owner = neighbourhoods.owners(plan);
+  EXPECT_EQ(neighbourhoods.holding_up(plan, owner, group("c")), (std::vector<std::size_t>{group("b"), group("a")}));
+  EXPECT_EQ(neighbourhoods.holding_up(plan, owner, group("b")), (std::vector<std::size_t>{group("a")}));
+  EXPECT_TRUE(neighbourhoods.holding_up(plan, owner, group("a")).empty());
+  EXPECT_TRUE(neighbourhoods.holding_up(plan, owner, group("d")).empty());
+}
+
 }  // namespace
 }  // namespace dartplan::testing

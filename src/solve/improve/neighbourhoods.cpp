@@ -80,6 +80,58 @@ std::vector<std::optional<std::size_t>> Neighbourhoods::owners(const TimedPlan& 
   return owner;
 }
 
+std::vector<std::size_t> Neighbourhoods::holding_up(const TimedPlan& plan, const std::vector<std::optional<std::size_t>>& owner,
+                                                    std::size_t group) const {
+  // Every happening of the plan by atom it touches: (time, step, roles), by time.
+  struct Event {
+    std::int64_t time;
+    std::size_t step;
+    std::uint8_t roles;
+  };
+  std::map<ground::AtomId, std::vector<Event>> events;
+  std::vector<std::vector<ground::AtomTouch>> start_touches(plan.steps.size());
+  std::optional<std::size_t> from;
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    const TimedStep& step = plan.steps[i];
+    ground::ActionTouches touches = ground::atom_touches_of(task_, step.action);
+    for (const ground::AtomTouch& t : touches.start) events[t.atom].push_back({step.start, i, t.roles});
+    for (const ground::AtomTouch& t : touches.end) events[t.atom].push_back({step.start + step.duration, i, t.roles});
+    start_touches[i] = std::move(touches.start);
+    if (owner[i] == group && (!from || step.start + step.duration > plan.steps[*from].start + plan.steps[*from].duration)) from = i;
+  }
+  for (auto& [atom, list] : events) {
+    std::stable_sort(list.begin(), list.end(), [](const Event& a, const Event& b) { return a.time < b.time; });
+  }
+  std::vector<std::size_t> held_by;
+  std::vector<bool> met(objects_.size(), false);
+  met[group] = true;
+  // Each step met starts earlier than the one before it: the walk ends.
+  while (from) {
+    const std::int64_t start = plan.steps[*from].start;
+    std::optional<Event> latest;
+    for (const ground::AtomTouch& t : start_touches[*from]) {
+      const std::vector<Event>& list = events[t.atom];
+      auto it = std::lower_bound(list.begin(), list.end(), start, [](const Event& e, std::int64_t time) { return e.time < time; });
+      while (it != list.begin()) {
+        --it;
+        if (latest && it->time <= latest->time) break;
+        if (it->step != *from && ground::touches_interfere(t.roles, it->roles)) {
+          latest = *it;
+          break;
+        }
+      }
+    }
+    from.reset();
+    if (!latest) break;
+    from = latest->step;
+    if (const std::optional<std::size_t> g = owner[latest->step]; g && !met[*g]) {
+      met[*g] = true;
+      held_by.push_back(*g);
+    }
+  }
+  return held_by;
+}
+
 std::set<std::size_t> Neighbourhoods::choose(const TimedPlan& plan, std::size_t size, std::mt19937_64& random) const {
   const std::vector<std::optional<std::size_t>> owner = owners(plan);
   // The groups that finish last: one of them, at random.
@@ -93,6 +145,16 @@ std::set<std::size_t> Neighbourhoods::choose(const TimedPlan& plan, std::size_t 
   // Half the time the neighbourhood holds a group that ends last; else one that shares atoms
   // with it (which may make room for it).
   if (critical && random() % 2 == 0) chosen.insert(*critical);
+  // Half the time the others are drawn among the groups that held it up (holding_up); the
+  // weighting by shared atoms below fills what those leave.
+  if (critical && random() % 2 == 0) {
+    std::vector<std::size_t> held_by = holding_up(plan, owner, *critical);
+    while (chosen.size() < std::min(size, objects_.size()) && !held_by.empty()) {
+      const std::size_t pick = random() % held_by.size();
+      chosen.insert(held_by[pick]);
+      held_by.erase(held_by.begin() + static_cast<std::ptrdiff_t>(pick));
+    }
+  }
   // Others weighted by how many atoms they touch that the chosen touch.
   std::vector<std::set<ground::AtomId>> touched(objects_.size());
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {

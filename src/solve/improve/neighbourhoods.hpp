@@ -34,8 +34,16 @@ class Neighbourhoods {
   // adds no group reads before they are overwritten, directly or through the shared steps that
   // read them.
   std::vector<std::optional<std::size_t>> owners(const TimedPlan& plan) const;
-  // `size` groups: one that finishes last, and others drawn among those whose steps touch
-  // atoms its steps touch (any group if too few do).
+  // The groups that held up the group's last step (index into objects()), nearest first:
+  // walking back from that step's start to the latest happening before it that interferes
+  // with it (what it waited for: its own previous step, a turnout thrown, another train leaving
+  // the track it needs), then from that step's start, and so on; each owner met once, the group
+  // itself left out. `owner` is owners(plan).
+  std::vector<std::size_t> holding_up(const TimedPlan& plan, const std::vector<std::optional<std::size_t>>& owner,
+                                      std::size_t group) const;
+  // `size` groups: one that finishes last, and others drawn, half the time, among those that
+  // held it up, else among those whose steps touch atoms its steps touch (any group if too few
+  // do).
   std::set<std::size_t> choose(const TimedPlan& plan, std::size_t size, std::mt19937_64& random) const;
   // Whether the group may use the action: its arguments name the group's object, or no group's.
   bool usable(ground::ActionId action, const std::set<std::size_t>& neighbourhood) const;
