@@ -147,6 +147,54 @@ TEST(InterleavedSearch, AClockThatStrikesWhileWeavingLeavesTheGroupsAfterEveryth
   EXPECT_EQ(solve::validating_checker(w->domain, w->problem, w->task, Rational(1, 1000))(*plan), "");
 }
 
+// Every group placed after everything and moved back to where it is clear (the random routes of
+// support/random_routes.hpp, with no time but the grace): every plan valid as printed.
+TEST(InterleavedSearch, EveryPlanOfGroupsMovedBackFromAfterEverythingIsValid) {
+  std::size_t planned = 0;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    const auto w = load(random_route_problem(seed));
+    const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(w->task, w->task.goal.front());
+    if (groups.size() < 2) continue;
+    solve::search::InterleaveLimits limits{0, 3000};
+    limits.share_the_clock = true;
+    limits.grace_seconds = 600;
+    const std::optional<solve::TimedPlan> plan = solve::search::interleaved_plan(w->task, groups, 1, limits);
+    if (!plan) continue;
+    ++planned;
+    EXPECT_EQ(solve::validating_checker(w->domain, w->problem, w->task, Rational(1, 1000))(*plan), "") << "seed " << seed;
+  }
+  EXPECT_GE(planned, 20U);
+}
+
+// A group placed after everything moves back to where it is clear of everything placed, a
+// stretch at a time: with no time but the grace, every group goes after everything; car b, on a
+// lane of its own, then starts at 0 beside a, and c, behind a on a's lane, moves to each place
+// an ε after a has left it, not after a's whole way.
+TEST(InterleavedSearch, AGroupPlacedAfterEverythingStartsWhereNothingPlacedTouchesWhatItDoes) {
+  const pddl::Domain domain = pddl::parse_domain_text(R"((define (domain lanes) (:requirements :typing :durative-actions)
+  (:types car place)
+  (:predicates (at ?c - car ?p - place) (free ?p - place) (next ?p ?q - place))
+  (:durative-action move :parameters (?c - car ?p ?q - place) :duration (= ?duration 1)
+    :condition (and (at start (at ?c ?p)) (at start (free ?q)) (over all (next ?p ?q)))
+    :effect (and (at start (not (at ?c ?p))) (at start (not (free ?q))) (at end (at ?c ?q)) (at end (free ?p))))))");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, R"((define (problem p) (:domain lanes)
+  (:objects a b c - car p0 p1 p2 p3 q0 q1 q2 - place)
+  (:init (at c p0) (at a p1) (at b q0) (free p2) (free p3) (free q1) (free q2)
+    (next p0 p1) (next p1 p2) (next p2 p3) (next q0 q1) (next q1 q2))
+  (:goal (and (at a p3) (at b q2) (at c p2)))))");
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  const std::vector<solve::search::ObjectGroup> groups = solve::search::goal_groups(task, task.goal.front());
+  ASSERT_EQ(groups.size(), 3U);
+  solve::search::InterleaveLimits limits{0, 3000};
+  limits.share_the_clock = true;
+  limits.grace_seconds = 600;
+  const std::optional<solve::TimedPlan> plan = solve::search::interleaved_plan(task, groups, 1, limits);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << solve::plan_text(task, *plan);
+  // a and b from 0 to 2.001; c onto p1 from 1.001 (a left it at 1), onto p2 from 2.002, to 3.002.
+  EXPECT_EQ(plan->makespan, 3002) << solve::plan_text(task, *plan);
+}
+
 // A second thread changes no plan: eight trains each way through eight loops (some weave in
 // only from a later start, tried beside their first try; others from the start, where the later
 // starts are abandoned) are planned step for step as on one thread, and so are the solo plans.

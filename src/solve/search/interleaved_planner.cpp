@@ -250,6 +250,44 @@ class GroupPacer {
   GroupPace pace_;
 };
 
+// A path planned after everything, moved as early as it stays clear of everything placed. It
+// falls into stretches, where one ends before the next begins (a train's drives); each moves to
+// an ε after the latest placed event (write, touch, the last state a need covers, timed
+// literals included) on any atom its happenings touch, but no further than the stretch before
+// it moved (a stretch only waits longer for the next). Nothing placed touches a stretch's atoms
+// from where it starts, so their states there are those at the timeline's end with the path's
+// own writes before, as where it was planned; the gaps between stretches only grow. A train
+// thus drives at once where the line is clear and waits at the end of a stretch for the rest.
+// On the paper suite's VL3 nominal p98 the last 30 of 117 trains went after everything one
+// after another, each waiting for the whole trip of the one before.
+void move_to_earliest_clear(const Timeline& timeline, std::vector<PlacedAction>& path) {
+  std::vector<std::size_t> order(path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return path[a].start < path[b].start; });
+  auto end_of = [&](std::size_t i) { return path[i].start + timeline.shape(path[i].action).duration; };
+  std::optional<std::int64_t> shift;  // of the stretch before; never later than where planned
+  for (std::size_t from = 0; from < order.size();) {
+    std::size_t to = from;
+    std::int64_t stretch_end = end_of(order[from]);
+    while (to + 1 < order.size() && path[order[to + 1]].start <= stretch_end) stretch_end = std::max(stretch_end, end_of(order[++to]));
+    std::int64_t clear_from = 0;
+    for (std::size_t k = from; k <= to; ++k) {
+      const ground::GroundAction& action = timeline.task().action(path[order[k]].action);
+      for (const ground::HappeningId h : {action.start, action.end}) {
+        for (const ground::AtomTouch& t : timeline.touches_of(h)) {
+          const std::vector<std::int64_t>& events = timeline.event_times(t.atom);
+          if (!events.empty()) clear_from = std::max(clear_from, events.back() + timeline.epsilon());
+        }
+        if (!action.durative) break;
+      }
+    }
+    const std::int64_t wanted = clear_from - path[order[from]].start;
+    shift = std::min<std::int64_t>(0, shift ? std::max(*shift, wanted) : wanted);
+    for (std::size_t k = from; k <= to; ++k) path[order[k]].start += *shift;
+    from = to + 1;
+  }
+}
+
 // The starts after the ends of the groups placed before that lie inside the timeline, in order.
 std::vector<std::int64_t> later_starts(const std::vector<std::int64_t>& ends, std::int64_t timeline_end, std::int64_t epsilon_units) {
   std::vector<std::int64_t> starts;
@@ -450,8 +488,12 @@ std::optional<TimedPlan> repaired_plan(const WeaveBasis& weave, const std::vecto
     // In a hurry, after everything; where that fails (the way is shut for good by a group that
     // stays at its goal), or with time to spare, woven in.
     std::optional<std::vector<PlacedAction>> path;
+    bool placed_after_everything = false;
     const bool hurried = pacer.must_hurry(groups_left);
-    if (hurried) path = actions.plan(timeline, timeline.end() + epsilon_units, after_everything);
+    if (hurried) {
+      path = actions.plan(timeline, timeline.end() + epsilon_units, after_everything);
+      placed_after_everything = path.has_value();
+    }
     if (!path) {
       const auto weaving_deadline = std::min(group_limits.deadline, pacer.weaving_deadline(groups_left));
       TimedGroupLimits first = helpful;
@@ -470,8 +512,12 @@ std::optional<TimedPlan> repaired_plan(const WeaveBasis& weave, const std::vecto
       // Else with every successor from the start (a fuse mended while a match burns), or after
       // everything.
       if (!path) path = actions.plan(timeline, 0, every);
-      if (!path) path = actions.plan_widely(timeline, timeline.end() + epsilon_units, after_everything);
+      if (!path) {
+        path = actions.plan_widely(timeline, timeline.end() + epsilon_units, after_everything);
+        placed_after_everything = path.has_value();
+      }
     }
+    if (placed_after_everything) move_to_earliest_clear(timeline, *path);
     const std::size_t g = queue.front();
     queue.pop_front();
     if (!path) {
