@@ -15,6 +15,15 @@
 namespace dartplan::testing {
 namespace {
 
+// A step of the action so named, from `start`, lasting 1.
+solve::TimedStep step_named(const ground::GroundTask& task, const std::string& name, std::int64_t start) {
+  for (const ground::ActionId a : task.actions.ids()) {
+    if (ground::action_name(task, task.action(a)) == name) return solve::TimedStep{a, start, 1'000};
+  }
+  ADD_FAILURE() << "no action " << name;
+  return solve::TimedStep{};
+}
+
 // A point thrown to y, back to x for train b, and to y again for train a: the first throw
 // served the throw back (which reads it) and so b, not a, which reads the third throw's y. Read
 // past the throw back, the first throw went to a: replanning b alone then left the throw back
@@ -34,13 +43,7 @@ TEST(Neighbourhoods, AThrowOverwrittenBeforeAnyTrainReadsItServesTheStepThatRead
   (:init (at a home-a) (at b home-b) (set s x))
   (:goal (and (at a y) (at b x)))))");
   const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
-  auto step = [&](const std::string& name, std::int64_t start) {
-    for (const ground::ActionId a : task.actions.ids()) {
-      if (ground::action_name(task, task.action(a)) == name) return solve::TimedStep{a, start, 1'000};
-    }
-    ADD_FAILURE() << "no action " << name;
-    return solve::TimedStep{};
-  };
+  auto step = [&](const std::string& name, std::int64_t start) { return step_named(task, name, start); };
   solve::TimedPlan plan;
   plan.steps = {step("(throw s x y)", 0), step("(throw s y x)", 2'000), step("(drive b home-b x s)", 3'500),
                 step("(throw s x y)", 5'000), step("(drive a home-a y s)", 6'500)};
@@ -68,13 +71,7 @@ TEST(Neighbourhoods, TheGroupsHoldingOneUpAreThoseItsStartsWaitedFor) {
   (:init (at a x) (at b w) (at c v) (at d u) (clear y) (clear z))
   (:goal (and (at a y) (at b x) (at c w) (at d z)))))");
   const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
-  auto step = [&](const std::string& name, std::int64_t start) {
-    for (const ground::ActionId a : task.actions.ids()) {
-      if (ground::action_name(task, task.action(a)) == name) return solve::TimedStep{a, start, 1'000};
-    }
-    ADD_FAILURE() << "no action " << name;
-    return solve::TimedStep{};
-  };
+  auto step = [&](const std::string& name, std::int64_t start) { return step_named(task, name, start); };
   solve::TimedPlan plan;
   plan.steps = {step("(drive a x y)", 0), step("(drive d u z)", 0), step("(drive b w x)", 1'001),
                 step("(drive c v w)", 2'002)};
