@@ -84,6 +84,7 @@ add_library(dartplan::certificate_check ALIAS dartplan_certificate_check)
 add_library(dartplan_solve
   solve/bounds/bound_prover.cpp
   solve/bounds/lower_bound.cpp
+  solve/bounds/object_positions.cpp
   solve/bounds/pair_lower_bound.cpp
   solve/bounds/resource_lower_bound.cpp
   solve/proofs/certificate_writer.cpp
