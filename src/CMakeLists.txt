@@ -87,6 +87,7 @@ add_library(dartplan_solve
   solve/bounds/object_positions.cpp
   solve/bounds/pair_lower_bound.cpp
   solve/bounds/resource_lower_bound.cpp
+  solve/bounds/time_to_end.cpp
   solve/proofs/certificate_writer.cpp
   solve/proofs/repair_search.cpp
   solve/proofs/snap_projection.cpp

@@ -450,6 +450,13 @@ void CausalEncoding::add_occurrence(ActionId a) {
   }
   add(z3::implies(used, makespan_ >= end));
   if (!options_.fixed.empty()) add(z3::implies(used, free_makespan_ >= end));
+  // What is left to do after it (a train's way on to its goal): a bounded makespan rules out
+  // late starts at once, rather than after the search has ordered everything before them.
+  const auto to_end = [&](ground::HappeningId h) { return options_.to_end.empty() ? std::int64_t{0} : options_.to_end[h]; };
+  if (const std::int64_t left = to_end(action.start); left > 0) add(z3::implies(used, free_makespan_ >= start + context_.int_val(left)));
+  if (const std::int64_t left = to_end(action.end); action.durative && left > 0) {
+    add(z3::implies(used, free_makespan_ >= end + context_.int_val(left)));
+  }
   if (!copies_of_[a].empty()) {
     // Copies are used in order and do not overlap: copy k starts an ε after copy k-1 ended.
     const Occurrence& previous = occurrences_[copies_of_[a].back()];

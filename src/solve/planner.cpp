@@ -202,6 +202,7 @@ SolveResult Planner::solve() {
     encodings::EncodingOptions encoding_options;
     encoding_options.epsilon_units = epsilon;
     encoding_options.earliest = bounds.earliest;
+    encoding_options.to_end = bounds.to_end;
     LargeNeighbourhoodSearch lns(task_, options_, context, deadline, incumbent, observer_, encoding_options);
     const bool neighbourhoods = options_.lns_share > 0 && lns.applicable();
     WholeTaskProbe probe(task_, options_, neighbourhoods, context, deadline, incumbent, observer_, encoding_options);

@@ -239,5 +239,65 @@ TEST(OneMachine, EveryTrainOfARouteHasAJobOnTheLine) {
   EXPECT_GT(bound->makespan, solve::makespan_lower_bound(relaxed, earliest).value_or(0));
 }
 
+// A truck two crossings from its goal: each crossing's start leaves its own 10 and the way on
+// (an ε to read where it arrived, then 10 more); going back leaves the way back and on.
+TEST(TimesToEnd, AMoveLeavesTheWayOnToItsObjectsGoal) {
+  const char* domain = R"((define (domain hops) (:requirements :typing :durative-actions)
+  (:types truck side)
+  (:predicates (at ?t - truck ?s - side) (road ?a ?b - side))
+  (:durative-action cross :parameters (?t - truck ?a ?b - side) :duration (= ?duration 10)
+    :condition (and (at start (at ?t ?a)) (at start (road ?a ?b)))
+    :effect (and (at start (not (at ?t ?a))) (at end (at ?t ?b))))))";
+  const Grounded g = ground_text(domain, R"((define (problem p) (:domain hops)
+    (:objects t1 - truck west mid east - side)
+    (:init (at t1 west) (road west mid) (road mid west) (road mid east) (road east mid))
+    (:goal (at t1 east))))");
+  const IdVector<ground::HappeningId, std::int64_t> to_end = solve::times_to_end(g.task, 1);
+  auto left = [&](const std::string& name, bool at_end) {
+    for (const ground::ActionId a : g.task.actions.ids()) {
+      if (ground::action_name(g.task, g.task.action(a)) == name) {
+        return to_end[at_end ? g.task.action(a).end : g.task.action(a).start];
+      }
+    }
+    ADD_FAILURE() << "no action " << name;
+    return std::int64_t{-1};
+  };
+  EXPECT_EQ(left("(cross t1 west mid)", false), 20001);
+  EXPECT_EQ(left("(cross t1 west mid)", true), 10001);
+  EXPECT_EQ(left("(cross t1 mid east)", false), 10000);
+  EXPECT_EQ(left("(cross t1 mid east)", true), 0);
+  EXPECT_EQ(left("(cross t1 mid west)", false), 30002);
+  EXPECT_EQ(left("(cross t1 east mid)", false), 20001);
+  // The plan meets the first crossing's bound: 0 + 20.001.
+  const solve::SolveResult r = solve_task(g);
+  ASSERT_EQ(r.outcome, solve::Outcome::kPlan) << r.reason;
+  EXPECT_EQ(r.plan.makespan, 20001);
+}
+
+// On the random routes no happening of a valid plan (the interleaving search's, validated
+// here) is later than the makespan less its time to the end, and most moves have one.
+TEST(TimesToEnd, NoValidPlanEndsSoonerOnRandomRoutes) {
+  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  std::size_t checked = 0;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    const pddl::Problem problem = pddl::parse_problem_text(domain, random_route_problem(seed));
+    const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+    const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(task, 1, {600, 2'000'000, nullptr});
+    if (!plan) continue;
+    ASSERT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << "seed " << seed;
+    const IdVector<ground::HappeningId, std::int64_t> to_end = solve::times_to_end(task, 1);
+    std::size_t bounded = 0;
+    for (const solve::TimedStep& step : plan->steps) {
+      const ground::GroundAction& action = task.action(step.action);
+      EXPECT_LE(step.start + to_end[action.start], plan->makespan) << "seed " << seed << ", " << ground::action_name(task, action);
+      EXPECT_LE(step.start + step.duration + to_end[action.end], plan->makespan) << "seed " << seed;
+      if (to_end[action.start] > 0) ++bounded;
+    }
+    EXPECT_GE(2 * bounded, plan->steps.size()) << "seed " << seed;
+    ++checked;
+  }
+  EXPECT_GE(checked, 20U);
+}
+
 }  // namespace
 }  // namespace dartplan::testing

@@ -39,6 +39,9 @@ struct EncodingOptions {
   std::int64_t epsilon_units = 1;  // ε in units of the resolution (at least 1)
   // By happening: no occurrence is earlier than this (units), INT64_MAX: none; empty: no bounds.
   IdVector<ground::HappeningId, std::int64_t> earliest;
+  // By happening: no plan that holds it ends earlier than its time plus this (units); a freed
+  // part (with `fixed`) none earlier than that either. Empty: no bounds.
+  IdVector<ground::HappeningId, std::int64_t> to_end;
   // Executions in every model as they are; only the actions marked in `free_actions` (all, if it
   // is empty) are encoded to be chosen. Only encodings with Capabilities::fixed_executions take
   // either.

@@ -34,6 +34,7 @@ struct BoundVerdict {
   std::optional<Unsolvable> unsolvable;
   std::int64_t makespan = 0;                               // units; meaningful without a proof
   IdVector<ground::HappeningId, std::int64_t> earliest;    // units; kNever where it never happens
+  IdVector<ground::HappeningId, std::int64_t> to_end;      // units: times_to_end (lower_bound.hpp)
   std::string source;                                      // which bound gives `makespan`
 };
 

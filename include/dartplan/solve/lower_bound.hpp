@@ -71,4 +71,11 @@ std::optional<ResourceBound> resource_lower_bound(const ground::GroundTask& task
                                                   const IdVector<ground::HappeningId, std::int64_t>& earliest,
                                                   std::int64_t epsilon_units, std::uint64_t budget = 50'000'000);
 
+// By happening, a lower bound on the time from it to the end of any plan that holds it (units;
+// 0 where none is known): where the happening puts an object at a position (as
+// resource_lower_bound reads them) from which its goal position is a way of moves away, the
+// least time of that way. The object's later moves are its own, so this holds as well for the
+// end of a part of a plan that holds the object's moves (a neighbourhood's).
+IdVector<ground::HappeningId, std::int64_t> times_to_end(const ground::GroundTask& task, std::int64_t epsilon_units);
+
 }  // namespace dartplan::solve

@@ -48,6 +48,7 @@ BoundVerdict BoundProver::prove() const {
   verdict.makespan = *hmax;
   verdict.source = "temporal h-max";
   verdict.earliest = std::move(earliest.happenings);
+  verdict.to_end = times_to_end(relaxed, epsilon_units_);
   // Pairs see what single atoms miss (a train rescued by an engine cannot also drive itself).
   const std::optional<PairBound> pairs = pair_lower_bound(relaxed, epsilon_units_);
   if (!pairs) {
