@@ -83,6 +83,7 @@ add_library(dartplan::certificate_check ALIAS dartplan_certificate_check)
 # The solve loop; it validates every plan it finds, so it links the validator.
 add_library(dartplan_solve
   solve/bounds/bound_prover.cpp
+  solve/bounds/job_shop_bound.cpp
   solve/bounds/lower_bound.cpp
   solve/bounds/object_positions.cpp
   solve/bounds/pair_lower_bound.cpp

@@ -27,6 +27,16 @@ namespace {
 // large to decide anything; elsewhere it may be the one that finds a plan).
 constexpr double kProbeAgainShare = 0.5;
 
+// The job-shop bound's bisection: on 6 x 6 and 8 x 8 routes each check takes milliseconds; the
+// share keeps short limits for the search.
+constexpr double kJobShopSeconds = 2;
+constexpr double kJobShopShare = 0.05;
+
+std::string job_shop_source(const JobShopBound& shop) {
+  return "job-shop bound: " + std::to_string(shop.jobs) + " jobs on " + std::to_string(shop.resources) + " resources, " +
+         std::to_string(shop.precedences) + " orders within objects" + (shop.exact ? "" : "; bisection cut short");
+}
+
 // Whether the empty plan reaches the goal: in the state after every timed literal (the
 // validator applies them all), by its literals alone.
 bool goal_holds_initially(const ground::GroundTask& task) {
@@ -122,7 +132,8 @@ SolveResult Planner::solve() {
   auto or_proof = [&](Stop stop) { return finish(proven().value_or(std::move(stop))); };
   try {
     const std::int64_t epsilon = epsilon_in_units(options_.epsilon);
-    const BoundVerdict bounds = BoundProver(task_, epsilon).prove();
+    const BoundProver prover_of_bounds(task_, epsilon);
+    const BoundVerdict bounds = prover_of_bounds.prove();
     if (bounds.unsolvable) {
       if (options_.unsolvability_certificate) certificate = certificate_for(task_, *bounds.unsolvable, deadline);
       summary = ProofSummary{to_string(bounds.unsolvable->by), {}, {}, {}, 0, 0, 0, std::nullopt};
@@ -178,6 +189,19 @@ SolveResult Planner::solve() {
       if (auto proof = proven()) return finish(std::move(*proof));
       if (capped) observer_.on_search_capped(deadline.elapsed());
       if (stop) return finish(std::move(*stop));
+      // A plan above the bound: trains that meet on single track wait for each other on every
+      // segment of their lines at once, which the job-shop bound sees (a share of the time left).
+      if (const std::optional<TimedPlan>& best = incumbent.best()) {
+        const double seconds = std::min(kJobShopSeconds, kJobShopShare * deadline.remaining());
+        if (const std::optional<JobShopBound> shop = prover_of_bounds.job_shop(bounds, best->makespan, seconds)) {
+          incumbent.set_lower_bound(shop->makespan);
+          observer_.on_bound(shop->makespan, job_shop_source(*shop));
+          if (incumbent.meets_lower_bound(*best)) {
+            incumbent.adopt_seed();
+            return finish(Stop::plan(StopReason::kMeetsLowerBound, "the plan meets the job-shop bound", MakespanStatus::kOptimal));
+          }
+        }
+      }
       if (refused && incumbent.seed()) {
         incumbent.adopt_seed();
         return finish(Stop::plan(StopReason::kNoEncoding, "the search's plan; " + *refused, MakespanStatus::kBestFound));

@@ -239,6 +239,67 @@ TEST(OneMachine, EveryTrainOfARouteHasAJobOnTheLine) {
   EXPECT_GT(bound->makespan, solve::makespan_lower_bound(relaxed, earliest).value_or(0));
 }
 
+// The job-shop bound on the random routes: never above a valid plan (the interleaving
+// search's, validated here), and above the one-machine bound on some (trains that meet on the
+// line wait on more than one of its segments).
+TEST(JobShop, NeverExceedsAValidPlanOnRandomRoutes) {
+  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  std::size_t checked = 0;
+  std::size_t raised = 0;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    const pddl::Problem problem = pddl::parse_problem_text(domain, random_route_problem(seed));
+    const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+    const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(task, 1, {600, 2'000'000, nullptr});
+    if (!plan) continue;
+    ASSERT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << "seed " << seed;
+    const std::optional<ground::GroundTask> complemented = solve::complement_negations(task);
+    const ground::GroundTask& relaxed = complemented ? *complemented : task;
+    const solve::EarliestTimes earliest = solve::earliest_times(relaxed, 1);
+    const std::int64_t known = std::max(solve::makespan_lower_bound(relaxed, earliest).value_or(0),
+                                        solve::resource_lower_bound(relaxed, earliest.happenings, 1).value_or(solve::ResourceBound{}).makespan);
+    // Not capped by the plan: the relaxation's own optimum, to compare with the plan's makespan.
+    const std::optional<solve::JobShopBound> shop =
+        solve::job_shop_lower_bound(relaxed, earliest.happenings, 1, known, solve::kNever, 30);
+    ++checked;
+    if (!shop) continue;
+    EXPECT_TRUE(shop->exact) << "seed " << seed;
+    EXPECT_LE(shop->makespan, plan->makespan) << "seed " << seed;
+    EXPECT_GT(shop->makespan, known) << "seed " << seed;
+    ++raised;
+  }
+  EXPECT_GE(checked, 20U);
+  EXPECT_GE(raised, 1U);
+}
+
+// Six trains through six loops (`generate --mode route`, seed 1): the job shop of the line's
+// segments, each train's in the order of its way, lifts the one-machine bound of 415.052 to
+// its own optimum (in about a second here).
+TEST(JobShop, OrdersEachTrainsSegmentsAlongItsLine) {
+  const railway::RouteParams params;  // 6 loops, 6 trains, seed 1
+  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  const pddl::Problem problem = pddl::parse_problem_text(domain, railway::write_problem(railway::generate_route(params)));
+  const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
+  const std::optional<ground::GroundTask> complemented = solve::complement_negations(task);
+  const ground::GroundTask& relaxed = complemented ? *complemented : task;
+  const solve::EarliestTimes earliest = solve::earliest_times(relaxed, 1);
+  const std::optional<solve::ResourceBound> one_machine = solve::resource_lower_bound(relaxed, earliest.happenings, 1);
+  ASSERT_TRUE(one_machine);
+  EXPECT_EQ(one_machine->makespan, 415052);
+  const std::optional<solve::JobShopBound> shop =
+      solve::job_shop_lower_bound(relaxed, earliest.happenings, 1, one_machine->makespan, solve::kNever, 120);
+  ASSERT_TRUE(shop);
+  EXPECT_TRUE(shop->exact);
+  EXPECT_EQ(shop->makespan, 443239);
+  EXPECT_EQ(shop->jobs % 6, 0U);  // every train a job on each segment
+  EXPECT_GT(shop->precedences, shop->jobs);
+  // Where a plan's makespan is the cap, the bisection stops there.
+  const std::optional<solve::JobShopBound> capped =
+      solve::job_shop_lower_bound(relaxed, earliest.happenings, 1, one_machine->makespan, 430000, 120);
+  ASSERT_TRUE(capped);
+  EXPECT_EQ(capped->makespan, 430000);
+  EXPECT_TRUE(capped->exact);
+}
+
 // A truck two crossings from its goal: each crossing's start leaves its own 10 and the way on
 // (an ε to read where it arrived, then 10 more); going back leaves the way back and on.
 TEST(TimesToEnd, AMoveLeavesTheWayOnToItsObjectsGoal) {

@@ -12,6 +12,7 @@
 
 #include "dartplan/core/strong_id.hpp"
 #include "dartplan/ground/ground_task.hpp"
+#include "dartplan/solve/lower_bound.hpp"
 
 namespace dartplan::solve {
 
@@ -42,6 +43,9 @@ class BoundProver {
  public:
   BoundProver(const ground::GroundTask& task, std::int64_t epsilon_units) : task_(task), epsilon_units_(epsilon_units) {}
   BoundVerdict prove() const;
+  // Where a plan of `plan_makespan` is above the verdict's bound: the job-shop bound over the
+  // unary resources (lower_bound.hpp) within `seconds`, if it proves more.
+  std::optional<JobShopBound> job_shop(const BoundVerdict& verdict, std::int64_t plan_makespan, double seconds) const;
 
  private:
   void add_resource_bound(const ground::GroundTask& relaxed, BoundVerdict& verdict) const;

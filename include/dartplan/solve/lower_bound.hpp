@@ -71,6 +71,27 @@ std::optional<ResourceBound> resource_lower_bound(const ground::GroundTask& task
                                                   const IdVector<ground::HappeningId, std::int64_t>& earliest,
                                                   std::int64_t epsilon_units, std::uint64_t budget = 50'000'000);
 
+// The one-machine bounds of all those resources at once, a job shop: each object's job on every
+// resource every way to its goal holds, ordered where every way holds one before it first holds
+// the other (a train's single-track segments, in the order of its line), the later starting at
+// least the shortest way between them after the earlier; on each resource one job at a time, an
+// ε apart; releases and tails as above. The least makespan of a schedule is a bound: found by
+// SMT, bisected between `at_least` (a bound known) and `at_most` (a plan's makespan, which no
+// relaxation's optimum exceeds) while `seconds` last; each makespan without a schedule makes the
+// next one a bound. nullopt where it proves nothing above `at_least`, or the resources' pairs of
+// jobs number more than `most_pairs`.
+struct JobShopBound {
+  std::int64_t makespan = 0;
+  std::size_t jobs = 0;
+  std::size_t resources = 0;
+  std::size_t precedences = 0;
+  bool exact = false;  // the relaxation's optimum (else the clock stopped the bisection)
+};
+std::optional<JobShopBound> job_shop_lower_bound(const ground::GroundTask& task,
+                                                 const IdVector<ground::HappeningId, std::int64_t>& earliest,
+                                                 std::int64_t epsilon_units, std::int64_t at_least, std::int64_t at_most,
+                                                 double seconds, std::size_t most_pairs = 20'000);
+
 // By happening, a lower bound on the time from it to the end of any plan that holds it (units;
 // 0 where none is known): where the happening puts an object at a position (as
 // resource_lower_bound reads them) from which its goal position is a way of moves away, the

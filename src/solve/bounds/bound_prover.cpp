@@ -78,4 +78,11 @@ BoundVerdict BoundProver::prove() const {
   return verdict;
 }
 
+std::optional<JobShopBound> BoundProver::job_shop(const BoundVerdict& verdict, std::int64_t plan_makespan, double seconds) const {
+  if (verdict.unsolvable || plan_makespan <= verdict.makespan) return std::nullopt;
+  const std::optional<ground::GroundTask> complemented = complement_negations(task_);
+  const ground::GroundTask& relaxed = complemented ? *complemented : task_;
+  return job_shop_lower_bound(relaxed, verdict.earliest, epsilon_units_, verdict.makespan, plan_makespan, seconds);
+}
+
 }  // namespace dartplan::solve
