@@ -86,8 +86,10 @@ void ProgressLog::on_plan(const solve::TimedPlan& plan, std::size_t horizon, con
   log_.info(fmt::format("plan with makespan {} ({} actions, {}), validated", units_text(plan.makespan),
                         plan.steps.size(), steps_text(horizon, found_by)));
   const std::lock_guard<std::mutex> lock(mutex_);
-  // The sequential search's plan comes first and the solver's first one may be longer.
-  if (best_ && best_->plan.makespan <= plan.makespan) return;
+  // The sequential search's plan comes first and the solver's first one may be longer. A
+  // solver's plan as short as the best so far is the answer at the end (Incumbent::finish), so it
+  // is streamed too: the last plan streamed is the one printed last.
+  if (best_ && (best_->plan.makespan < plan.makespan || (best_->plan.makespan == plan.makespan && horizon == 0))) return;
   best_ = solve::SolveResult{};
   best_->outcome = solve::Outcome::kPlan;
   best_->plan = plan;
