@@ -45,8 +45,9 @@ void ProgressLog::on_check(std::size_t horizon, std::optional<std::int64_t> boun
 }
 
 void ProgressLog::on_search_capped(double seconds) {
-  log_.info(fmt::format("the searches stopped at their time cap ({:.1f} s) before spending their work budget: "
-                        "on a faster machine they may find other plans", seconds));
+  // `seconds` is when they stopped (the planner's clock), not the cap itself.
+  log_.info(fmt::format("the searches stopped at their time cap, {:.1f} s into the run, before spending their work "
+                        "budget: on a faster machine they may find other plans", seconds));
 }
 
 void ProgressLog::on_encoding_fallback(const std::string& encoding, const std::string& why) {

@@ -29,7 +29,8 @@ class SolveObserver {
   // A check of large-neighbourhood search: the groups' objects it freed, the makespan asked for.
   virtual void on_neighbourhood(const std::string& /*neighbourhood*/, std::int64_t /*bound*/,
                                 const std::string& /*result*/, double /*seconds*/) {}
-  // The searches stopped at their time cap before their work budget was spent.
+  // The searches stopped at their time cap before their work budget was spent, `seconds` into
+  // the run.
   virtual void on_search_capped(double /*seconds*/) {}
   // `encoding` takes over from the one asked for, because of `why` (the default cannot express
   // the task; no plan to start from).
