@@ -14,7 +14,7 @@ namespace {
 using ground::ActionId;
 
 // The positions reachable from the initial one without the moves `banned` marks.
-std::vector<bool> reachable_without(const Positions& p, const IdVector<ActionId, bool>& banned) {
+std::vector<bool> positions_reachable_without(const Positions& p, const IdVector<ActionId, bool>& banned) {
   std::vector<bool> seen(p.atoms.size(), false);
   if (p.initial == kNoPosition) return seen;
   std::vector<std::uint32_t> stack{p.initial};
@@ -100,8 +100,10 @@ std::optional<JobShopBound> job_shop_lower_bound(const ground::GroundTask& task,
       Operation op{k, &job, {}};
       if (job.target) {
         const Positions& p = table.targets[*job.target].positions;
+        std::vector<ActionId> holders = job.holders;
+        std::sort(holders.begin(), holders.end());
         for (std::uint32_t i = 0; i < p.moves.size(); ++i) {
-          if (std::binary_search(job.holders.begin(), job.holders.end(), p.moves[i].action)) op.moves.push_back(i);
+          if (std::binary_search(holders.begin(), holders.end(), p.moves[i].action)) op.moves.push_back(i);
         }
         of_target[*job.target].push_back(operations.size());
       }
@@ -122,7 +124,7 @@ std::optional<JobShopBound> job_shop_lower_bound(const ground::GroundTask& task,
     for (const std::size_t a : of_target[t]) {
       const Operation& first = operations[a];
       for (const ActionId h : first.job->holders) banned[h] = true;
-      const std::vector<bool> reachable = reachable_without(p, banned);
+      const std::vector<bool> reachable = positions_reachable_without(p, banned);
       const std::vector<std::int64_t> after = times_after(p, first.moves, epsilon_units);
       for (const std::size_t b : of_target[t]) {
         if (a == b) continue;
