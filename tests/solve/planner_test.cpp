@@ -225,7 +225,10 @@ TEST(Planner, TheWholeTaskIsProbedAgainFromTheNeighbourhoodsBetterPlan) {
   solve::SolveOptions options;
   options.time_limit_seconds = 60;
   options.planner_picks_encoding = true;  // as `dartplan solve` without --encoding
-  options.proof_probe_share = 0.02;       // 1.2 s: the warm start, then too little to bisect to the end
+  // 0.75 s: the warm start and the check at the lower bound (done by 0.3-0.4 s here), then too
+  // little to bisect to the end (which takes until 1.25 s since used copies leave their trains'
+  // way on within the makespan; with 1.2 s the first probe sometimes decided alone).
+  options.proof_probe_share = 0.0125;
   WatchesProbes observer;
   solve::Planner planner(task, options, observer, solve::validating_checker(domain, problem, task, options.epsilon));
   const solve::SolveResult result = planner.solve();
