@@ -1,7 +1,8 @@
 #include "object_positions.hpp"
 
+#include <algorithm>
+#include <map>
 #include <queue>
-#include <set>
 
 #include "dartplan/solve/lower_bound.hpp"
 
@@ -104,21 +105,29 @@ std::vector<PositionTarget> position_targets(const ground::GroundTask& task, con
                                              std::int64_t epsilon_units) {
   std::vector<PositionTarget> targets;
   if (task.goal.size() != 1) return targets;
-  IdVector<AtomId, std::uint32_t> local(task.atoms.size(), kNoPosition);
-  std::set<std::pair<pddl::PredicateId, pddl::ObjectId>> tried;
+  // The atoms of each (predicate, first object) a positive goal literal names, in one pass over
+  // the atoms: a pass per goal literal was 2 s of the paper suite's VL3 (300 goals, 110 k atoms).
+  using Key = std::pair<pddl::PredicateId, pddl::ObjectId>;
+  std::map<Key, std::vector<AtomId>> groups;
+  std::vector<std::pair<Key, const ground::Literal*>> wanted;  // in the goal's order, each key once
   for (const ground::Literal& l : task.goal.front().literals) {
     const ground::GroundAtom& atom = task.atom(l.atom);
-    if (!l.positive || atom.args.empty() || !tried.insert({atom.predicate, atom.args.front()}).second) continue;
-    std::vector<AtomId> group;
-    std::uint32_t goal = kNoPosition;
-    for (const AtomId a : task.atoms.ids()) {
-      if (task.atom(a).predicate != atom.predicate || task.atom(a).args.front() != atom.args.front()) continue;
-      if (a == l.atom) goal = static_cast<std::uint32_t>(group.size());
-      group.push_back(a);
-    }
+    if (!l.positive || atom.args.empty()) continue;
+    const Key key{atom.predicate, atom.args.front()};
+    if (groups.emplace(key, std::vector<AtomId>{}).second) wanted.emplace_back(key, &l);
+  }
+  for (const AtomId a : task.atoms.ids()) {
+    const ground::GroundAtom& atom = task.atom(a);
+    if (atom.args.empty()) continue;
+    if (const auto it = groups.find(Key{atom.predicate, atom.args.front()}); it != groups.end()) it->second.push_back(a);
+  }
+  IdVector<AtomId, std::uint32_t> local(task.atoms.size(), kNoPosition);
+  for (const auto& [key, literal] : wanted) {
+    const std::vector<AtomId>& group = groups[key];
+    const auto goal = static_cast<std::uint32_t>(std::find(group.begin(), group.end(), literal->atom) - group.begin());
     std::optional<Positions> p = positions_of(task, writers, durations, group, local);
     if (!p) continue;
-    PositionTarget& t = targets.emplace_back(PositionTarget{std::move(*p), goal, l.atom, {}});
+    PositionTarget& t = targets.emplace_back(PositionTarget{std::move(*p), goal, literal->atom, {}});
     t.time_to_goal = time_to(t.positions, t.goal, epsilon_units);
   }
   return targets;
