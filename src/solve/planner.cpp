@@ -27,10 +27,12 @@ namespace {
 // large to decide anything; elsewhere it may be the one that finds a plan).
 constexpr double kProbeAgainShare = 0.5;
 
-// The job-shop bound's bisection: on 6 x 6 and 8 x 8 routes each check takes milliseconds; the
+// The job-shop bound's bisection: checks well below the relaxation's optimum take milliseconds,
+// those near it seconds (8 x 8 routes); where the clock stops it, the bound so far is kept. The
 // share keeps short limits for the search.
 constexpr double kJobShopSeconds = 2;
 constexpr double kJobShopShare = 0.05;
+constexpr double kLeastSecondsForTimesToEnd = 1;
 
 std::string job_shop_source(const JobShopBound& shop) {
   return "job-shop bound: " + std::to_string(shop.jobs) + " jobs on " + std::to_string(shop.resources) + " resources, " +
@@ -226,7 +228,8 @@ SolveResult Planner::solve() {
     encodings::EncodingOptions encoding_options;
     encoding_options.epsilon_units = epsilon;
     encoding_options.earliest = bounds.earliest;
-    encoding_options.to_end = bounds.to_end;
+    // Not where too little time is left for an encoding to use it (it is not interruptible).
+    if (deadline.remaining() > kLeastSecondsForTimesToEnd) encoding_options.to_end = prover_of_bounds.times_to_end();
     LargeNeighbourhoodSearch lns(task_, options_, context, deadline, incumbent, observer_, encoding_options);
     const bool neighbourhoods = options_.lns_share > 0 && lns.applicable();
     WholeTaskProbe probe(task_, options_, neighbourhoods, context, deadline, incumbent, observer_, encoding_options);

@@ -35,7 +35,6 @@ struct BoundVerdict {
   std::optional<Unsolvable> unsolvable;
   std::int64_t makespan = 0;                               // units; meaningful without a proof
   IdVector<ground::HappeningId, std::int64_t> earliest;    // units; kNever where it never happens
-  IdVector<ground::HappeningId, std::int64_t> to_end;      // units: times_to_end (lower_bound.hpp)
   std::string source;                                      // which bound gives `makespan`
 };
 
@@ -46,6 +45,9 @@ class BoundProver {
   // Where a plan of `plan_makespan` is above the verdict's bound: the job-shop bound over the
   // unary resources (lower_bound.hpp) within `seconds`, if it proves more.
   std::optional<JobShopBound> job_shop(const BoundVerdict& verdict, std::int64_t plan_makespan, double seconds) const;
+  // times_to_end (lower_bound.hpp) of the task's happenings: for the encodings, computed only
+  // where one runs (on the paper suite's VL3 it takes 0.7 s).
+  IdVector<ground::HappeningId, std::int64_t> times_to_end() const;
 
  private:
   void add_resource_bound(const ground::GroundTask& relaxed, BoundVerdict& verdict) const;

@@ -48,7 +48,6 @@ BoundVerdict BoundProver::prove() const {
   verdict.makespan = *hmax;
   verdict.source = "temporal h-max";
   verdict.earliest = std::move(earliest.happenings);
-  verdict.to_end = times_to_end(relaxed, epsilon_units_);
   // Pairs see what single atoms miss (a train rescued by an engine cannot also drive itself).
   const std::optional<PairBound> pairs = pair_lower_bound(relaxed, epsilon_units_);
   if (!pairs) {
@@ -83,6 +82,11 @@ std::optional<JobShopBound> BoundProver::job_shop(const BoundVerdict& verdict, s
   const std::optional<ground::GroundTask> complemented = complement_negations(task_);
   const ground::GroundTask& relaxed = complemented ? *complemented : task_;
   return job_shop_lower_bound(relaxed, verdict.earliest, epsilon_units_, verdict.makespan, plan_makespan, seconds);
+}
+
+IdVector<ground::HappeningId, std::int64_t> BoundProver::times_to_end() const {
+  const std::optional<ground::GroundTask> complemented = complement_negations(task_);
+  return solve::times_to_end(complemented ? *complemented : task_, epsilon_units_);
 }
 
 }  // namespace dartplan::solve
