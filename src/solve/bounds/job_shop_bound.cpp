@@ -145,6 +145,12 @@ std::optional<JobShopBound> job_shop_lower_bound(const ground::GroundTask& task,
     }
   }
 
+  // Why a plan gives a schedule: let each job stand for one hold of its resource by its object,
+  // chosen backwards along the orders (for a job with later ones, a hold before the earliest of
+  // theirs chosen, which exists because the order holds for any hold of a later resource). Then
+  // each later job starts at least its lag after the earlier, every hold starts after its
+  // release, lasts its processing and leaves its tail, and holds of one resource by different
+  // objects are apart: the constraints below, with the plan's makespan.
   z3::context context;
   z3::solver solver(context);
   const z3::expr makespan = context.int_const("makespan");
