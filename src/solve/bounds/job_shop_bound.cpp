@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <queue>
 
 #include "dartplan/solve/lower_bound.hpp"
 #include "resource_jobs.hpp"
@@ -31,36 +30,6 @@ std::vector<bool> positions_reachable_without(const Positions& p, const IdVector
     }
   }
   return seen;
-}
-
-// The least time from the start of one of `from` (moves) to each position being reached: the
-// move reaches its `to` after its delay; each move after starts an ε after its position was
-// reached and reaches the next after its delay.
-std::vector<std::int64_t> times_after(const Positions& p, const std::vector<std::uint32_t>& from, std::int64_t epsilon) {
-  std::vector<std::int64_t> out(p.atoms.size(), kNever);
-  using Item = std::pair<std::int64_t, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  for (const std::uint32_t i : from) {
-    const Move& m = p.moves[i];
-    if (m.delay < out[m.to]) {
-      out[m.to] = m.delay;
-      queue.emplace(m.delay, m.to);
-    }
-  }
-  while (!queue.empty()) {
-    const auto [t, at] = queue.top();
-    queue.pop();
-    if (out[at] != t) continue;
-    for (const std::uint32_t i : p.leaving[at]) {
-      const Move& m = p.moves[i];
-      const std::int64_t reached = t + epsilon + m.delay;
-      if (reached < out[m.to]) {
-        out[m.to] = reached;
-        queue.emplace(reached, m.to);
-      }
-    }
-  }
-  return out;
 }
 
 // One object's job on one machine, and the moves of the object that hold the machine's resource.

@@ -76,25 +76,35 @@ std::optional<Positions> positions_of(const ground::GroundTask& task, const IdVe
   return out;
 }
 
-std::vector<std::int64_t> time_to(const Positions& p, std::uint32_t goal, std::int64_t epsilon) {
-  std::vector<std::int64_t> out(p.atoms.size(), kNever);
-  out[goal] = 0;
+// Dijkstra over the moves, from the times already in `out`, each move costing an ε (to read
+// where it starts) and its delay: backwards over the moves entering a position, or forwards over
+// those leaving it.
+void spread(const Positions& p, std::vector<std::int64_t>& out, bool backwards, std::int64_t epsilon) {
   using Item = std::pair<std::int64_t, std::uint32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  queue.emplace(0, goal);
+  for (std::uint32_t at = 0; at < out.size(); ++at) {
+    if (out[at] != kNever) queue.emplace(out[at], at);
+  }
   while (!queue.empty()) {
     const auto [t, at] = queue.top();
     queue.pop();
     if (out[at] != t) continue;
-    for (const std::uint32_t i : p.entering[at]) {
+    for (const std::uint32_t i : backwards ? p.entering[at] : p.leaving[at]) {
       const Move& m = p.moves[i];
-      const std::int64_t before = t + epsilon + m.delay;
-      if (before < out[m.from]) {
-        out[m.from] = before;
-        queue.emplace(before, m.from);
+      const std::uint32_t next = backwards ? m.from : m.to;
+      const std::int64_t reached = t + epsilon + m.delay;
+      if (reached < out[next]) {
+        out[next] = reached;
+        queue.emplace(reached, next);
       }
     }
   }
+}
+
+std::vector<std::int64_t> time_to(const Positions& p, std::uint32_t goal, std::int64_t epsilon) {
+  std::vector<std::int64_t> out(p.atoms.size(), kNever);
+  out[goal] = 0;
+  spread(p, out, true, epsilon);
   return out;
 }
 
@@ -131,6 +141,13 @@ std::vector<PositionTarget> position_targets(const ground::GroundTask& task, con
     t.time_to_goal = time_to(t.positions, t.goal, epsilon_units);
   }
   return targets;
+}
+
+std::vector<std::int64_t> times_after(const Positions& p, const std::vector<std::uint32_t>& from, std::int64_t epsilon) {
+  std::vector<std::int64_t> out(p.atoms.size(), kNever);
+  for (const std::uint32_t i : from) out[p.moves[i].to] = std::min(out[p.moves[i].to], p.moves[i].delay);
+  spread(p, out, false, epsilon);
+  return out;
 }
 
 std::optional<std::vector<std::uint32_t>> some_way(const Positions& p, std::uint32_t goal) {

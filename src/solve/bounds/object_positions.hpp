@@ -54,6 +54,11 @@ std::vector<PositionTarget> position_targets(const ground::GroundTask& task, con
                                              const IdVector<ground::ActionId, ground::UnitDuration>& durations,
                                              std::int64_t epsilon_units);
 
+// The least time from the start of one of the moves `from` (indices) to each position being
+// reached (kNever where none leads there): the move reaches its `to` after its delay; each move
+// after it starts an ε after its position was reached and reaches the next after its delay.
+std::vector<std::int64_t> times_after(const Positions& p, const std::vector<std::uint32_t>& from, std::int64_t epsilon);
+
 // A way of moves from the initial position to `goal` (the fewest), or nothing if there is none.
 std::optional<std::vector<std::uint32_t>> some_way(const Positions& p, std::uint32_t goal);
 
