@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <deque>
 #include <string>
 
 #include "dartplan/ground/grounder.hpp"
@@ -192,28 +193,53 @@ TEST(OneMachine, TrucksCrossingOneBridgeWaitForEachOther) {
   EXPECT_EQ(r.status, solve::MakespanStatus::kOptimal) << r.reason;
 }
 
+// The random routes (support/random_routes.hpp) that the interleaving search plans, with that
+// plan, validated: set up once per test process for the bounds checked against it below.
+struct RandomRoute {
+  std::uint64_t seed = 0;
+  pddl::Problem problem;
+  ground::GroundTask task;
+  std::optional<ground::GroundTask> complemented;
+  solve::TimedPlan plan;
+  const ground::GroundTask& relaxed() const { return complemented ? *complemented : task; }
+};
+
+const std::deque<RandomRoute>& planned_random_routes() {
+  static const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
+  static const std::deque<RandomRoute> routes = [] {
+    std::deque<RandomRoute> out;
+    for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+      RandomRoute& r = out.emplace_back();  // in place: the task points at its problem
+      r.seed = seed;
+      r.problem = pddl::parse_problem_text(domain, random_route_problem(seed));
+      r.task = ground::simplify(ground::ground(domain, r.problem));
+      std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(r.task, 1, {600, 2'000'000, nullptr});
+      if (!plan) {
+        out.pop_back();
+        continue;
+      }
+      EXPECT_EQ(solve::validating_checker(domain, r.problem, r.task, Rational(1, 1000))(*plan), "") << "seed " << seed;
+      r.plan = std::move(*plan);
+      r.complemented = solve::complement_negations(r.task);
+    }
+    return out;
+  }();
+  return routes;
+}
+
 // On the random routes (support/random_routes.hpp) the one-machine bound is never above a
 // valid plan (the interleaving search's, validated here), and on most routes it
 // is above h-max (the single-track segments every train must cross).
 TEST(OneMachine, NeverExceedsAValidPlanOnRandomRoutes) {
-  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
-  std::size_t checked = 0;
   std::size_t above_hmax = 0;
-  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
-    const pddl::Problem problem = pddl::parse_problem_text(domain, random_route_problem(seed));
-    const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
-    const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(task, 1, {600, 2'000'000, nullptr});
-    if (!plan) continue;
-    ASSERT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << "seed " << seed;
-    const std::optional<ground::GroundTask> complemented = solve::complement_negations(task);
-    const ground::GroundTask& relaxed = complemented ? *complemented : task;
-    const solve::EarliestTimes earliest = solve::earliest_times(relaxed, 1);
-    const std::optional<solve::ResourceBound> bound = solve::resource_lower_bound(relaxed, earliest.happenings, 1);
-    ++checked;
+  for (const RandomRoute& r : planned_random_routes()) {
+    const solve::EarliestTimes earliest = solve::earliest_times(r.relaxed(), 1);
+    const std::optional<solve::ResourceBound> bound = solve::resource_lower_bound(r.relaxed(), earliest.happenings, 1);
     if (!bound) continue;
-    EXPECT_LE(bound->makespan, plan->makespan) << "seed " << seed;
-    if (bound->makespan > solve::makespan_lower_bound(relaxed, earliest).value_or(0)) ++above_hmax;
+    EXPECT_LE(bound->makespan, r.plan.makespan) << "seed " << r.seed;
+    if (bound->makespan > solve::makespan_lower_bound(r.relaxed(), earliest).value_or(0)) ++above_hmax;
   }
+  const std::size_t checked = planned_random_routes().size();
   EXPECT_GE(checked, 20U);
   EXPECT_GE(above_hmax, checked / 2) << above_hmax << " of " << checked;
 }
@@ -243,31 +269,22 @@ TEST(OneMachine, EveryTrainOfARouteHasAJobOnTheLine) {
 // search's, validated here), and above the one-machine bound on some (trains that meet on the
 // line wait on more than one of its segments).
 TEST(JobShop, NeverExceedsAValidPlanOnRandomRoutes) {
-  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
-  std::size_t checked = 0;
   std::size_t raised = 0;
-  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
-    const pddl::Problem problem = pddl::parse_problem_text(domain, random_route_problem(seed));
-    const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
-    const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(task, 1, {600, 2'000'000, nullptr});
-    if (!plan) continue;
-    ASSERT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << "seed " << seed;
-    const std::optional<ground::GroundTask> complemented = solve::complement_negations(task);
-    const ground::GroundTask& relaxed = complemented ? *complemented : task;
-    const solve::EarliestTimes earliest = solve::earliest_times(relaxed, 1);
-    const std::int64_t known = std::max(solve::makespan_lower_bound(relaxed, earliest).value_or(0),
-                                        solve::resource_lower_bound(relaxed, earliest.happenings, 1).value_or(solve::ResourceBound{}).makespan);
+  for (const RandomRoute& r : planned_random_routes()) {
+    const solve::EarliestTimes earliest = solve::earliest_times(r.relaxed(), 1);
+    const std::int64_t known =
+        std::max(solve::makespan_lower_bound(r.relaxed(), earliest).value_or(0),
+                 solve::resource_lower_bound(r.relaxed(), earliest.happenings, 1).value_or(solve::ResourceBound{}).makespan);
     // Not capped by the plan: the relaxation's own optimum, to compare with the plan's makespan.
     const std::optional<solve::JobShopBound> shop =
-        solve::job_shop_lower_bound(relaxed, earliest.happenings, 1, known, solve::kNever, 30);
-    ++checked;
+        solve::job_shop_lower_bound(r.relaxed(), earliest.happenings, 1, known, solve::kNever, 30);
     if (!shop) continue;
-    EXPECT_TRUE(shop->exact) << "seed " << seed;
-    EXPECT_LE(shop->makespan, plan->makespan) << "seed " << seed;
-    EXPECT_GT(shop->makespan, known) << "seed " << seed;
+    EXPECT_TRUE(shop->exact) << "seed " << r.seed;
+    EXPECT_LE(shop->makespan, r.plan.makespan) << "seed " << r.seed;
+    EXPECT_GT(shop->makespan, known) << "seed " << r.seed;
     ++raised;
   }
-  EXPECT_GE(checked, 20U);
+  EXPECT_GE(planned_random_routes().size(), 20U);
   EXPECT_GE(raised, 1U);
 }
 
@@ -338,26 +355,18 @@ TEST(TimesToEnd, AMoveLeavesTheWayOnToItsObjectsGoal) {
 // On the random routes no happening of a valid plan (the interleaving search's, validated
 // here) is later than the makespan less its time to the end, and most moves have one.
 TEST(TimesToEnd, NoValidPlanEndsSoonerOnRandomRoutes) {
-  const pddl::Domain domain = pddl::parse_domain_file(source_dir() + "/domains/railway/domain.pddl");
-  std::size_t checked = 0;
-  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
-    const pddl::Problem problem = pddl::parse_problem_text(domain, random_route_problem(seed));
-    const ground::GroundTask task = ground::simplify(ground::ground(domain, problem));
-    const std::optional<solve::TimedPlan> plan = solve::find_interleaved_plan(task, 1, {600, 2'000'000, nullptr});
-    if (!plan) continue;
-    ASSERT_EQ(solve::validating_checker(domain, problem, task, Rational(1, 1000))(*plan), "") << "seed " << seed;
-    const IdVector<ground::HappeningId, std::int64_t> to_end = solve::times_to_end(task, 1);
+  for (const RandomRoute& r : planned_random_routes()) {
+    const IdVector<ground::HappeningId, std::int64_t> to_end = solve::times_to_end(r.task, 1);
     std::size_t bounded = 0;
-    for (const solve::TimedStep& step : plan->steps) {
-      const ground::GroundAction& action = task.action(step.action);
-      EXPECT_LE(step.start + to_end[action.start], plan->makespan) << "seed " << seed << ", " << ground::action_name(task, action);
-      EXPECT_LE(step.start + step.duration + to_end[action.end], plan->makespan) << "seed " << seed;
+    for (const solve::TimedStep& step : r.plan.steps) {
+      const ground::GroundAction& action = r.task.action(step.action);
+      EXPECT_LE(step.start + to_end[action.start], r.plan.makespan) << "seed " << r.seed << ", " << ground::action_name(r.task, action);
+      EXPECT_LE(step.start + step.duration + to_end[action.end], r.plan.makespan) << "seed " << r.seed;
       if (to_end[action.start] > 0) ++bounded;
     }
-    EXPECT_GE(2 * bounded, plan->steps.size()) << "seed " << seed;
-    ++checked;
+    EXPECT_GE(2 * bounded, r.plan.steps.size()) << "seed " << r.seed;
   }
-  EXPECT_GE(checked, 20U);
+  EXPECT_GE(planned_random_routes().size(), 20U);
 }
 
 }  // namespace
